@@ -13,6 +13,7 @@ mod error;
 pub mod filter;
 pub mod io;
 pub mod mat;
+mod mat73;
 mod run;
 pub mod segment;
 pub mod synth;

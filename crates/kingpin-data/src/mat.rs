@@ -2,7 +2,8 @@
 //!
 //! Numeric arrays (any class, stored as any integer or float type), char arrays (UTF-8/16/32),
 //! cell arrays and struct arrays are read; sparse and object arrays are reported as unsupported
-//! values, not errors. MAT v7.3 files are HDF5 and are recognised and refused with a clear message.
+//! values, not errors. MAT v7.3 files (HDF5) are read by the sibling module `mat73` into the same
+//! [`Value`] tree.
 //!
 //! ## Reference
 //! MathWorks, "MAT-File Format", version 7 (2021): level-5 header, data element tags, the small
@@ -90,10 +91,11 @@ pub fn parse(bytes: &[u8], file: &str) -> Result<Vec<Variable>, DataError> {
     if bytes.len() < 128 {
         return Err(err("too short for a MAT-file header".into()));
     }
-    if bytes.starts_with(b"\x89HDF") || bytes.get(512..516) == Some(b"\x89HDF") || bytes.starts_with(b"MATLAB 7.3") {
-        return Err(err(
-            "MAT v7.3 (HDF5) files are not read yet; save with -v7 or export to .dat/.csv".into()
-        ));
+    if bytes.starts_with(b"\x89HDF") || bytes.get(512..520) == Some(b"\x89HDF\r\n\x1a\n") {
+        return crate::mat73::parse(bytes).map_err(|m| err(format!("MAT v7.3: {m}")));
+    }
+    if bytes.starts_with(b"MATLAB 7.3") {
+        return Err(err("MAT v7.3 header but no HDF5 file after the 512-byte userblock".into()));
     }
     if !bytes.starts_with(b"MATLAB 5.0") {
         return Err(err("not a MATLAB level-5 MAT-file (header does not start with 'MATLAB 5.0')".into()));
