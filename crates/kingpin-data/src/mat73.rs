@@ -109,10 +109,7 @@ fn dataset(ds: &Dataset, depth: usize) -> Result<Value, String> {
                 .collect::<Result<Vec<_>, _>>()?;
             Ok(Value::Cell { dims, items })
         }
-        Some(
-            "double" | "single" | "logical" | "int8" | "uint8" | "int16" | "uint16" | "int32" | "uint32" | "int64"
-            | "uint64",
-        ) => {
+        Some("double" | "single" | "logical" | "int8" | "uint8" | "int16" | "uint16" | "int32" | "uint32" | "int64" | "uint64") => {
             let dtype = ds.dtype().map_err(|e| e.to_string())?;
             if matches!(dtype, DType::Compound(_)) {
                 // complex numbers: {real, imag}; test data are real
