@@ -431,12 +431,32 @@ pub fn fit(a: FitArgs) -> Result<i32> {
             seed: a.seed,
             starts: a.starts,
         };
-        // a spinner with the running stage (drawn only when stderr is a terminal)
-        let bar = indicatif::ProgressBar::new_spinner();
+        // a bar over the sub-stages (nominal, load, camber, pressure; twice with a hold-out),
+        // drawn only when stderr is a terminal
+        let lv = &seg.levels;
+        let subs = 1
+            + u64::from(lv.load_n.len() > 1)
+            + u64::from(lv.inclination_rad.iter().any(|g| g.abs() > 0.2f64.to_radians()))
+            + u64::from(lv.pressure_pa.len() > 1);
+        let bar = indicatif::ProgressBar::new(subs * if a.holdout.is_some() { 2 } else { 1 })
+            .with_style(
+                indicatif::ProgressStyle::with_template("  {prefix:<4} [{bar:24}] {pos}/{len} {msg} ({elapsed})")
+                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            )
+            .with_prefix(name);
         bar.enable_steady_tick(std::time::Duration::from_millis(120));
+        let started = std::cell::Cell::new(0u64);
         let show = |prefix: &'static str| {
-            let bar = bar.clone();
-            move |stage: &str| bar.set_message(format!("{prefix}{stage}"))
+            let (bar, started) = (bar.clone(), &started);
+            move |stage: &str| {
+                // the position counts the sub-stages done; the message names the running one
+                bar.set_position(started.get());
+                started.set(started.get() + 1);
+                if started.get() > bar.length().unwrap_or(0) {
+                    bar.set_length(started.get());
+                }
+                bar.set_message(format!("{prefix}{stage}"));
+            }
         };
         let mut fit = fit_pure_observed(which, run, seg, sweeps, &model, &fo, &show("fitting "))
             .with_context(|| format!("stage {name}: too little data"))?;
@@ -459,6 +479,9 @@ pub fn fit(a: FitArgs) -> Result<i32> {
                     s.holdout = vs.holdout;
                     s.holdout_samples = vs.holdout_samples;
                 }
+            }
+            if let Some(v) = &v {
+                fit.holdout_conditions.clone_from(&v.holdout_conditions);
             }
         }
         bar.finish_and_clear();
@@ -509,12 +532,14 @@ pub fn fit(a: FitArgs) -> Result<i32> {
             }
             reports.push((f.display().to_string(), s.clone()));
         }
-        let worst = fit.conditions.iter().max_by(|a, b| a.quality.nrmse.total_cmp(&b.quality.nrmse));
-        if let Some(w) = worst {
+        for (what, conds) in [("conditions", &fit.conditions), ("held-out conditions", &fit.holdout_conditions)] {
+            let Some(w) = conds.iter().max_by(|a, b| a.quality.nrmse.total_cmp(&b.quality.nrmse)) else {
+                continue;
+            };
             eprintln!(
-                "  {:<14} {} conditions; worst RMSE/peak {:.2} % at Fz {:.0} N, IA {:.2} deg, P {:.1} kPa{}",
+                "  {:<14} {} {what}; worst RMSE/peak {:.2} % at Fz {:.0} N, IA {:.2} deg, P {:.1} kPa{}",
                 "",
-                fit.conditions.len(),
+                conds.len(),
                 100.0 * w.quality.nrmse,
                 w.load_n,
                 w.inclination_rad.to_degrees(),
@@ -526,7 +551,12 @@ pub fn fit(a: FitArgs) -> Result<i32> {
                 }
             );
         }
-        conditions.push(json!({"file": f.display().to_string(), "family": name, "conditions": fit.conditions}));
+        conditions.push(json!({
+            "file": f.display().to_string(),
+            "family": name,
+            "conditions": fit.conditions,
+            "holdout_conditions": fit.holdout_conditions,
+        }));
         model = fit.model;
     }
     if reports.is_empty() {

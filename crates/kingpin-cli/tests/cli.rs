@@ -360,6 +360,13 @@ fn fit_writes_a_usable_tir_from_virtual_data() {
     let last = &v["stages"].as_array().expect("stages").last().expect("stage")["report"];
     assert!(last["holdout_samples"].as_u64().expect("n") > 0, "{last}");
     assert!(last["holdout"]["r2"].as_f64().expect("r2") > 0.99);
+    // held-out quality per condition too: the held-out samples, split by condition
+    let fam = &v["conditions"].as_array().expect("conditions")[0];
+    let held = fam["holdout_conditions"].as_array().expect("holdout_conditions");
+    assert!(!held.is_empty());
+    let n: u64 = held.iter().map(|c| c["samples"].as_u64().expect("samples")).sum();
+    assert_eq!(n, last["holdout_samples"].as_u64().expect("n"));
+    assert!(held.iter().all(|c| c["quality"]["r2"].as_f64().expect("r2") > 0.98), "{held:?}");
     assert!(std::fs::read_to_string(&out2)
         .expect("tir")
         .lines()

@@ -366,6 +366,10 @@ pub struct PureFit {
     pub stages: Vec<StageReport>,
     /// Quality of the final model per test condition, on the samples the fit used.
     pub conditions: Vec<ConditionQuality>,
+    /// Quality of the final model per test condition on the held-out sweeps (empty without a
+    /// hold-out). Whole sweeps are held out, so a condition measured by one sweep only appears
+    /// here and not in `conditions`.
+    pub holdout_conditions: Vec<ConditionQuality>,
 }
 
 /// Quality of a fit at one test condition (the sweeps of one load, inclination, pressure and,
@@ -807,9 +811,22 @@ pub fn fit_pure_observed(
         ids.extend(sets[3].iter().copied().filter(|id| has_camber || *id != P::PPY5));
         run_stage(&mut mf, &ids, "pressure", None, false, false);
     }
-    // per condition: group the samples by their segment's levels
+    let conditions = condition_quality(seg, &samples, |smp| mf.pure_force(which, &smp.op, &opts, None).0);
+    let holdout_conditions = condition_quality(seg, &held_samples, |smp| mf.pure_force(which, &smp.op, &opts, None).0);
+    Some(PureFit {
+        model: mf,
+        stages,
+        conditions,
+        holdout_conditions,
+    })
+}
+
+/// Quality per test condition: the samples grouped by their segment's levels (load within 5 %,
+/// inclination within 0.2 deg, pressure within 3 kPa, fixed slip within 0.5 deg), `model` giving
+/// the prediction of a sample.
+fn condition_quality(seg: &Segmentation, samples: &[(usize, Sample)], model: impl Fn(&Sample) -> f64) -> Vec<ConditionQuality> {
     let mut groups: Vec<([f64; 4], Vec<Sample>)> = Vec::new();
-    for (k, smp) in &samples {
+    for (k, smp) in samples {
         let sg = &seg.segments[*k];
         let key = [sg.load_n, sg.inclination_rad, sg.pressure_pa, sg.fixed_slip];
         let same = |g: &[f64; 4]| {
@@ -823,7 +840,7 @@ pub fn fit_pure_observed(
             None => groups.push((key, vec![*smp])),
         }
     }
-    let conditions = groups
+    groups
         .iter()
         .map(|(g, v)| ConditionQuality {
             load_n: g[0],
@@ -831,16 +848,9 @@ pub fn fit_pure_observed(
             pressure_pa: g[2],
             fixed_slip: g[3],
             samples: v.len(),
-            quality: quality(&v.iter().map(|s| s.y).collect::<Vec<_>>(), |i| {
-                mf.pure_force(which, &v[i].op, &opts, None).0
-            }),
+            quality: quality(&v.iter().map(|s| s.y).collect::<Vec<_>>(), |i| model(&v[i])),
         })
-        .collect();
-    Some(PureFit {
-        model: mf,
-        stages,
-        conditions,
-    })
+        .collect()
 }
 
 /// Staged pure aligning-moment fit (see [`fit_pure`]) on a model whose Fy0 is already fitted

@@ -105,12 +105,34 @@ fn held_out_sweeps_are_left_out_and_validate_each_stage() {
     let full = fit_pure(PureForce::Fy0, &run, &seg, &sweeps, &template, true).expect("fit");
     let ho = fit_pure_holdout(PureForce::Fy0, &run, &seg, &sweeps, &template, true, Some(4)).expect("fit");
     assert!(full.stages.iter().all(|s| s.holdout.is_none() && s.holdout_samples == 0));
+    assert!(full.holdout_conditions.is_empty());
     assert_eq!(full.stages.len(), ho.stages.len());
     let (fl, hl) = (full.stages.last().expect("stage"), ho.stages.last().expect("stage"));
     // about a quarter of the sweeps left out of the fit, and exactly those validate it
     let left = fl.samples - hl.samples;
     assert!(left > fl.samples / 10 && left < 2 * fl.samples / 5, "{} of {}", left, fl.samples);
     assert_eq!(hl.holdout_samples, left);
+    // per condition on the held-out sweeps: every held-out sample in exactly one condition, each
+    // predicted to within 3 % of the force range (RMS) although the fit never saw it
+    assert!(!ho.holdout_conditions.is_empty());
+    assert_eq!(ho.holdout_conditions.iter().map(|c| c.samples).sum::<usize>(), hl.holdout_samples);
+    let same = |a: &kingpin_fit::mf::ConditionQuality, b: &kingpin_fit::mf::ConditionQuality| {
+        (a.load_n - b.load_n).abs() < 0.05 * b.load_n
+            && (a.inclination_rad - b.inclination_rad).abs() < 0.003
+            && (a.pressure_pa - b.pressure_pa).abs() < 3000.0
+    };
+    // each held-out condition is one of the protocol's, and (one sweep per condition, but for a
+    // repeated one) most are conditions the fit never saw
+    assert!(ho.holdout_conditions.iter().all(|h| full.conditions.iter().any(|c| same(h, c))));
+    let unseen = ho
+        .holdout_conditions
+        .iter()
+        .filter(|h| !ho.conditions.iter().any(|c| same(h, c)))
+        .count();
+    assert!(unseen >= ho.holdout_conditions.len().saturating_sub(1) && unseen >= 1, "{unseen}");
+    for c in &ho.holdout_conditions {
+        assert!(c.quality.nrmse < 0.03, "held out {c:?}");
+    }
     for s in ho.stages.iter().filter(|s| s.holdout_samples > 0 || std::ptr::eq(*s, hl)) {
         let h = s.holdout.expect("held-out quality");
         eprintln!(
