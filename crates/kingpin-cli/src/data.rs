@@ -281,20 +281,17 @@ pub fn fit(a: FitArgs) -> Result<i32> {
     let fittyp = match a.model {
         FitModel::Mf61 => 61,
         FitModel::Mf62 => 62,
-        FitModel::Mf52 => bail!(
-            "--model mf52 is not fitted yet (its Fy0 has other camber terms and no pressure terms); use mf61 or mf62, or \
-             evaluate an existing MF 5.2 file with `kingpin eval`"
-        ),
+        FitModel::Mf52 => 6,
         FitModel::Poly => return fit_poly(&a),
     };
     let mut template = match &a.template {
         Some(t) => load(t)?,
         None => MagicFormula::from_tir_str(&format!("[MODEL]\nFITTYP = {fittyp}\n")).map_err(anyhow::Error::from)?,
     };
-    let want_version = if fittyp == 62 {
-        kingpin_mf::MfVersion::Mf62
-    } else {
-        kingpin_mf::MfVersion::Mf61
+    let want_version = match fittyp {
+        62 => kingpin_mf::MfVersion::Mf62,
+        6 => kingpin_mf::MfVersion::Mf52,
+        _ => kingpin_mf::MfVersion::Mf61,
     };
     if template.version != want_version {
         bail!(
@@ -321,6 +318,13 @@ pub fn fit(a: FitArgs) -> Result<i32> {
             seg.segments.len(),
             t0.elapsed().as_secs_f64()
         );
+        if want_version == kingpin_mf::MfVersion::Mf52 && seg.levels.pressure_pa.len() > 1 {
+            eprintln!(
+                "warning: {} has {} pressure levels but MF 5.2 has no pressure terms: they are fitted as one tyre",
+                f.display(),
+                seg.levels.pressure_pa.len()
+            );
+        }
         runs.push((f.clone(), run, seg));
     }
     if let Some(f) = a.nominal_load {

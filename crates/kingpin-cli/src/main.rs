@@ -107,7 +107,7 @@ enum FitModel {
     Mf61,
     /// Magic Formula 6.2
     Mf62,
-    /// Magic Formula 5.2 (not fitted yet)
+    /// Magic Formula 5.2 (no pressure terms: data at several pressures is fitted as one)
     Mf52,
     /// Polynomial per sweep
     Poly,
@@ -123,8 +123,8 @@ struct FitArgs {
     output: PathBuf,
     #[command(flatten)]
     input: DataIn,
-    /// Model: mf61 or mf62 (staged Magic Formula, a .tir), poly (a polynomial of --order per
-    /// sweep with the basic Magic Formula curve, a .csv); mf52 is not fitted yet.
+    /// Model: mf61, mf62 or mf52 (staged Magic Formula, a .tir), poly (a polynomial of --order
+    /// per sweep with the basic Magic Formula curve, a .csv).
     #[arg(long, value_enum, default_value_t = FitModel::Mf61)]
     model: FitModel,
     /// Polynomial order for --model poly.

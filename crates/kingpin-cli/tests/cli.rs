@@ -415,7 +415,7 @@ fn fit_writes_a_usable_tir_from_virtual_data() {
         .args(["fit", &corner, "-o", &out2, "--model", "poly", "--order", "0"])
         .assert()
         .code(2);
-    // --model mf62 writes FITTYP 62; mf52 and a template of another version are refused
+    // --model mf62 writes FITTYP 62; a template of another version is refused
     kingpin()
         .args([
             "fit",
@@ -435,8 +435,30 @@ fn fit_writes_a_usable_tir_from_virtual_data() {
         .expect("tir")
         .lines()
         .any(|l| l.starts_with("FITTYP") && l.contains("62")));
-    let o = kingpin().args(["fit", &corner, "-o", &out2, "--model", "mf52"]).assert().code(2);
-    assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("mf52 is not fitted yet"));
+    // --model mf52 writes an MF 5.2 file (FITTYP 6) that evaluates as MF 5.2
+    kingpin()
+        .args([
+            "fit",
+            &corner,
+            "-o",
+            &out2,
+            "--model",
+            "mf52",
+            "--stages",
+            "fy0",
+            "--unloaded-radius",
+            "0.3936",
+        ])
+        .assert()
+        .success();
+    let t52 = std::fs::read_to_string(&out2).expect("tir");
+    assert!(t52
+        .lines()
+        .any(|l| l.starts_with("FITTYP") && l.split('$').next().is_some_and(|v| v.trim().ends_with("= 6"))));
+    assert_eq!(
+        kingpin_mf::MagicFormula::from_tir_str(&t52).expect("mf52").version,
+        kingpin_mf::MfVersion::Mf52
+    );
     let o = kingpin()
         .args(["fit", &corner, "-o", &out2, "--model", "mf62", "--template", &truth])
         .assert()

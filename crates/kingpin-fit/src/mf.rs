@@ -36,7 +36,7 @@ use crate::problem::Problem;
 use crate::sweep::SweepFit;
 use kingpin_data::segment::{Kind, Segmentation, Swept};
 use kingpin_data::{Run, Signal};
-use kingpin_mf::{MagicFormula, MfOptions, ParamId, PureForce};
+use kingpin_mf::{MagicFormula, MfOptions, MfVersion, ParamId, PureForce};
 use kingpin_tire::OperatingPoint;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -390,8 +390,77 @@ pub struct ConditionQuality {
     pub quality: Quality,
 }
 
-/// The coefficients of each stage of a pure-slip fit: nominal, load, camber, pressure.
-fn stage_sets(which: PureForce) -> [Vec<ParamId>; 4] {
+/// MF 6.x coefficients that MF 5.2 does not have (PKY4 is there, but as the constant 2 of
+/// Kya's sine, not a coefficient: it is not fitted either). Held at zero in an MF 5.2 fit.
+const NOT_IN_MF52: [ParamId; 29] = {
+    use ParamId as P;
+    [
+        P::PKY5,
+        P::PKY6,
+        P::PKY7,
+        P::PEY5,
+        P::PPY1,
+        P::PPY2,
+        P::PPY3,
+        P::PPY4,
+        P::PPY5,
+        P::PPX1,
+        P::PPX2,
+        P::PPX3,
+        P::PPX4,
+        P::PPZ1,
+        P::PPZ2,
+        P::RBX3,
+        P::RBY4,
+        P::QDZ10,
+        P::QDZ11,
+        P::QSX4,
+        P::QSX5,
+        P::QSX6,
+        P::QSX7,
+        P::QSX8,
+        P::QSX9,
+        P::QSX10,
+        P::QSX11,
+        P::QSX12,
+        P::PPMX1,
+    ]
+};
+
+/// The coefficients of each stage of a pure-slip fit for the model's version: the MF 6.x sets,
+/// or for MF 5.2 those without the coefficients 5.2 lacks (pressure terms, the 6.x camber
+/// forms of Kya and Ey, QSX4 .. QSX14 of Mx, QSY5 .. QSY8 of My) and with the 5.2 camber
+/// shift PHY3 (Pacejka 2006, 4.E27 of the 2nd edition; MFeval's MF 5.2 branch).
+fn stage_sets(which: PureForce, version: MfVersion) -> [Vec<ParamId>; 4] {
+    use ParamId as P;
+    let mut sets = stage_sets_6x(which);
+    if version == MfVersion::Mf52 {
+        for set in &mut sets {
+            set.retain(|id| {
+                !NOT_IN_MF52.contains(id) && !matches!(id, P::PKY4 | P::QSX13 | P::QSX14 | P::QSY5 | P::QSY6 | P::QSY7 | P::QSY8)
+            });
+        }
+        if which == PureForce::Fy0 {
+            sets[2].push(P::PHY3);
+        }
+    }
+    sets
+}
+
+/// Zero the MF 6.x-only coefficients of an MF 5.2 model (its equations do not read most of
+/// them, but the file should not carry values that were never fitted).
+fn clear_non_52(mf: &mut MagicFormula) {
+    use ParamId as P;
+    if mf.version == MfVersion::Mf52 {
+        for id in NOT_IN_MF52.iter().chain(&[P::QSX13, P::QSX14, P::QSY5, P::QSY6, P::QSY7, P::QSY8]) {
+            mf.params.set_by_id(*id, 0.0);
+        }
+        // the 5.2 rolling-resistance form has no load exponent: My = -R0 Fz (QSY1 + ...)
+    }
+}
+
+/// The MF 6.x coefficients of each stage of a pure-slip fit: nominal, load, camber, pressure.
+fn stage_sets_6x(which: PureForce) -> [Vec<ParamId>; 4] {
     use ParamId as P;
     match which {
         PureForce::Fy0 => [
@@ -588,6 +657,10 @@ pub fn fit_pure_observed(
         return None;
     }
     let mut mf = template.clone();
+    // The model is evaluated with its limits on: ranges narrower than the data (a template's
+    // FZMAX of 10 kN under a truck tyre's 14 kN, say) would clip the inputs and make the data
+    // unrepresentable. Widen them to every sample of this fit, held-out ones included.
+    widen_ranges(&mut mf, samples.iter().chain(&held_samples).map(|(_, s)| &s.op));
     let med = |v: &[f64]| -> Option<f64> {
         let mut s = v.to_vec();
         s.sort_by(|a, b| a.total_cmp(b));
@@ -627,7 +700,7 @@ pub fn fit_pure_observed(
             score(a).total_cmp(&score(b))
         })?;
     let c = nominal.magic;
-    let sets = stage_sets(which);
+    let sets = stage_sets(which, mf.version);
     let m = &mut mf.params;
     for id in sets[1..].iter().flatten() {
         m.set_by_id(*id, 0.0);
@@ -744,6 +817,7 @@ pub fn fit_pure_observed(
             m.RVY6 = 10.0;
         }
     }
+    clear_non_52(&mut mf);
     let name = match which {
         PureForce::Fy0 => "fy0",
         PureForce::Fx0 => "fx0",
@@ -819,6 +893,26 @@ pub fn fit_pure_observed(
         conditions,
         holdout_conditions,
     })
+}
+
+/// Widen the model's validity ranges (FZMIN/FZMAX, ALPMIN/ALPMAX, KPUMIN/KPUMAX, CAMMIN/CAMMAX,
+/// PRESMIN/PRESMAX) to include every operating point given; never narrows them.
+fn widen_ranges<'a>(mf: &mut MagicFormula, ops: impl Iterator<Item = &'a OperatingPoint>) {
+    let m = &mut mf.params;
+    for op in ops {
+        m.FZMIN = m.FZMIN.min(op.fz.max(0.0));
+        m.FZMAX = m.FZMAX.max(op.fz);
+        m.ALPMIN = m.ALPMIN.min(op.alpha);
+        m.ALPMAX = m.ALPMAX.max(op.alpha);
+        m.KPUMIN = m.KPUMIN.min(op.kappa);
+        m.KPUMAX = m.KPUMAX.max(op.kappa);
+        m.CAMMIN = m.CAMMIN.min(op.gamma);
+        m.CAMMAX = m.CAMMAX.max(op.gamma);
+        if op.p > 0.0 {
+            m.PRESMIN = m.PRESMIN.min(op.p);
+            m.PRESMAX = m.PRESMAX.max(op.p);
+        }
+    }
 }
 
 /// Quality per test condition: the samples grouped by their segment's levels (load within 5 %,
