@@ -707,6 +707,18 @@ impl TireModel for MagicFormula {
     fn unloaded_radius(&self) -> f64 {
         self.params.UNLOADED_RADIUS
     }
+    fn nominal_speed(&self) -> Option<f64> {
+        Some(self.params.LONGVL)
+    }
+    /// Richardson differences for every output, except dFy/dalpha, which is the engine's exact
+    /// derivative (the `ikya` output, dual numbers through the lateral chain).
+    fn derivative(&self, op: &OperatingPoint, wrt: kingpin_tire::Input) -> Result<TireOutput, ModelError> {
+        let mut d = kingpin_tire::richardson(self, op, wrt)?;
+        if wrt == kingpin_tire::Input::Alpha {
+            d.fy = TireModel::evaluate(self, op)?.ikya;
+        }
+        Ok(d)
+    }
     fn name(&self) -> String {
         match &self.source {
             Some(p) => format!(

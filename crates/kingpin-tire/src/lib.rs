@@ -18,10 +18,11 @@
 //! physics: models live in `kingpin-mf` (Magic Formula) and, later, `kingpin-physics`.
 
 pub mod axes;
+pub mod characteristics;
 mod model;
 mod point;
 pub mod scalar;
 pub mod units;
 
-pub use model::{ModelError, TireModel};
+pub use model::{richardson, Input, ModelError, TireModel};
 pub use point::{OperatingPoint, TireOutput, OUTPUT_NAMES};

@@ -47,6 +47,104 @@ pub trait TireModel: Send + Sync {
     fn name(&self) -> String {
         String::from("tyre model")
     }
+
+    /// The speed the model was made for [m/s] (the Magic Formula's LONGVL), if it has one.
+    fn nominal_speed(&self) -> Option<f64> {
+        None
+    }
+
+    /// The derivative of every output with respect to one input at `op` (each field of the
+    /// result is d(field)/d(`wrt`), in SI per SI).
+    ///
+    /// The default is Richardson-extrapolated central differences, `(4 D(h/2) - D(h)) / 3` with
+    /// `D(h) = (f(x + h) - f(x - h)) / 2h`: truncation error O(h^4), about 1e-9 relative for the
+    /// smooth models here with the steps of [`Input::step`]. Models with exact derivatives
+    /// override it (the Magic Formula gives dFy/dalpha analytically).
+    fn derivative(&self, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
+        richardson(self, op, wrt)
+    }
+}
+
+/// An input of a steady-state tyre model, as a variable to differentiate with respect to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Input {
+    /// Vertical load [N].
+    Fz,
+    /// Longitudinal slip [-].
+    Kappa,
+    /// Slip angle [rad].
+    Alpha,
+    /// Inclination angle [rad].
+    Gamma,
+    /// Turn slip [1/m].
+    Phit,
+    /// Forward speed [m/s].
+    Vx,
+    /// Inflation pressure [Pa].
+    P,
+}
+
+impl Input {
+    /// The value of this input at `op`.
+    pub fn get(self, op: &OperatingPoint) -> f64 {
+        match self {
+            Input::Fz => op.fz,
+            Input::Kappa => op.kappa,
+            Input::Alpha => op.alpha,
+            Input::Gamma => op.gamma,
+            Input::Phit => op.phit,
+            Input::Vx => op.vx,
+            Input::P => op.p,
+        }
+    }
+
+    /// `op` with this input set to `v`.
+    pub fn with(self, op: &OperatingPoint, v: f64) -> OperatingPoint {
+        let mut o = *op;
+        match self {
+            Input::Fz => o.fz = v,
+            Input::Kappa => o.kappa = v,
+            Input::Alpha => o.alpha = v,
+            Input::Gamma => o.gamma = v,
+            Input::Phit => o.phit = v,
+            Input::Vx => o.vx = v,
+            Input::P => o.p = v,
+        }
+        o
+    }
+
+    /// The difference step of [`TireModel::derivative`]'s default at value `x`: small against
+    /// the scale on which tyre outputs change (1e-4 rad, 1e-4 slip, 1e-3 relative for load,
+    /// speed and pressure), large against rounding.
+    pub fn step(self, x: f64) -> f64 {
+        match self {
+            Input::Kappa | Input::Alpha | Input::Gamma | Input::Phit => 1e-4,
+            Input::Fz => 1e-3 * x.abs().max(100.0),
+            Input::Vx => 1e-3 * x.abs().max(1.0),
+            Input::P => 1e-3 * x.abs().max(1e4),
+        }
+    }
+}
+
+/// [`TireModel::derivative`]'s default: Richardson-extrapolated central differences.
+pub fn richardson<M: TireModel + ?Sized>(m: &M, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
+    let x = wrt.get(op);
+    let h = wrt.step(x);
+    let central = |h: f64| -> Result<[f64; 30], ModelError> {
+        let a = m.evaluate(&wrt.with(op, x + h))?.to_array();
+        let b = m.evaluate(&wrt.with(op, x - h))?.to_array();
+        let mut d = [0.0; 30];
+        for i in 0..30 {
+            d[i] = (a[i] - b[i]) / (2.0 * h);
+        }
+        Ok(d)
+    };
+    let (d1, d2) = (central(h)?, central(0.5 * h)?);
+    let mut r = [0.0; 30];
+    for i in 0..30 {
+        r[i] = (4.0 * d2[i] - d1[i]) / 3.0;
+    }
+    Ok(TireOutput::from_array(&r))
 }
 
 impl<T: TireModel + ?Sized> TireModel for &T {
@@ -64,5 +162,11 @@ impl<T: TireModel + ?Sized> TireModel for &T {
     }
     fn name(&self) -> String {
         (**self).name()
+    }
+    fn nominal_speed(&self) -> Option<f64> {
+        (**self).nominal_speed()
+    }
+    fn derivative(&self, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
+        (**self).derivative(op, wrt)
     }
 }

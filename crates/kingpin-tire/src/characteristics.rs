@@ -1,0 +1,512 @@
+//! What a vehicle dynamicist reads off a tyre, computed from any [`TireModel`] (seed 001, §2.4):
+//! lateral force against slip angle per load, its peak and the slip angle of the peak, the lateral
+//! friction coefficient and its load sensitivity, the instantaneous and zero-slip cornering
+//! stiffness and the cornering-stiffness coefficient, the instantaneous camber stiffness, the
+//! aligning moment and its peak, the pneumatic trail and residual moment, the longitudinal
+//! counterparts, the combined-slip friction ellipse, and seed 001's "energy" measure (the area
+//! under Fy(alpha) up to the peak).
+//!
+//! ## Conventions
+//! SI and ISO-W, like the models. A positive slip angle gives a negative lateral force in ISO-W,
+//! so the lateral peaks, stiffnesses and friction coefficients are reported as magnitudes on the
+//! positive-slip side (`fy_peak` = max of -Fy over alpha in (0, alpha_max]) and, where the
+//! tyre is asymmetric, also on the negative side (`fy_peak_neg`). The camber stiffness is signed
+//! (dFy/dgamma in ISO-W). The pneumatic trail is t = -Mz / Fy (positive behind the contact
+//! centre), left out (NaN) where |Fy| is below 1 % of the curve's peak.
+//!
+//! ## Reference
+//! * Derivatives: [`TireModel::derivative`] (exact where the model has it, Richardson-
+//!   extrapolated central differences otherwise), never differences of the sampled curve.
+//! * Peaks: the sampled maximum refined by golden-section search to 1e-9 of the slip range.
+//! * Areas: composite 8-point Gauss–Legendre quadrature on 32 panels (exact for the smooth
+//!   curves here to about 1e-12 relative).
+
+use crate::{Input, ModelError, OperatingPoint, TireModel};
+use serde::Serialize;
+
+/// What to sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Spec {
+    /// Vertical loads [N].
+    pub loads: Vec<f64>,
+    /// Inflation pressure [Pa]; 0 means the model's own.
+    pub pressure: f64,
+    /// Inclination [rad].
+    pub inclination: f64,
+    /// Forward speed [m/s].
+    pub speed: f64,
+    /// Largest slip angle of the lateral sweeps [rad].
+    pub alpha_max: f64,
+    /// Largest slip ratio of the longitudinal sweeps [-].
+    pub kappa_max: f64,
+    /// Points per sweep (each side of zero).
+    pub points: usize,
+    /// Slip angles of the friction-ellipse curves [rad] (slip ratio swept at each).
+    pub ellipse_alphas: Vec<f64>,
+}
+
+impl Spec {
+    /// Seed 001's reading of a tyre: six loads from 0.25 to 1.5 x the nominal load, the model's
+    /// pressure, zero inclination, its nominal speed (else 16.7 m/s), slip angle to 15 deg, slip
+    /// ratio to 0.3, 121 points per side, the ellipse at 0 to 10 deg.
+    pub fn for_model(m: &dyn TireModel) -> Self {
+        let f0 = m.nominal_load();
+        Spec {
+            loads: [0.25, 0.5, 0.75, 1.0, 1.25, 1.5].iter().map(|k| k * f0).collect(),
+            pressure: 0.0,
+            inclination: 0.0,
+            speed: m.nominal_speed().unwrap_or(16.7),
+            alpha_max: 15f64.to_radians(),
+            kappa_max: 0.3,
+            points: 121,
+            ellipse_alphas: [0.0, 2.0, 4.0, 6.0, 8.0, 10.0].iter().map(|d: &f64| d.to_radians()).collect(),
+        }
+    }
+
+    fn point(&self, fz: f64, kappa: f64, alpha: f64, gamma: f64) -> OperatingPoint {
+        OperatingPoint {
+            fz,
+            kappa,
+            alpha,
+            gamma,
+            phit: 0.0,
+            vx: self.speed,
+            p: self.pressure,
+        }
+    }
+}
+
+/// A lateral sweep at one load (slip angle from -alpha_max to alpha_max, kappa = 0).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LateralCurve {
+    /// Load [N].
+    pub load: f64,
+    /// Slip angles [rad].
+    pub alpha: Vec<f64>,
+    /// Lateral force [N].
+    pub fy: Vec<f64>,
+    /// Aligning moment [N m].
+    pub mz: Vec<f64>,
+    /// Overturning moment [N m].
+    pub mx: Vec<f64>,
+    /// Pneumatic trail -Mz/Fy [m] (NaN where |Fy| < 1 % of the peak).
+    pub trail: Vec<f64>,
+    /// The model's residual aligning moment [N m] (0 where it has none).
+    pub mzr: Vec<f64>,
+    /// Instantaneous cornering stiffness dFy/dalpha [N/rad].
+    pub dfy_dalpha: Vec<f64>,
+    /// Instantaneous camber stiffness dFy/dgamma [N/rad].
+    pub dfy_dgamma: Vec<f64>,
+}
+
+/// A longitudinal sweep at one load (slip ratio from -kappa_max to kappa_max, alpha = 0).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LongitudinalCurve {
+    /// Load [N].
+    pub load: f64,
+    /// Slip ratios [-].
+    pub kappa: Vec<f64>,
+    /// Longitudinal force [N].
+    pub fx: Vec<f64>,
+    /// Instantaneous slip stiffness dFx/dkappa [N].
+    pub dfx_dkappa: Vec<f64>,
+}
+
+/// Combined slip at one load: for each slip angle, Fx and Fy over the slip-ratio sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EllipseCurve {
+    /// Load [N].
+    pub load: f64,
+    /// Slip angle of this curve [rad].
+    pub alpha: f64,
+    /// Slip ratios [-].
+    pub kappa: Vec<f64>,
+    /// Longitudinal force [N].
+    pub fx: Vec<f64>,
+    /// Lateral force [N].
+    pub fy: Vec<f64>,
+}
+
+/// The key numbers at one load.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LoadSummary {
+    /// Load [N].
+    pub load: f64,
+    /// Peak lateral force magnitude on the positive-slip side [N].
+    pub fy_peak: f64,
+    /// Slip angle of that peak [rad].
+    pub alpha_fy_peak: f64,
+    /// Peak lateral force magnitude on the negative-slip side [N].
+    pub fy_peak_neg: f64,
+    /// False when the lateral force still rises at alpha_max (the peak is the sweep's end).
+    pub fy_peak_inside: bool,
+    /// Lateral friction coefficient fy_peak / Fz [-].
+    pub mu_y: f64,
+    /// Cornering stiffness at zero slip angle, -dFy/dalpha [N/rad].
+    pub cornering_stiffness: f64,
+    /// Cornering-stiffness coefficient, cornering_stiffness / Fz [1/rad].
+    pub cornering_coefficient: f64,
+    /// Camber stiffness at zero slip angle, dFy/dgamma [N/rad] (signed, ISO-W).
+    pub camber_stiffness: f64,
+    /// Peak aligning moment on the positive-slip side [N m].
+    pub mz_peak: f64,
+    /// Slip angle of that peak [rad].
+    pub alpha_mz_peak: f64,
+    /// Pneumatic trail at zero slip angle [m] (the limit of -Mz/Fy, from the slopes).
+    pub trail_zero: f64,
+    /// Seed 001's energy measure: the area under |Fy|(alpha) from 0 to the peak [N rad].
+    pub energy_to_peak: f64,
+    /// Peak driving force [N].
+    pub fx_peak: f64,
+    /// Slip ratio of that peak [-].
+    pub kappa_fx_peak: f64,
+    /// Peak braking force magnitude [N].
+    pub fx_peak_brake: f64,
+    /// Longitudinal friction coefficient fx_peak / Fz [-].
+    pub mu_x: f64,
+    /// Slip stiffness at zero slip ratio, dFx/dkappa [N].
+    pub slip_stiffness: f64,
+}
+
+/// A least-squares line y = intercept + slope x with its R^2.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Line {
+    /// Slope.
+    pub slope: f64,
+    /// Value at x = 0.
+    pub intercept: f64,
+    /// Coefficient of determination.
+    pub r2: f64,
+}
+
+impl Line {
+    /// The least-squares line through the points (NaN slope with fewer than two distinct x).
+    pub fn fit(x: &[f64], y: &[f64]) -> Line {
+        let n = x.len().min(y.len()) as f64;
+        let mx = x.iter().sum::<f64>() / n;
+        let my = y.iter().sum::<f64>() / n;
+        let (mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0);
+        for (a, b) in x.iter().zip(y) {
+            sxx += (a - mx) * (a - mx);
+            sxy += (a - mx) * (b - my);
+            syy += (b - my) * (b - my);
+        }
+        let slope = sxy / sxx;
+        let r2 = if syy > 0.0 { sxy * sxy / (sxx * syy) } else { 1.0 };
+        Line {
+            slope,
+            intercept: my - slope * mx,
+            r2,
+        }
+    }
+}
+
+/// Everything the module computes for one tyre.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Characteristics {
+    /// The model's name.
+    pub name: String,
+    /// What was swept.
+    pub spec: Spec,
+    /// Key numbers per load.
+    pub loads: Vec<LoadSummary>,
+    /// Lateral friction coefficient against load: its slope [1/N] is the load sensitivity.
+    pub load_sensitivity_y: Line,
+    /// Longitudinal friction coefficient against load.
+    pub load_sensitivity_x: Line,
+    /// Lateral sweeps per load.
+    pub lateral: Vec<LateralCurve>,
+    /// Longitudinal sweeps per load.
+    pub longitudinal: Vec<LongitudinalCurve>,
+    /// Friction-ellipse curves per load and slip angle.
+    pub ellipse: Vec<EllipseCurve>,
+}
+
+/// Compute the characteristics of `model` over `spec`.
+pub fn characteristics(model: &dyn TireModel, spec: &Spec) -> Result<Characteristics, ModelError> {
+    let n = spec.points.max(5);
+    let alphas: Vec<f64> = (0..2 * n - 1).map(|i| spec.alpha_max * (i as f64 / (n - 1) as f64 - 1.0)).collect();
+    let kappas: Vec<f64> = (0..2 * n - 1).map(|i| spec.kappa_max * (i as f64 / (n - 1) as f64 - 1.0)).collect();
+    let g = spec.inclination;
+    let mut loads = Vec::new();
+    let mut lateral = Vec::new();
+    let mut longitudinal = Vec::new();
+    let mut ellipse = Vec::new();
+    for &fz in &spec.loads {
+        // lateral sweep
+        let mut c = LateralCurve {
+            load: fz,
+            alpha: alphas.clone(),
+            fy: Vec::with_capacity(alphas.len()),
+            mz: Vec::with_capacity(alphas.len()),
+            mx: Vec::with_capacity(alphas.len()),
+            trail: Vec::with_capacity(alphas.len()),
+            mzr: Vec::with_capacity(alphas.len()),
+            dfy_dalpha: Vec::with_capacity(alphas.len()),
+            dfy_dgamma: Vec::with_capacity(alphas.len()),
+        };
+        for &a in &alphas {
+            let op = spec.point(fz, 0.0, a, g);
+            let o = model.evaluate(&op)?;
+            c.fy.push(o.fy);
+            c.mz.push(o.mz);
+            c.mx.push(o.mx);
+            c.mzr.push(o.mzr);
+            c.dfy_dalpha.push(model.derivative(&op, Input::Alpha)?.fy);
+            c.dfy_dgamma.push(model.derivative(&op, Input::Gamma)?.fy);
+        }
+        let peak_abs = c.fy.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        c.trail =
+            c.fy.iter()
+                .zip(&c.mz)
+                .map(|(fy, mz)| if fy.abs() >= 0.01 * peak_abs { -mz / fy } else { f64::NAN })
+                .collect();
+        let fy_at = |a: f64| model.evaluate(&spec.point(fz, 0.0, a, g)).map(|o| o.fy);
+        let mz_at = |a: f64| model.evaluate(&spec.point(fz, 0.0, a, g)).map(|o| o.mz);
+        let (alpha_fy_peak, fy_peak, inside) = peak(&|a| fy_at(a).map(|v| -v), 0.0, spec.alpha_max, n)?;
+        let (_, fy_peak_neg, _) = peak(&|a| fy_at(-a), 0.0, spec.alpha_max, n)?;
+        let (alpha_mz_peak, mz_peak, _) = peak(&mz_at, 0.0, spec.alpha_max, n)?;
+        let op0 = spec.point(fz, 0.0, 0.0, g);
+        let d0 = model.derivative(&op0, Input::Alpha)?;
+        let energy_to_peak = integrate(&|a| fy_at(a).map(f64::abs), 0.0, alpha_fy_peak)?;
+        // longitudinal sweep
+        let mut l = LongitudinalCurve {
+            load: fz,
+            kappa: kappas.clone(),
+            fx: Vec::with_capacity(kappas.len()),
+            dfx_dkappa: Vec::with_capacity(kappas.len()),
+        };
+        for &k in &kappas {
+            let op = spec.point(fz, k, 0.0, g);
+            l.fx.push(model.evaluate(&op)?.fx);
+            l.dfx_dkappa.push(model.derivative(&op, Input::Kappa)?.fx);
+        }
+        let fx_at = |k: f64| model.evaluate(&spec.point(fz, k, 0.0, g)).map(|o| o.fx);
+        let (kappa_fx_peak, fx_peak, _) = peak(&fx_at, 0.0, spec.kappa_max, n)?;
+        let (_, fx_peak_brake, _) = peak(&|k| fx_at(-k).map(|v| -v), 0.0, spec.kappa_max, n)?;
+        let slip_stiffness = model.derivative(&op0, Input::Kappa)?.fx;
+        let camber_stiffness = model.derivative(&op0, Input::Gamma)?.fy;
+        let cornering_stiffness = -d0.fy;
+        loads.push(LoadSummary {
+            load: fz,
+            fy_peak,
+            alpha_fy_peak,
+            fy_peak_neg,
+            fy_peak_inside: inside,
+            mu_y: fy_peak / fz,
+            cornering_stiffness,
+            cornering_coefficient: cornering_stiffness / fz,
+            camber_stiffness,
+            mz_peak,
+            alpha_mz_peak,
+            // t(0) = -Mz/Fy -> -(dMz/dalpha) / (dFy/dalpha) where both vanish (no shifts)
+            trail_zero: -d0.mz / d0.fy,
+            energy_to_peak,
+            fx_peak,
+            kappa_fx_peak,
+            fx_peak_brake,
+            mu_x: fx_peak / fz,
+            slip_stiffness,
+        });
+        for &a in &spec.ellipse_alphas {
+            let mut e = EllipseCurve {
+                load: fz,
+                alpha: a,
+                kappa: kappas.clone(),
+                fx: Vec::with_capacity(kappas.len()),
+                fy: Vec::with_capacity(kappas.len()),
+            };
+            for &k in &kappas {
+                let o = model.evaluate(&spec.point(fz, k, a, g))?;
+                e.fx.push(o.fx);
+                e.fy.push(o.fy);
+            }
+            ellipse.push(e);
+        }
+        lateral.push(c);
+        longitudinal.push(l);
+    }
+    let fzs: Vec<f64> = loads.iter().map(|s| s.load).collect();
+    let load_sensitivity_y = Line::fit(&fzs, &loads.iter().map(|s| s.mu_y).collect::<Vec<_>>());
+    let load_sensitivity_x = Line::fit(&fzs, &loads.iter().map(|s| s.mu_x).collect::<Vec<_>>());
+    Ok(Characteristics {
+        name: model.name(),
+        spec: spec.clone(),
+        loads,
+        load_sensitivity_y,
+        load_sensitivity_x,
+        lateral,
+        longitudinal,
+        ellipse,
+    })
+}
+
+/// The maximum of `f` over `[lo, hi]`: the best of `n` samples, refined by golden-section search
+/// on its neighbours. Returns (argument, value, whether the maximum is inside the interval).
+pub fn peak(f: &dyn Fn(f64) -> Result<f64, ModelError>, lo: f64, hi: f64, n: usize) -> Result<(f64, f64, bool), ModelError> {
+    let n = n.max(3);
+    let xs: Vec<f64> = (0..n).map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64).collect();
+    let mut best = (0, f64::NEG_INFINITY);
+    for (i, &x) in xs.iter().enumerate() {
+        let v = f(x)?;
+        if v > best.1 {
+            best = (i, v);
+        }
+    }
+    let i = best.0;
+    if i == n - 1 {
+        return Ok((hi, best.1, false));
+    }
+    let (mut a, mut b) = (xs[i.saturating_sub(1)], xs[i + 1]);
+    let r = (5f64.sqrt() - 1.0) / 2.0;
+    let mut c = b - r * (b - a);
+    let mut d = a + r * (b - a);
+    let (mut fc, mut fd) = (f(c)?, f(d)?);
+    let tol = 1e-9 * (hi - lo).abs().max(f64::MIN_POSITIVE);
+    while (b - a).abs() > tol {
+        if fc > fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - r * (b - a);
+            fc = f(c)?;
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + r * (b - a);
+            fd = f(d)?;
+        }
+    }
+    let x = 0.5 * (a + b);
+    let v = f(x)?;
+    // a maximum at the sampled start of the interval is not an interior peak
+    Ok((x, v, i > 0 || x > lo + 10.0 * tol))
+}
+
+/// The integral of `f` over `[a, b]` by composite 8-point Gauss–Legendre quadrature on 32 panels.
+pub fn integrate(f: &dyn Fn(f64) -> Result<f64, ModelError>, a: f64, b: f64) -> Result<f64, ModelError> {
+    // nodes and weights of the 8-point rule on [-1, 1] (Abramowitz & Stegun, table 25.4)
+    const X: [f64; 4] = [
+        0.183_434_642_495_649_8,
+        0.525_532_409_916_329,
+        0.796_666_477_413_626_7,
+        0.960_289_856_497_536_3,
+    ];
+    const W: [f64; 4] = [
+        0.362_683_783_378_362,
+        0.313_706_645_877_887_3,
+        0.222_381_034_453_374_5,
+        0.101_228_536_290_376_3,
+    ];
+    const PANELS: usize = 32;
+    let h = (b - a) / PANELS as f64;
+    let mut sum = 0.0;
+    for p in 0..PANELS {
+        let mid = a + (p as f64 + 0.5) * h;
+        for k in 0..4 {
+            let dx = 0.5 * h * X[k];
+            sum += W[k] * (f(mid - dx)? + f(mid + dx)?);
+        }
+    }
+    Ok(0.5 * h * sum)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::TireOutput;
+
+    /// A tyre with known answers: Fy = -D sin(C atan(B alpha)) + Cg gamma, Fx = Dx sin(Cx atan(Bx
+    /// kappa)), Mz = Dm sin(Cm atan(Bm alpha)); D = mu(Fz) Fz with mu falling linearly in load.
+    struct Bcd;
+    const B: f64 = 10.0;
+    const C: f64 = 1.4;
+    const MU0: f64 = 1.6;
+    const KMU: f64 = 0.2;
+    const F0: f64 = 4000.0;
+    const CG: f64 = -800.0;
+    impl Bcd {
+        fn mu(fz: f64) -> f64 {
+            MU0 * (1.0 - KMU * (fz / F0 - 1.0))
+        }
+    }
+    impl TireModel for Bcd {
+        fn evaluate(&self, op: &OperatingPoint) -> Result<TireOutput, ModelError> {
+            let d = Bcd::mu(op.fz) * op.fz;
+            Ok(TireOutput {
+                fy: -d * (C * (B * op.alpha).atan()).sin() + CG * op.gamma,
+                fx: 0.9 * d * (1.6 * (12.0 * op.kappa).atan()).sin(),
+                mz: 0.02 * d * (1.8 * (8.0 * op.alpha).atan()).sin(),
+                fz: op.fz,
+                ..TireOutput::default()
+            })
+        }
+        fn nominal_load(&self) -> f64 {
+            F0
+        }
+        fn unloaded_radius(&self) -> f64 {
+            0.25
+        }
+    }
+
+    #[test]
+    fn a_pure_bcd_curve_gives_its_known_numbers() {
+        let m = Bcd;
+        let spec = Spec::for_model(&m);
+        let ch = characteristics(&m, &spec).unwrap();
+        let alpha_peak = (std::f64::consts::PI / (2.0 * C)).tan() / B;
+        for s in &ch.loads {
+            let d = Bcd::mu(s.load) * s.load;
+            assert!((s.fy_peak - d).abs() < 1e-9 * d, "{s:?}");
+            assert!((s.alpha_fy_peak - alpha_peak).abs() < 1e-6, "{} vs {alpha_peak}", s.alpha_fy_peak);
+            assert!(s.fy_peak_inside);
+            assert!((s.fy_peak_neg - d).abs() < 1e-9 * d);
+            assert!((s.mu_y - Bcd::mu(s.load)).abs() < 1e-12);
+            // C_alpha = B C D, exactly (Richardson on a smooth curve: 1e-9)
+            assert!(
+                (s.cornering_stiffness - B * C * d).abs() < 1e-8 * B * C * d,
+                "{} vs {}",
+                s.cornering_stiffness,
+                B * C * d
+            );
+            assert!((s.cornering_coefficient - B * C * Bcd::mu(s.load)).abs() < 1e-8 * B * C);
+            assert!((s.camber_stiffness - CG).abs() < 1e-6);
+            let am = (std::f64::consts::PI / 3.6).tan() / 8.0;
+            assert!((s.alpha_mz_peak - am).abs() < 1e-6 && (s.mz_peak - 0.02 * d).abs() < 1e-9 * d);
+            // t(0) = -Mz'(0) / Fy'(0) = (0.02 d 1.8 8) / (B C d)
+            assert!((s.trail_zero - 0.02 * 1.8 * 8.0 / (B * C)).abs() < 1e-9);
+            assert!((s.fx_peak - 0.9 * d).abs() < 1e-9 * d && (s.fx_peak_brake - 0.9 * d).abs() < 1e-9 * d);
+            assert!((s.kappa_fx_peak - (std::f64::consts::PI / 3.2).tan() / 12.0).abs() < 1e-6);
+            assert!((s.slip_stiffness - 0.9 * d * 1.6 * 12.0).abs() < 1e-8 * d * 20.0);
+            // area under D sin(C atan(B a)) from 0 to the peak found (the argmax of a flat top is
+            // known to about 1e-8 only), by an independent fine midpoint sum
+            let m_steps = 200_000;
+            let h = s.alpha_fy_peak / m_steps as f64;
+            let area: f64 = (0..m_steps).map(|i| d * (C * (B * (i as f64 + 0.5) * h).atan()).sin() * h).sum();
+            assert!((s.energy_to_peak - area).abs() < 1e-8 * area, "{} vs {area}", s.energy_to_peak);
+        }
+        // mu falls linearly: slope -MU0 KMU / F0 exactly, R^2 = 1
+        let ls = ch.load_sensitivity_y;
+        assert!((ls.slope + MU0 * KMU / F0).abs() < 1e-15, "{ls:?}");
+        assert!((ls.r2 - 1.0).abs() < 1e-12);
+        // the curves: instantaneous stiffness falls from B C D to zero at the peak
+        let c = &ch.lateral[3];
+        let mid = c.alpha.len() / 2;
+        assert_eq!(c.alpha[mid], 0.0);
+        assert!((c.dfy_dalpha[mid] + B * C * c.load * Bcd::mu(c.load)).abs() < 1e-6 * c.load);
+        assert!(c.trail[mid].is_nan(), "no trail where Fy = 0");
+        assert_eq!(ch.ellipse.len(), spec.loads.len() * spec.ellipse_alphas.len());
+    }
+
+    #[test]
+    fn a_force_still_rising_at_the_end_has_no_interior_peak() {
+        let f = |x: f64| Ok(x.atan());
+        let (x, v, inside) = peak(&f, 0.0, 1.0, 11).unwrap();
+        assert_eq!((x, v, inside), (1.0, 1f64.atan(), false));
+        let (x, _, inside) = peak(&|x: f64| Ok(-(x - 0.3).powi(2)), 0.0, 1.0, 11).unwrap();
+        assert!((x - 0.3).abs() < 1e-8 && inside);
+        let i = integrate(&|x: f64| Ok(x.powi(15)), 0.0, 2.0).unwrap();
+        assert!((i - 2f64.powi(16) / 16.0).abs() < 1e-10);
+    }
+}
