@@ -10,6 +10,7 @@ use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 mod data;
+mod tyre;
 
 #[derive(Parser)]
 #[command(name = "kingpin", version, about = "Kingpin: tyre data to steering design", long_about = None, term_width = 100)]
@@ -56,6 +57,22 @@ angles; each in sub-stages nominal, load, camber, pressure (where the family has
         after_help = "Example:\n  kingpin synth tests/fixtures/tir/simscape__FSAE_Defaults.tir -o virtual.dat --loads 300,700,1100 --pressures-kpa 70,85"
     )]
     Synth(SynthArgs),
+    /// Tyre characteristics of property files: peaks, stiffnesses, sensitivities, trail (and an HTML report).
+    #[command(
+        after_help = "Example:\n  kingpin analyze tests/fixtures/tir/simscape__FSAE_Defaults.tir --report report/\n  kingpin analyze a.tir --loads 300,700,1100 --pressure-kpa 83 --inclination-deg 2 --json\n\n\
+Per load: peak |Fy| and its slip angle, mu_y, cornering stiffness and its coefficient, camber\n\
+stiffness, Mz peak and its slip angle, trail at zero slip, seed 001's energy to peak, Fx peak, mu_x;\n\
+the load sensitivity of mu_y. SI and ISO-W; peaks are magnitudes on the positive-slip side."
+    )]
+    Analyze(tyre::AnalyzeArgs),
+    /// Compare tyres on the same axes: differences in percent and a ranking by weighted criteria.
+    #[command(
+        after_help = "Example:\n  kingpin compare r25b.tir lco.tir --report compare/\n  kingpin compare a.tir b.tir c.tir --weights grip=2,progressive=0 --load 1100 --json\n\n\
+Criteria (higher is better; a negative weight prefers the low end): grip (mu_y), stiffness\n\
+(C_alpha), load-sensitivity (slope of mu_y against Fz), camber (|dFy/dgamma|), progressive\n\
+(C_alpha alpha_peak / Fy_peak). Defaults: 1, 1, 1, 0.5, 0.5."
+    )]
+    Compare(tyre::CompareArgs),
 }
 
 #[derive(Args)]
@@ -274,6 +291,8 @@ fn main() {
         Command::Convert(a) => data::convert(a),
         Command::Synth(a) => data::synth(a),
         Command::Fit(a) => data::fit(a),
+        Command::Analyze(a) => tyre::analyze(a),
+        Command::Compare(a) => tyre::compare(a),
     };
     match result {
         Ok(code) => std::process::exit(code),

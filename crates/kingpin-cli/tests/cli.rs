@@ -166,6 +166,12 @@ fn help_has_examples() {
         vec!["tir", "show", "--help"],
         vec!["tir", "check", "--help"],
         vec!["tir", "convert", "--help"],
+        vec!["inspect", "--help"],
+        vec!["convert", "--help"],
+        vec!["fit", "--help"],
+        vec!["synth", "--help"],
+        vec!["analyze", "--help"],
+        vec!["compare", "--help"],
     ] {
         let out = kingpin().args(&args).assert().success();
         let text = String::from_utf8(out.get_output().stdout.clone()).expect("utf8");

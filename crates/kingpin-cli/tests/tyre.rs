@@ -1,0 +1,226 @@
+//! `kingpin analyze` and `kingpin compare`: numbers, ranking, report files, errors, and the
+//! report rendered in headless Chromium.
+
+use assert_cmd::Command;
+use std::path::PathBuf;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn tir(name: &str) -> String {
+    root().join("tests/fixtures/tir").join(name).display().to_string()
+}
+
+fn kingpin() -> Command {
+    let mut c = Command::cargo_bin("kingpin").expect("binary");
+    c.current_dir(root()).env("COLUMNS", "100").env_remove("TERM");
+    c
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("kingpin-cli-tyre-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn json_of(args: &[&str]) -> serde_json::Value {
+    let out = kingpin().args(args).assert().success();
+    serde_json::from_slice(&out.get_output().stdout).expect("json")
+}
+
+#[test]
+fn analyze_reports_key_numbers_per_load() {
+    let f = tir("simscape__MagicFormula61_Paramerters.tir");
+    let v = json_of(&["analyze", &f, "--loads", "3000,6752,9000", "--json"]);
+    let loads = v["tyres"][0]["loads"].as_array().expect("loads");
+    assert_eq!(loads.len(), 3);
+    let num = |l: &serde_json::Value, k: &str| l[k].as_f64().unwrap_or_else(|| panic!("{k}"));
+    // the same numbers as the library computes
+    let mf = kingpin_mf::MagicFormula::from_file(&f).expect("tir");
+    let mut spec = kingpin_tire::characteristics::Spec::for_model(&mf);
+    spec.loads = vec![3000.0, 6752.0, 9000.0];
+    let ch = kingpin_tire::characteristics::characteristics(&mf, &spec).expect("ch");
+    for (l, s) in loads.iter().zip(&ch.loads) {
+        assert_eq!(num(l, "fy_peak"), s.fy_peak);
+        assert_eq!(num(l, "cornering_stiffness"), s.cornering_stiffness);
+        assert!(num(l, "mu_y") > 0.8 && num(l, "alpha_fy_peak") > 0.0);
+    }
+    // the zero-slip cornering stiffness of the table is the model's |Kya| within its shift effect
+    let kya = kingpin_tire::TireModel::evaluate(
+        &mf,
+        &kingpin_tire::OperatingPoint {
+            fz: 6752.0,
+            kappa: 0.0,
+            alpha: 0.0,
+            gamma: 0.0,
+            phit: 0.0,
+            vx: mf.params.LONGVL,
+            p: 0.0,
+        },
+    )
+    .expect("e")
+    .kya;
+    assert!((num(&loads[1], "cornering_stiffness") + kya).abs() < 0.02 * kya.abs());
+    assert!(v["tyres"][0]["load_sensitivity_y"]["slope"].as_f64().expect("slope") < 0.0);
+    // conditions are applied: more inclination, other camber thrust at zero slip... and a report
+    let dir = tmp("analyze");
+    let out = kingpin()
+        .args([
+            "analyze",
+            &f,
+            "--inclination-deg",
+            "2",
+            "--pressure-kpa",
+            "220",
+            "--report",
+            dir.to_str().expect("dir"),
+        ])
+        .assert()
+        .success();
+    let text = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    assert!(text.contains("load sensitivity") && text.contains("mu_y"), "{text}");
+    let html = std::fs::read_to_string(dir.join("index.html")).expect("index.html");
+    for needle in [
+        "Lateral force Fy against slip angle",
+        "Pneumatic trail",
+        "Friction ellipse",
+        "inclination 2.00 deg",
+        "220.0 kPa",
+        "<svg",
+    ] {
+        assert!(html.contains(needle), "{needle}");
+    }
+    assert!(!html.contains("<script") && !html.contains("https://"));
+    let n_svg = std::fs::read_dir(&dir)
+        .expect("dir")
+        .filter(|e| e.as_ref().is_ok_and(|e| e.path().extension().is_some_and(|x| x == "svg")))
+        .count();
+    let n_csv = std::fs::read_dir(&dir)
+        .expect("dir")
+        .filter(|e| e.as_ref().is_ok_and(|e| e.path().extension().is_some_and(|x| x == "csv")))
+        .count();
+    assert!(n_svg >= 10 && n_svg == n_csv, "{n_svg} svg, {n_csv} csv");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn compare_ranks_by_weighted_criteria() {
+    let a = tir("simscape__MagicFormula61_Paramerters.tir");
+    let b = tir("chrono__mf_185_80R14.tir");
+    let v = json_of(&["compare", &a, &b, "--json"]);
+    let rk = v["ranking"].as_array().expect("ranking");
+    assert_eq!(rk.len(), 2);
+    let grip = |r: &serde_json::Value| r["values"]["grip"].as_f64().expect("grip");
+    // weights only on grip: the grippier tyre first with score 1, the other 0
+    let g = json_of(&[
+        "compare",
+        &a,
+        &b,
+        "--json",
+        "--weights",
+        "grip=1,stiffness=0,load-sensitivity=0,camber=0,progressive=0",
+    ]);
+    let r = g["ranking"].as_array().expect("ranking");
+    assert!(grip(&r[0]) > grip(&r[1]));
+    assert_eq!((r[0]["score"].as_f64(), r[1]["score"].as_f64()), (Some(1.0), Some(0.0)));
+    // a negative weight turns the order round
+    let n = json_of(&[
+        "compare",
+        &a,
+        &b,
+        "--json",
+        "--weights",
+        "grip=-1,stiffness=0,load-sensitivity=0,camber=0,progressive=0",
+    ]);
+    assert_eq!(n["ranking"][0]["index"], r[1]["index"]);
+    // the reference load is used
+    let at = json_of(&["compare", &a, &b, "--json", "--load", "3000", "--loads", "1000,3000,5000"]);
+    assert_eq!(at["reference_load_n"].as_f64(), Some(3000.0));
+    // bad input: exit 2 with a message
+    for (args, msg) in [
+        (vec!["compare", a.as_str()], "2 values"),
+        (vec!["compare", a.as_str(), b.as_str(), "--weights", "grip"], "NAME=WEIGHT"),
+        (vec!["compare", a.as_str(), b.as_str(), "--weights", "speed=1"], "unknown criterion"),
+        (vec!["compare", a.as_str(), b.as_str(), "--loads=-5"], "--loads"),
+        (vec!["analyze", a.as_str(), "--alpha-max-deg", "0"], "--alpha-max-deg"),
+        (vec!["analyze", "missing.tir"], "missing.tir"),
+    ] {
+        let o = kingpin().args(&args).assert().code(2);
+        let err = String::from_utf8_lossy(&o.get_output().stderr).to_string();
+        assert!(err.contains(msg), "{args:?}: {err}");
+    }
+}
+
+/// The report opened in headless Chromium: it renders (a screenshot is written) and the console
+/// stays silent. Runs where Chromium is installed; `.ci/run` installs it and sets
+/// KINGPIN_REQUIRE_BROWSER so that a missing browser fails there instead of skipping.
+#[test]
+fn report_renders_in_headless_chromium_without_console_errors() {
+    let browser = ["chromium", "chromium-browser", "google-chrome"].into_iter().find(|b| {
+        std::process::Command::new(b)
+            .arg("--version")
+            .output()
+            .is_ok_and(|o| o.status.success())
+    });
+    let Some(browser) = browser else {
+        assert!(
+            std::env::var_os("KINGPIN_REQUIRE_BROWSER").is_none(),
+            "KINGPIN_REQUIRE_BROWSER is set but no Chromium found"
+        );
+        eprintln!("skipped: no Chromium on this machine");
+        return;
+    };
+    let dir = tmp("browser");
+    kingpin()
+        .args([
+            "compare",
+            &tir("simscape__MagicFormula61_Paramerters.tir"),
+            &tir("chrono__mf_185_80R14.tir"),
+            "--report",
+            dir.to_str().expect("dir"),
+        ])
+        .assert()
+        .success();
+    let artefacts = root().join("target/test-artefacts");
+    std::fs::create_dir_all(&artefacts).expect("artefacts");
+    let shot = artefacts.join("compare-report.png");
+    let _ = std::fs::remove_file(&shot);
+    let run = |page: &std::path::Path, png: &std::path::Path| {
+        std::process::Command::new(browser)
+            .args([
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-quic",
+                "--no-first-run",
+                "--disable-background-networking",
+                "--disable-component-update",
+                "--disable-sync",
+                "--enable-logging=stderr",
+                "--v=0",
+                "--log-level=0",
+                "--window-size=1500,2200",
+            ])
+            .arg(format!("--user-data-dir={}", dir.join("profile").display()))
+            .arg(format!("--screenshot={}", png.display()))
+            .arg(format!("file://{}", page.display()))
+            .output()
+            .expect("chromium runs")
+    };
+    // the detector works: a page with a script error is caught
+    let bad = dir.join("bad.html");
+    std::fs::write(&bad, "<html><body><script>undefinedFunction();</script></body></html>").expect("bad page");
+    let o = run(&bad, &dir.join("bad.png"));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains(":CONSOLE"),
+        "console messages are not captured"
+    );
+    let o = run(&dir.join("index.html"), &shot);
+    let log = String::from_utf8_lossy(&o.stderr);
+    let console: Vec<&str> = log.lines().filter(|l| l.contains(":CONSOLE")).collect();
+    assert!(console.is_empty(), "console output: {console:?}");
+    let png = std::fs::read(&shot).expect("screenshot written");
+    assert!(png.starts_with(b"\x89PNG") && png.len() > 50_000, "{} bytes", png.len());
+    eprintln!("screenshot: {}", shot.display());
+}
