@@ -10,6 +10,7 @@ use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 mod data;
+mod doe;
 mod tyre;
 
 #[derive(Parser)]
@@ -73,6 +74,16 @@ Criteria (higher is better; a negative weight prefers the low end): grip (mu_y),
 (C_alpha alpha_peak / Fy_peak). Defaults: 1, 1, 1, 0.5, 0.5."
     )]
     Compare(tyre::CompareArgs),
+    /// Choose camber, pressure and caster by design of experiments on a tyre model.
+    #[command(after_help = "Example:\n  kingpin doe examples/doe/fsae_camber_pressure.toml --report doe/\n\n\
+Study file (TOML): tyre = \"x.tir\" (relative to the study), load_n, speed_kph, alpha_max_deg,\n\
+fixed camber_deg / pressure_kpa / caster_trail_mm; [[factor]] name = camber (deg) | pressure (kPa)\n\
+| caster (deg) | caster_trail (mm), levels = [..] or range = [lo, hi]; [design] kind =\n\
+full-factorial | latin-hypercube (points, seed) | central-composite (alpha, centre);\n\
+[objective] response = peak_fy | peak_fy_neg | mu_y | alpha_fy_peak | cornering_stiffness | mz_peak |\n\
+alpha_mz_peak | steer_moment_peak | alpha_steer_peak | steer_peak_ratio, goal = max | min |\n\
+target (with target = value). A quadratic response surface is fitted to every response.")]
+    Doe(doe::DoeArgs),
 }
 
 #[derive(Args)]
@@ -293,6 +304,7 @@ fn main() {
         Command::Fit(a) => data::fit(a),
         Command::Analyze(a) => tyre::analyze(a),
         Command::Compare(a) => tyre::compare(a),
+        Command::Doe(a) => doe::run(a),
     };
     match result {
         Ok(code) => std::process::exit(code),

@@ -224,3 +224,96 @@ fn report_renders_in_headless_chromium_without_console_errors() {
     assert!(png.starts_with(b"\x89PNG") && png.len() > 50_000, "{} bytes", png.len());
     eprintln!("screenshot: {}", shot.display());
 }
+
+#[test]
+fn doe_runs_the_seed_design_and_fits_the_surface() {
+    let study = root().join("examples/doe/fsae_camber_pressure.toml").display().to_string();
+    let v = json_of(&["doe", &study, "--json"]);
+    let runs = v["runs"].as_array().expect("runs");
+    assert_eq!(runs.len(), 9);
+    // seed 001 Table 2 order: inclination slowest, pressure fastest
+    assert_eq!(runs[1]["factors"][0].as_f64(), Some(0.0));
+    assert_eq!(runs[1]["factors"][1].as_f64(), Some(82.74));
+    assert_eq!(runs[3]["factors"][0].as_f64(), Some(2.0));
+    // each run's response is the library's at that set-up
+    let mf = kingpin_mf::MagicFormula::from_file(root().join("tests/fixtures/ttc/truth_fsae_10in.tir")).expect("tir");
+    for r in runs {
+        let (g, p) = (r["factors"][0].as_f64().expect("g"), r["factors"][1].as_f64().expect("p"));
+        let s = kingpin_tire::characteristics::Setup {
+            load: 1112.0,
+            inclination: g.to_radians(),
+            pressure: p * 1e3,
+            speed: 40.0 / 3.6,
+            caster_trail: 0.0,
+        };
+        let want = kingpin_tire::characteristics::responses(&mf, &s, 15f64.to_radians(), 121).expect("responses");
+        assert_eq!(r["responses"]["peak_fy_neg"].as_f64(), Some(want.peak_fy_neg));
+    }
+    let surf = v["surfaces"]
+        .as_array()
+        .expect("surfaces")
+        .iter()
+        .find(|s| s["response"] == "peak_fy_neg")
+        .expect("surface");
+    assert!(surf["r2"].as_f64().expect("r2") > 0.99);
+    assert_eq!(surf["terms"].as_array().expect("terms").len(), 6);
+    // the optimum of the surface is inside the ranges and at least as good as every run
+    let best = v["objective"]["value"].as_f64().expect("value");
+    let opt = v["objective"]["optimum"].as_array().expect("optimum");
+    assert!(opt[0].as_f64().is_some_and(|g| (0.0..=4.0).contains(&g)));
+    assert!(opt[1].as_f64().is_some_and(|p| (68.95..=96.53).contains(&p)));
+    let max_run = runs
+        .iter()
+        .map(|r| r["responses"]["peak_fy_neg"].as_f64().expect("y"))
+        .fold(f64::MIN, f64::max);
+    assert!(best >= max_run - 1.0, "{best} vs {max_run}");
+    // caster through the steering moment: more trail moves its peak towards the force's
+    let c = json_of(&["doe", &root().join("examples/doe/fsae_caster.toml").display().to_string(), "--json"]);
+    let ratios: Vec<f64> = c["runs"]
+        .as_array()
+        .expect("runs")
+        .iter()
+        .map(|r| r["responses"]["steer_peak_ratio"].as_f64().expect("ratio"))
+        .collect();
+    assert!(
+        ratios.windows(2).all(|w| w[1] > w[0]) && ratios[0] > 0.0 && *ratios.last().expect("r") < 1.0,
+        "{ratios:?}"
+    );
+    let t = c["objective"]["optimum"][0].as_f64().expect("trail");
+    assert!(t > 0.0 && t <= 60.0);
+    // a report, and bad studies
+    let dir = tmp("doe");
+    kingpin()
+        .args(["doe", &study, "--report", dir.to_str().expect("dir")])
+        .assert()
+        .success();
+    let html = std::fs::read_to_string(dir.join("index.html")).expect("html");
+    assert!(html.contains("Decision") && html.contains("Effect of camber") && html.contains("Interaction of camber and pressure"));
+    let bad = dir.join("bad.toml");
+    for (text, msg) in [
+        ("tyre = \"x.tir\"\nload_n = 1000\n[design]\nkind = \"full-factorial\"\n", "factor"),
+        (
+            &std::fs::read_to_string(&study)
+                .expect("study")
+                .replace("name = \"camber\"", "name = \"toe\""),
+            "unknown factor 'toe'",
+        ),
+        (
+            &std::fs::read_to_string(&study).expect("study").replace("full-factorial", "taguchi"),
+            "design kind 'taguchi'",
+        ),
+        (
+            &std::fs::read_to_string(&study)
+                .expect("study")
+                .replace("goal = \"max\"", "goal = \"target\""),
+            "needs target",
+        ),
+    ] {
+        let text = text.replace("../../tests", &root().join("tests").display().to_string());
+        std::fs::write(&bad, text).expect("write");
+        let o = kingpin().args(["doe", bad.to_str().expect("bad")]).assert().code(2);
+        let err = String::from_utf8_lossy(&o.get_output().stderr).to_string();
+        assert!(err.contains(msg) && err.contains("bad.toml"), "{msg}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

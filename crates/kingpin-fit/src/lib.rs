@@ -21,6 +21,7 @@
 //! section 3.3).
 
 pub mod curve;
+pub mod doe;
 mod lm;
 pub mod mf;
 mod problem;

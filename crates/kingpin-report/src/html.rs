@@ -130,7 +130,7 @@ footer { color: #666; font-size: 12px; padding: 0 28px 24px 28px; }
 {% for c in s.charts %}
 <figure id="{{ c.id }}">{{ c.svg | safe }}
 <figcaption>{{ c.title }}: <a href="{{ c.svg_file }}">SVG</a> · <a href="{{ c.csv_file }}">numbers (CSV)</a>
-<details><summary>numbers behind the plot (every {{ c.preview.caption }})</summary>
+<details><summary>numbers behind the plot (one row every {{ c.preview.caption }})</summary>
 <table><tr>{% for h in c.preview.header %}<th>{{ h }}</th>{% endfor %}</tr>
 {% for r in c.preview.rows %}<tr>{% for v in r %}<td>{{ v }}</td>{% endfor %}</tr>{% endfor %}</table>
 </details></figcaption></figure>
@@ -194,7 +194,7 @@ fn preview(c: &Chart) -> Table {
         })
         .collect();
     Table {
-        caption: format!("{k}th point"),
+        caption: if k == 1 { "point".into() } else { format!("{k} points") },
         header,
         rows,
     }
@@ -213,7 +213,12 @@ pub fn fmt_num(v: f64) -> String {
         return format!("{v:.4e}");
     }
     let decimals = (4 - a.log10().floor() as i32).max(0) as usize;
-    format!("{v:.decimals$}")
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
 }
 
 impl Report {
@@ -303,6 +308,17 @@ impl Report {
 mod tests {
     use super::*;
     use crate::chart::Series;
+
+    #[test]
+    fn numbers_have_five_significant_digits_without_trailing_zeros() {
+        assert_eq!(fmt_num(4.0), "4");
+        assert_eq!(fmt_num(96.53), "96.53");
+        assert_eq!(fmt_num(2747.2391), "2747.2");
+        assert_eq!(fmt_num(0.000123456), "0.00012346");
+        assert_eq!(fmt_num(1.5e-7), "1.5000e-7");
+        assert_eq!(fmt_num(f64::NAN), "");
+        assert_eq!(fmt_num(-0.05), "-0.05");
+    }
 
     #[test]
     fn base64_matches_rfc4648_vectors() {

@@ -341,6 +341,84 @@ pub fn characteristics(model: &dyn TireModel, spec: &Spec) -> Result<Characteris
     })
 }
 
+/// One set-up of a design of experiments: the tyre's operating condition and the steering
+/// geometry's mechanical (caster) trail.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Setup {
+    /// Vertical load [N].
+    pub load: f64,
+    /// Inclination [rad].
+    pub inclination: f64,
+    /// Inflation pressure [Pa] (0: the model's own).
+    pub pressure: f64,
+    /// Forward speed [m/s].
+    pub speed: f64,
+    /// Mechanical trail at the ground [m]: with the pneumatic trail it gives the steering moment.
+    pub caster_trail: f64,
+}
+
+/// The responses of one set-up (positive-slip side, magnitudes as in [`LoadSummary`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Responses {
+    /// Peak lateral force on the positive-slip side [N] (in ISO-W a positive inclination adds
+    /// camber thrust on this side).
+    pub peak_fy: f64,
+    /// Peak lateral force magnitude on the negative-slip side [N].
+    pub peak_fy_neg: f64,
+    /// Slip angle of the peak lateral force [rad].
+    pub alpha_fy_peak: f64,
+    /// Lateral friction coefficient [-].
+    pub mu_y: f64,
+    /// Cornering stiffness at zero slip [N/rad].
+    pub cornering_stiffness: f64,
+    /// Peak aligning moment [N m].
+    pub mz_peak: f64,
+    /// Slip angle of the peak aligning moment [rad].
+    pub alpha_mz_peak: f64,
+    /// Peak steering moment Mz - t_c Fy (pneumatic plus mechanical trail times the force) [N m].
+    pub steer_moment_peak: f64,
+    /// Slip angle of the peak steering moment [rad].
+    pub alpha_steer_peak: f64,
+    /// alpha of the steering-moment peak over alpha of the lateral-force peak: seed 001's caster
+    /// rule wants it just under 1 (the moment falls off just before the force saturates).
+    pub steer_peak_ratio: f64,
+}
+
+/// The responses of `model` at one set-up, over slip angles (0, alpha_max] sampled at `n`
+/// points and refined. The steering moment about the axis is Mz - t_c Fy (seed 001, §2.6:
+/// "the sum of pneumatic trail and caster trail, multiplied by the lateral force").
+pub fn responses(model: &dyn TireModel, s: &Setup, alpha_max: f64, n: usize) -> Result<Responses, ModelError> {
+    let op = |a: f64| OperatingPoint {
+        fz: s.load,
+        kappa: 0.0,
+        alpha: a,
+        gamma: s.inclination,
+        phit: 0.0,
+        vx: s.speed,
+        p: s.pressure,
+    };
+    let fy = |a: f64| model.evaluate(&op(a)).map(|o| -o.fy);
+    let mz = |a: f64| model.evaluate(&op(a)).map(|o| o.mz);
+    let ms = |a: f64| model.evaluate(&op(a)).map(|o| o.mz - s.caster_trail * o.fy);
+    let (alpha_fy_peak, peak_fy, _) = peak(&fy, 0.0, alpha_max, n)?;
+    let (_, peak_fy_neg, _) = peak(&|a| fy(-a).map(|v| -v), 0.0, alpha_max, n)?;
+    let (alpha_mz_peak, mz_peak, _) = peak(&mz, 0.0, alpha_max, n)?;
+    let (alpha_steer_peak, steer_moment_peak, _) = peak(&ms, 0.0, alpha_max, n)?;
+    let cornering_stiffness = -model.derivative(&op(0.0), Input::Alpha)?.fy;
+    Ok(Responses {
+        peak_fy,
+        peak_fy_neg,
+        alpha_fy_peak,
+        mu_y: peak_fy / s.load,
+        cornering_stiffness,
+        mz_peak,
+        alpha_mz_peak,
+        steer_moment_peak,
+        alpha_steer_peak,
+        steer_peak_ratio: alpha_steer_peak / alpha_fy_peak,
+    })
+}
+
 /// The maximum of `f` over `[lo, hi]`: the best of `n` samples, refined by golden-section search
 /// on its neighbours. Returns (argument, value, whether the maximum is inside the interval).
 pub fn peak(f: &dyn Fn(f64) -> Result<f64, ModelError>, lo: f64, hi: f64, n: usize) -> Result<(f64, f64, bool), ModelError> {
@@ -508,5 +586,34 @@ mod tests {
         assert!((x - 0.3).abs() < 1e-8 && inside);
         let i = integrate(&|x: f64| Ok(x.powi(15)), 0.0, 2.0).unwrap();
         assert!((i - 2f64.powi(16) / 16.0).abs() < 1e-10);
+    }
+
+    #[test]
+    fn steering_moment_peak_moves_towards_the_force_peak_with_caster_trail() {
+        let m = Bcd;
+        let base = Setup {
+            load: 4000.0,
+            inclination: 0.0,
+            pressure: 0.0,
+            speed: 16.7,
+            caster_trail: 0.0,
+        };
+        let r0 = responses(&m, &base, 15f64.to_radians(), 121).unwrap();
+        // no mechanical trail: the steering moment is the aligning moment
+        assert!((r0.alpha_steer_peak - r0.alpha_mz_peak).abs() < 1e-6 && (r0.steer_moment_peak - r0.mz_peak).abs() < 1e-9);
+        let mut last = r0.steer_peak_ratio;
+        for t in [0.005, 0.01, 0.02, 0.05] {
+            let r = responses(&m, &Setup { caster_trail: t, ..base }, 15f64.to_radians(), 121).unwrap();
+            assert!(
+                r.steer_peak_ratio > last && r.steer_peak_ratio <= 1.0 + 1e-6,
+                "{t}: {}",
+                r.steer_peak_ratio
+            );
+            last = r.steer_peak_ratio;
+            // Mz - t Fy at the force peak is at least Mz there plus t times the peak
+            let d = Bcd::mu(4000.0) * 4000.0;
+            assert!(r.steer_moment_peak >= t * d);
+        }
+        assert!((r0.peak_fy - Bcd::mu(4000.0) * 4000.0).abs() < 1e-6);
     }
 }
