@@ -366,6 +366,7 @@ pub fn fit(a: FitArgs) -> Result<i32> {
     let mut conditions: Vec<Value> = Vec::new();
     let mut nominal_set = false;
     let mut fitted: Vec<&str> = Vec::new();
+    let mut families: Vec<crate::fitreport::Family> = Vec::new();
     let mut sweep_cache: std::collections::HashMap<String, Vec<kingpin_fit::sweep::SweepFit>> = std::collections::HashMap::new();
     for (which, swept, name) in [
         (PureForce::Fy0, Swept::SlipAngle, "fy0"),
@@ -393,9 +394,10 @@ pub fn fit(a: FitArgs) -> Result<i32> {
                 continue;
             }
         }
-        let Some((f, run, seg)) = runs
+        let Some((run_index, (f, run, seg))) = runs
             .iter()
-            .max_by_key(|(_, _, seg)| seg.segments.iter().filter(|s| s.swept == swept).count())
+            .enumerate()
+            .max_by_key(|(_, (_, _, seg))| seg.segments.iter().filter(|s| s.swept == swept).count())
         else {
             continue;
         };
@@ -555,6 +557,13 @@ pub fn fit(a: FitArgs) -> Result<i32> {
                 }
             );
         }
+        families.push(crate::fitreport::Family {
+            which,
+            name,
+            run: run_index,
+            conditions: fit.conditions.clone(),
+            holdout_conditions: fit.holdout_conditions.clone(),
+        });
         conditions.push(json!({
             "file": f.display().to_string(),
             "family": name,
@@ -579,6 +588,11 @@ pub fn fit(a: FitArgs) -> Result<i32> {
         model.version,
         if check.usable() { "usable" } else { "UNUSABLE" }
     );
+    if let Some(dir) = &a.report {
+        let r = crate::fitreport::report(&model, &runs, &families, &reports, &a.output);
+        let p = r.write(dir)?;
+        eprintln!("report written to {}", p.display());
+    }
     if let Some(j) = &a.json {
         let v = json!({
             "output": a.output.display().to_string(),

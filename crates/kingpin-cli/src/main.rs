@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 
 mod data;
 mod doe;
+mod fitreport;
 mod tyre;
 
 #[derive(Parser)]
@@ -193,6 +194,10 @@ struct FitArgs {
     /// Write a JSON fit report here.
     #[arg(long)]
     json: Option<PathBuf>,
+    /// Write an HTML fit report (data against model per segment, residuals, stage and condition
+    /// tables) into this folder.
+    #[arg(long)]
+    report: Option<PathBuf>,
 }
 
 #[derive(Args)]

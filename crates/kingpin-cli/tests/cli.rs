@@ -300,9 +300,34 @@ fn fit_writes_a_usable_tir_from_virtual_data() {
     let out = dir.join("fit.tir").display().to_string();
     let json = dir.join("fit.json").display().to_string();
     kingpin()
-        .args(["fit", &corner, &brake, "-o", &out, "--unloaded-radius", "0.3936", "--json", &json])
+        .args([
+            "fit",
+            &corner,
+            &brake,
+            "-o",
+            &out,
+            "--unloaded-radius",
+            "0.3936",
+            "--json",
+            &json,
+            "--report",
+            &dir.join("fit-report").display().to_string(),
+        ])
         .assert()
         .success();
+    // the fit report: data against model per family, residuals, stage and condition tables
+    let page = std::fs::read_to_string(dir.join("fit-report/index.html")).expect("fit report");
+    for needle in [
+        "fy0: data and model",
+        "fy0: residuals",
+        "mz0: data and model",
+        "fx0: data and model",
+        "Stage by stage",
+        "Quality per test condition",
+        "fy0 camber",
+    ] {
+        assert!(page.contains(needle), "{needle}");
+    }
     kingpin().args(["tir", "check", &out]).assert().success();
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
     assert_eq!(v["usable"], true);

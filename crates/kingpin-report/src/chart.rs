@@ -18,6 +18,10 @@ pub struct Series {
     pub dashed: bool,
     /// Draw a marker at each point (for sparse data such as per-load numbers).
     pub markers: bool,
+    /// Draw markers only, no line (measured samples).
+    pub points_only: bool,
+    /// Palette index of the colour (default: the series' position).
+    pub colour: Option<usize>,
 }
 
 impl Series {
@@ -29,7 +33,24 @@ impl Series {
             y,
             dashed: false,
             markers: false,
+            points_only: false,
+            colour: None,
         }
+    }
+
+    /// Markers only, no line (measured samples), small.
+    pub fn points(name: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
+        Series {
+            points_only: true,
+            markers: true,
+            ..Series::line(name, x, y)
+        }
+    }
+
+    /// The same with the colour of palette entry `k`.
+    pub fn colour(mut self, k: usize) -> Self {
+        self.colour = Some(k);
+        self
     }
 
     /// The same with markers.
@@ -244,12 +265,25 @@ impl Chart {
             r#"<clipPath id="plot"><rect x="{LEFT}" y="{TOP}" width="{pw}" height="{ph}"/></clipPath><g clip-path="url(#plot)">"#
         );
         for (k, s) in self.series.iter().enumerate() {
-            let colour = PALETTE[k % PALETTE.len()];
-            let dash = if s.dashed || k >= PALETTE.len() {
+            let colour = PALETTE[s.colour.unwrap_or(k) % PALETTE.len()];
+            let dash = if s.dashed || (s.colour.is_none() && k >= PALETTE.len()) {
                 r#" stroke-dasharray="6 4""#
             } else {
                 ""
             };
+            if s.points_only {
+                for (x, y) in s.x.iter().zip(&s.y) {
+                    if x.is_finite() && y.is_finite() {
+                        let _ = write!(
+                            o,
+                            r#"<circle cx="{:.2}" cy="{:.2}" r="2" fill="{colour}" fill-opacity="0.6"/>"#,
+                            sx(*x),
+                            sy(*y)
+                        );
+                    }
+                }
+                continue;
+            }
             let mut d = String::new();
             let mut pen_down = false;
             for (x, y) in s.x.iter().zip(&s.y) {
@@ -274,16 +308,32 @@ impl Chart {
             }
         }
         o.push_str("</g>");
-        // legend to the right
+        // legend to the right (series without a name have no entry)
         let lx = LEFT + pw + 16.0;
+        let mut row = 0;
         for (k, s) in self.series.iter().enumerate() {
-            let colour = PALETTE[k % PALETTE.len()];
-            let y = TOP + 10.0 + 20.0 * k as f64;
-            let dash = if s.dashed || k >= PALETTE.len() {
+            if s.name.is_empty() {
+                continue;
+            }
+            let colour = PALETTE[s.colour.unwrap_or(k) % PALETTE.len()];
+            let y = TOP + 10.0 + 20.0 * row as f64;
+            row += 1;
+            let dash = if s.dashed || (s.colour.is_none() && k >= PALETTE.len()) {
                 r#" stroke-dasharray="6 4""#
             } else {
                 ""
             };
+            if s.points_only {
+                let _ = write!(
+                    o,
+                    r##"<circle cx="{:.1}" cy="{y:.1}" r="3.5" fill="{colour}"/><text x="{:.1}" y="{:.1}" fill="#222">{}</text>"##,
+                    lx + 11.0,
+                    lx + 28.0,
+                    y + 4.5,
+                    escape(&s.name)
+                );
+                continue;
+            }
             let _ = write!(
                 o,
                 r##"<line x1="{lx:.1}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}" stroke="{colour}" stroke-width="2.5"{dash}/><text x="{:.1}" y="{:.1}" fill="#222">{}</text>"##,

@@ -120,12 +120,6 @@ footer { color: #666; font-size: 12px; padding: 0 28px 24px 28px; }
 <section id="{{ s.id }}">
 <h2>{{ s.title }}</h2>
 {% for p in s.text %}<p>{{ p }}</p>{% endfor %}
-{% for t in s.tables %}
-<table><caption>{{ t.caption }}</caption>
-<tr>{% for h in t.header %}<th>{{ h }}</th>{% endfor %}</tr>
-{% for r in t.rows %}<tr>{% for c in r %}<td>{{ c }}</td>{% endfor %}</tr>{% endfor %}
-</table>
-{% endfor %}
 <div class="charts">
 {% for c in s.charts %}
 <figure id="{{ c.id }}">{{ c.svg | safe }}
@@ -136,6 +130,12 @@ footer { color: #666; font-size: 12px; padding: 0 28px 24px 28px; }
 </details></figcaption></figure>
 {% endfor %}
 </div>
+{% for t in s.tables %}
+<table><caption>{{ t.caption }}</caption>
+<tr>{% for h in t.header %}<th>{{ h }}</th>{% endfor %}</tr>
+{% for r in t.rows %}<tr>{% for c in r %}<td>{{ c }}</td>{% endfor %}</tr>{% endfor %}
+</table>
+{% endfor %}
 </section>
 {% endfor %}
 <section id="inputs"><h2>Inputs</h2>
