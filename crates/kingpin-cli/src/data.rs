@@ -590,7 +590,7 @@ pub fn fit(a: FitArgs) -> Result<i32> {
     );
     if let Some(dir) = &a.report {
         let r = crate::fitreport::report(&model, &runs, &families, &reports, &a.output);
-        let p = r.write(dir)?;
+        let p = r.write_with(dir, a.png)?;
         eprintln!("report written to {}", p.display());
     }
     if let Some(j) = &a.json {

@@ -24,6 +24,9 @@ pub struct DoeArgs {
     /// Write an HTML report into this folder.
     #[arg(long)]
     pub report: Option<PathBuf>,
+    /// With --report: each chart as PNG too.
+    #[arg(long, requires = "report")]
+    pub png: bool,
 }
 
 #[derive(Deserialize)]
@@ -375,7 +378,7 @@ pub fn run(a: DoeArgs) -> Result<i32> {
     }
     if let Some(dir) = &a.report {
         let r = report(&a.study, &p, &pts, &res, &surfaces, &x_opt, y_opt, best_run);
-        let path = r.write(dir)?;
+        let path = r.write_with(dir, a.png)?;
         eprintln!("report written to {}", path.display());
     }
     Ok(0)

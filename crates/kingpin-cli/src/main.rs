@@ -198,6 +198,9 @@ struct FitArgs {
     /// tables) into this folder.
     #[arg(long)]
     report: Option<PathBuf>,
+    /// With --report: each chart as PNG too.
+    #[arg(long, requires = "report")]
+    png: bool,
 }
 
 #[derive(Args)]

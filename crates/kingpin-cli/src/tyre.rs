@@ -49,6 +49,9 @@ pub struct AnalyzeArgs {
     /// Write an HTML report (index.html, each chart as SVG and CSV) into this folder.
     #[arg(long)]
     pub report: Option<PathBuf>,
+    /// With --report: each chart as PNG too.
+    #[arg(long, requires = "report")]
+    pub png: bool,
 }
 
 #[derive(Args)]
@@ -71,6 +74,9 @@ pub struct CompareArgs {
     /// Write an HTML report into this folder.
     #[arg(long)]
     pub report: Option<PathBuf>,
+    /// With --report: each chart as PNG too.
+    #[arg(long, requires = "report")]
+    pub png: bool,
 }
 
 fn load_models(files: &[PathBuf]) -> Result<Vec<kingpin_mf::MagicFormula>> {
@@ -224,7 +230,7 @@ pub fn analyze(a: AnalyzeArgs) -> Result<i32> {
             inputs: inputs(&a.files, &s),
             sections: sections(&chars),
         };
-        let p = r.write(dir)?;
+        let p = r.write_with(dir, a.png)?;
         eprintln!("report written to {}", p.display());
     }
     Ok(0)
@@ -330,7 +336,7 @@ pub fn compare(a: CompareArgs) -> Result<i32> {
             inputs: inputs(&a.files, &s),
             sections: secs,
         };
-        let p = r.write(dir)?;
+        let p = r.write_with(dir, a.png)?;
         eprintln!("report written to {}", p.display());
     }
     Ok(0)

@@ -75,6 +75,7 @@ fn analyze_reports_key_numbers_per_load() {
             "220",
             "--report",
             dir.to_str().expect("dir"),
+            "--png",
         ])
         .assert()
         .success();
@@ -100,7 +101,16 @@ fn analyze_reports_key_numbers_per_load() {
         .expect("dir")
         .filter(|e| e.as_ref().is_ok_and(|e| e.path().extension().is_some_and(|x| x == "csv")))
         .count();
-    assert!(n_svg >= 10 && n_svg == n_csv, "{n_svg} svg, {n_csv} csv");
+    let n_png = std::fs::read_dir(&dir)
+        .expect("dir")
+        .filter(|e| e.as_ref().is_ok_and(|e| e.path().extension().is_some_and(|x| x == "png")))
+        .count();
+    assert!(
+        n_svg >= 10 && n_svg == n_csv && n_png == n_svg,
+        "{n_svg} svg, {n_csv} csv, {n_png} png"
+    );
+    // --png needs --report
+    kingpin().args(["analyze", &f, "--png"]).assert().code(2);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -134,7 +134,13 @@ pub fn tick_label(v: f64, step: f64) -> String {
     if !(1e-3..1e6).contains(&a) {
         return format!("{v:.1e}");
     }
-    let decimals = if step >= 1.0 { 0 } else { (-step.log10().floor()) as usize + 1 };
+    // as many decimals as the step needs (2.5 needs one, 0.25 two)
+    let decimals = (0..8)
+        .find(|d| {
+            let f = 10f64.powi(*d);
+            ((step * f).round() - step * f).abs() < 1e-6 * step * f
+        })
+        .unwrap_or(8) as usize;
     let s = format!("{v:.decimals$}");
     if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -347,6 +353,12 @@ impl Chart {
         o
     }
 
+    /// The chart as PNG at `scale` times its SVG size (2: 1440 x 840 pixels), text in the
+    /// bundled font. Needs the `png` feature.
+    pub fn to_png(&self, scale: f32) -> Result<Vec<u8>, String> {
+        crate::png::render(&self.to_svg(), scale)
+    }
+
     /// The numbers behind the chart as CSV: one x and one y column per series (x columns
     /// repeated per series, since series need not share abscissae).
     pub fn to_csv(&self) -> String {
@@ -398,6 +410,8 @@ mod tests {
         assert_eq!(tick_label(0.30000000000000004, 0.1), "0.3");
         assert_eq!(tick_label(2500.0, 500.0), "2500");
         assert_eq!(tick_label(-0.05, 0.025), "-0.05");
+        assert_eq!(tick_label(-7.5, 2.5), "-7.5");
+        assert_eq!(tick_label(5.0, 2.5), "5");
     }
 
     #[test]

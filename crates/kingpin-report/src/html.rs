@@ -24,6 +24,9 @@ pub enum ReportError {
     /// The template (a bug, not user input).
     #[error("report template: {0}")]
     Template(String),
+    /// A chart could not be rasterised.
+    #[error("PNG: {0}")]
+    Png(String),
 }
 
 /// A table of numbers (already formatted) with a caption.
@@ -70,6 +73,7 @@ struct ChartView {
     svg: String,
     svg_file: String,
     csv_file: String,
+    png_file: String,
     preview: Table,
 }
 
@@ -123,7 +127,7 @@ footer { color: #666; font-size: 12px; padding: 0 28px 24px 28px; }
 <div class="charts">
 {% for c in s.charts %}
 <figure id="{{ c.id }}">{{ c.svg | safe }}
-<figcaption>{{ c.title }}: <a href="{{ c.svg_file }}">SVG</a> · <a href="{{ c.csv_file }}">numbers (CSV)</a>
+<figcaption>{{ c.title }}: <a href="{{ c.svg_file }}">SVG</a>{% if c.png_file %} · <a href="{{ c.png_file }}">PNG</a>{% endif %} · <a href="{{ c.csv_file }}">numbers (CSV)</a>
 <details><summary>numbers behind the plot (one row every {{ c.preview.caption }})</summary>
 <table><tr>{% for h in c.preview.header %}<th>{{ h }}</th>{% endfor %}</tr>
 {% for r in c.preview.rows %}<tr>{% for v in r %}<td>{{ v }}</td>{% endfor %}</tr>{% endfor %}</table>
@@ -223,7 +227,7 @@ pub fn fmt_num(v: f64) -> String {
 
 impl Report {
     /// The HTML page (charts inlined). `files` names each chart's files as the page links them.
-    fn render(&self, files: &[(String, String)]) -> Result<String, ReportError> {
+    fn render(&self, files: &[(String, String, String)]) -> Result<String, ReportError> {
         let mut k = 0;
         let sections: Vec<SectionView> = self
             .sections
@@ -237,7 +241,7 @@ impl Report {
                     .charts
                     .iter()
                     .map(|c| {
-                        let (svg_file, csv_file) = files.get(k).cloned().unwrap_or_default();
+                        let (svg_file, csv_file, png_file) = files.get(k).cloned().unwrap_or_default();
                         k += 1;
                         ChartView {
                             id: format!("chart-{k}"),
@@ -245,6 +249,7 @@ impl Report {
                             svg: c.to_svg(),
                             svg_file,
                             csv_file,
+                            png_file,
                             preview: preview(c),
                         }
                     })
@@ -275,6 +280,11 @@ impl Report {
     /// Write `index.html` and each chart's `.svg` and `.csv` into `dir` (created if needed).
     /// Returns the path of `index.html`.
     pub fn write(&self, dir: &Path) -> Result<PathBuf, ReportError> {
+        self.write_with(dir, false)
+    }
+
+    /// [`Report::write`], and with `png` each chart as PNG too (twice the SVG size).
+    pub fn write_with(&self, dir: &Path, png: bool) -> Result<PathBuf, ReportError> {
         let io = |path: &Path| {
             let path = path.to_path_buf();
             move |source| ReportError::Io { path, source }
@@ -291,7 +301,16 @@ impl Report {
                 std::fs::write(&p, format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{}\n", c.to_svg())).map_err(io(&p))?;
                 let p = dir.join(&csv);
                 std::fs::write(&p, c.to_csv()).map_err(io(&p))?;
-                files.push((svg, csv));
+                let png_file = if png {
+                    let name = format!("{stem}.png");
+                    let p = dir.join(&name);
+                    let bytes = c.to_png(2.0).map_err(ReportError::Png)?;
+                    std::fs::write(&p, bytes).map_err(io(&p))?;
+                    name
+                } else {
+                    String::new()
+                };
+                files.push((svg, csv, png_file));
             }
         }
         let html = self.render(&files)?;
@@ -369,7 +388,13 @@ mod tests {
         assert!(p.ends_with("index.html"));
         assert!(dir.join("01-fy-vs-alpha.svg").exists() && dir.join("01-fy-vs-alpha.csv").exists());
         let page = std::fs::read_to_string(&p).expect("read");
-        assert!(page.contains("href=\"01-fy-vs-alpha.csv\""));
+        assert!(page.contains("href=\"01-fy-vs-alpha.csv\"") && !page.contains(".png"));
+        #[cfg(feature = "png")]
+        {
+            r.write_with(&dir, true).expect("write with png");
+            assert!(dir.join("01-fy-vs-alpha.png").exists());
+            assert!(std::fs::read_to_string(&p).expect("read").contains("href=\"01-fy-vs-alpha.png\""));
+        }
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

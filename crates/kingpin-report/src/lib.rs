@@ -8,13 +8,15 @@
 //! ## What it is for, and not for
 //! For reports a person reads on a laptop and numbers a script reads beside them (every chart's
 //! data is written as CSV next to it). Not an interactive plotting library: no zoom, no
-//! JavaScript. PNG output is not built yet.
+//! JavaScript. PNG output (feature `png`, on by default) rasterises the same SVG with resvg and
+//! the bundled TrueType font.
 //!
 //! Why not `plotters`: its 0.3 release draws text only through system fonts (`font-kit`), which
 //! a report must not depend on; SVG text in the embedded font needs no font at build time.
 
 pub mod chart;
 pub mod html;
+mod png;
 pub mod tyre;
 
 pub use chart::{Chart, Series};
