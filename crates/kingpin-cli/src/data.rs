@@ -8,7 +8,7 @@ use kingpin_data::synth::{generate, Noise, Protocol};
 use kingpin_data::{io, Run, Signal};
 use serde_json::{json, Value};
 
-fn read(path: &std::path::Path, input: &DataIn) -> Result<Run> {
+pub(crate) fn read(path: &std::path::Path, input: &DataIn) -> Result<Run> {
     let mapping = match &input.map {
         Some(m) => {
             let text = std::fs::read_to_string(m).with_context(|| format!("cannot read {}", m.display()))?;

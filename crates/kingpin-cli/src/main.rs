@@ -87,8 +87,8 @@ target (with target = value). A quadratic response surface is fitted to every re
     Doe(doe::DoeArgs),
 }
 
-#[derive(Args)]
-struct DataIn {
+#[derive(Args, Default)]
+pub(crate) struct DataIn {
     /// Sign convention of the input (default: SAE for .dat/.mat, ISO-W otherwise).
     #[arg(long)]
     convention: Option<kingpin_tire::axes::Convention>,

@@ -34,6 +34,22 @@ pub struct SweepArgs {
     /// Largest slip ratio of the longitudinal sweeps [-].
     #[arg(long, default_value_t = 0.3)]
     pub kappa_max: f64,
+    /// For test-data inputs: the per-sweep curve the tyre is made of (magic: the basic Magic
+    /// Formula curve of each sweep; poly: seed 001's polynomial of --order).
+    #[arg(long, value_enum, default_value_t = CurveArg::Magic)]
+    pub curve: CurveArg,
+    /// Polynomial order with --curve poly.
+    #[arg(long, default_value_t = 7)]
+    pub order: usize,
+}
+
+/// The per-sweep curve of a tyre made from test data.
+#[derive(Clone, Copy, PartialEq, Eq, Debug, clap::ValueEnum)]
+pub enum CurveArg {
+    /// The basic Magic Formula curve of each sweep.
+    Magic,
+    /// A polynomial of --order per sweep.
+    Poly,
 }
 
 #[derive(Args)]
@@ -79,10 +95,55 @@ pub struct CompareArgs {
     pub png: bool,
 }
 
-fn load_models(files: &[PathBuf]) -> Result<Vec<kingpin_mf::MagicFormula>> {
+/// A `.tir` file is a Magic Formula tyre; any other file is test data, made into a tyre of its
+/// per-sweep curves at the condition asked (nearest pressure and inclination).
+/// Each model with, for a tyre of test data, its measured load levels.
+type Loaded = (Box<dyn TireModel>, Option<Vec<f64>>);
+
+fn load_models(files: &[PathBuf], a: &SweepArgs) -> Result<Vec<Loaded>> {
     files
         .iter()
-        .map(|f| kingpin_mf::MagicFormula::from_file(f).map_err(anyhow::Error::from))
+        .map(|f| -> Result<Loaded> {
+            let is_tir = f.extension().is_some_and(|e| e.eq_ignore_ascii_case("tir"));
+            if is_tir {
+                return Ok((Box::new(kingpin_mf::MagicFormula::from_file(f).map_err(anyhow::Error::from)?), None));
+            }
+            let run = crate::data::read(f, &crate::DataIn::default())?;
+            let seg = kingpin_data::segment::segment(&run, &kingpin_data::segment::SegmentOptions::default());
+            let (choice, order) = match a.curve {
+                CurveArg::Magic => (kingpin_fit::sweep::CurveChoice::Magic, None),
+                CurveArg::Poly => {
+                    if !(1..=15).contains(&a.order) {
+                        bail!("--order must be 1 to 15, got {}", a.order);
+                    }
+                    (kingpin_fit::sweep::CurveChoice::Poly, Some(a.order))
+                }
+            };
+            let fits = kingpin_fit::sweep::fit_sweeps(&run, &seg, order, false);
+            let radius = kingpin_fit::mf::unloaded_radius_from_data(&[&run]).unwrap_or(0.25);
+            let name = f
+                .file_name()
+                .map_or_else(|| f.display().to_string(), |n| n.to_string_lossy().into_owned());
+            let t = kingpin_fit::sweep::SweepTyre::from_sweeps(
+                &name,
+                &fits,
+                &seg,
+                choice,
+                a.pressure_kpa.map(|p| p * 1e3),
+                Some(a.inclination_deg / DEG),
+                radius,
+            )
+            .with_context(|| {
+                format!(
+                    "{}: no slip-angle sweeps at the condition asked (pressure {}, inclination {} deg)",
+                    f.display(),
+                    a.pressure_kpa.map_or("the median".into(), |p| format!("{p} kPa")),
+                    a.inclination_deg
+                )
+            })?;
+            let loads = t.loads();
+            Ok((Box::new(t), Some(loads)))
+        })
         .collect()
 }
 
@@ -121,15 +182,21 @@ fn spec(a: &SweepArgs, first: &dyn TireModel) -> Result<Spec> {
     Ok(s)
 }
 
-fn compute(files: &[PathBuf], a: &SweepArgs) -> Result<(Spec, Vec<Characteristics>)> {
-    let models = load_models(files)?;
-    let s = spec(a, &models[0])?;
+fn compute(files: &[PathBuf], a: &SweepArgs) -> Result<(Spec, Vec<Characteristics>, f64)> {
+    let models = load_models(files, a)?;
+    let mut s = spec(a, models[0].0.as_ref())?;
+    if a.loads.is_empty() {
+        // a tyre of test data first: its measured loads
+        if let Some(l) = &models[0].1 {
+            s.loads.clone_from(l);
+        }
+    }
     let chars = models
         .iter()
         .zip(files)
-        .map(|(m, f)| characteristics(m, &s).with_context(|| format!("{}: characteristics", f.display())))
+        .map(|((m, _), f)| characteristics(m.as_ref(), &s).with_context(|| format!("{}: characteristics", f.display())))
         .collect::<Result<Vec<_>>>()?;
-    Ok((s, chars))
+    Ok((s, chars, models[0].0.nominal_load()))
 }
 
 fn print_table(c: &Characteristics) {
@@ -207,7 +274,7 @@ fn inputs(files: &[PathBuf], s: &Spec) -> Vec<(String, String)> {
 }
 
 pub fn analyze(a: AnalyzeArgs) -> Result<i32> {
-    let (s, chars) = compute(&a.files, &a.sweep)?;
+    let (s, chars, _) = compute(&a.files, &a.sweep)?;
     if a.json {
         let v = json!({
             "spec": s,
@@ -264,11 +331,11 @@ fn weights(specs: &[String]) -> Result<Vec<(Criterion, f64)>> {
 
 pub fn compare(a: CompareArgs) -> Result<i32> {
     let w = weights(&a.weights)?;
-    let (s, chars) = compute(&a.files, &a.sweep)?;
+    let (s, chars, nominal) = compute(&a.files, &a.sweep)?;
     let load = match a.load {
         Some(l) if l.is_finite() && l > 0.0 => l,
         Some(l) => bail!("--load must be a positive load in N, got {l}"),
-        None => load_models(&a.files[..1])?[0].nominal_load(),
+        None => nominal,
     };
     let ranked = rank(&chars, load, &w);
     if a.json {

@@ -327,3 +327,42 @@ fn doe_runs_the_seed_design_and_fits_the_surface() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Test data analysed directly (seed 001's route: per-sweep curves, then the characteristics):
+/// a virtual run of a known tyre gives that tyre's numbers back.
+#[test]
+fn analyze_reads_test_data_through_per_sweep_curves() {
+    let truth = root().join("tests/fixtures/ttc/truth_fsae_10in.tir").display().to_string();
+    let dir = tmp("data");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let dat = dir.join("v.dat").display().to_string();
+    kingpin()
+        .args(["synth", &truth, "-o", &dat, "--loads", "400,800,1200", "--inclinations-deg", "0"])
+        .assert()
+        .success();
+    let v = json_of(&["analyze", &dat, &truth, "--json"]);
+    let (data, model) = (&v["tyres"][0], &v["tyres"][1]);
+    assert!(data["name"]
+        .as_str()
+        .is_some_and(|n| n.contains("v.dat") && n.contains("Magic Formula curve")));
+    let loads = data["loads"].as_array().expect("loads");
+    assert_eq!(loads.len(), 3, "the measured loads");
+    for (a, b) in loads.iter().zip(model["loads"].as_array().expect("loads")) {
+        let rel = |k: &str| (a[k].as_f64().expect(k) - b[k].as_f64().expect(k)) / b[k].as_f64().expect(k);
+        // (the basic curve is symmetric in shape; this tyre's Ey is not: a few per cent)
+        assert!(rel("fy_peak").abs() < 0.03, "{a} vs {b}");
+        assert!(rel("cornering_stiffness").abs() < 0.02, "{a} vs {b}");
+        // one condition's curves know no camber and no moments: not numbers, not zeros
+        assert!(a["camber_stiffness"].is_null() && a["mz_peak"].is_null(), "{a}");
+    }
+    // the polynomial route works too, and bad orders are refused
+    let p = json_of(&["analyze", &dat, "--curve", "poly", "--order", "6", "--json"]);
+    assert!(p["tyres"][0]["name"].as_str().is_some_and(|n| n.contains("polynomial")));
+    kingpin()
+        .args(["analyze", &dat, "--curve", "poly", "--order", "0"])
+        .assert()
+        .code(2);
+    let o = kingpin().args(["analyze", &dat, "--pressure-kpa", "150"]).assert().code(2);
+    assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("no slip-angle sweeps at the condition"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

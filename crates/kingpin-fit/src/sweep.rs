@@ -29,6 +29,8 @@ pub struct SweepFit {
     pub stiffness_at_zero: f64,
     /// Largest |y| of the curve over the sweep's range and the slip where it occurs.
     pub peak: (f64, f64),
+    /// The swept variable's range in the sweep (lowest, highest).
+    pub range: (f64, f64),
     /// Quality of the curve against the sweep.
     pub quality: Quality,
     /// Whether the curve fit converged.
@@ -73,9 +75,211 @@ pub fn fit_sweeps(run: &Run, seg: &Segmentation, poly_order: Option<usize>, incl
                 poly: poly_order.and_then(|o| Poly::fit(x, y, o)),
                 stiffness_at_zero: magic.derivative(0.0),
                 peak,
+                range: (lo, hi),
                 quality: quality(y, |i| magic.eval(x[i])),
                 converged: rep.termination.converged(),
             })
         })
         .collect()
+}
+
+/// Which per-sweep curve a [`SweepTyre`] uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum CurveChoice {
+    /// The polynomial of each sweep (seed 001's polyfit); needs the sweeps fitted with an order.
+    Poly,
+    /// The basic Magic Formula curve of each sweep.
+    Magic,
+}
+
+/// A load level, its curve and the slip range the curve holds for.
+type LoadCurve = (f64, Curve, (f64, f64));
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+enum Curve {
+    Poly(Poly),
+    Magic(MagicCurve),
+}
+
+impl Curve {
+    fn eval(&self, x: f64, range: (f64, f64)) -> f64 {
+        // a polynomial is only meaningful over the sweep it was fitted to
+        let x = x.clamp(range.0, range.1);
+        match self {
+            Curve::Poly(p) => p.eval(x),
+            Curve::Magic(m) => m.eval(x),
+        }
+    }
+}
+
+/// A tyre made of the per-sweep curves of one test condition (pressure and inclination): Fy
+/// against slip angle and Fx against slip ratio at each measured load, interpolated linearly in
+/// load (proportionally to the load below the lowest, linearly extrapolated above the highest).
+/// This is the model seed 001 reads its characteristics off; it implements `TireModel`, so the
+/// characteristics module treats it like any other tyre.
+///
+/// It knows no moments (they come out NaN), no combined slip (Fy uses the slip angle only, Fx
+/// the slip ratio only), no camber or pressure sensitivity (one condition), and holds each curve
+/// at its end value outside the slip range the sweep covered.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepTyre {
+    /// Name (the source and the condition).
+    pub name: String,
+    /// The condition's pressure [Pa] and inclination [rad].
+    pub pressure_pa: f64,
+    /// Inclination [rad].
+    pub inclination_rad: f64,
+    lateral: Vec<LoadCurve>,
+    longitudinal: Vec<LoadCurve>,
+    radius: f64,
+}
+
+impl SweepTyre {
+    /// From the sweep fits of a run: the sweeps (not warm-ups) within 3 kPa and 0.3 deg of the
+    /// condition asked (default: the median pressure of the slip-angle sweeps and the inclination
+    /// nearest zero), one per load level (the first). None if no slip-angle sweep matches, or
+    /// with `Poly` when the sweeps carry no polynomial.
+    pub fn from_sweeps(
+        name: &str,
+        sweeps: &[SweepFit],
+        seg: &Segmentation,
+        choice: CurveChoice,
+        pressure: Option<f64>,
+        inclination: Option<f64>,
+        radius: f64,
+    ) -> Option<SweepTyre> {
+        let lat: Vec<&SweepFit> = sweeps
+            .iter()
+            .filter(|f| f.swept == Swept::SlipAngle && f.kind != Kind::Warmup)
+            .collect();
+        let mut ps: Vec<f64> = lat.iter().map(|f| f.pressure_pa).collect();
+        ps.sort_by(f64::total_cmp);
+        let p = pressure.or_else(|| ps.get(ps.len() / 2).copied())?;
+        let g = inclination.unwrap_or_else(|| {
+            lat.iter()
+                .map(|f| f.inclination_rad)
+                .min_by(|a, b| a.abs().total_cmp(&b.abs()))
+                .unwrap_or(0.0)
+        });
+        let at = |f: &&SweepFit| (f.pressure_pa - p).abs() < 3000.0 && (f.inclination_rad - g).abs() < 0.3f64.to_radians();
+        let pick = |fits: Vec<&SweepFit>| -> Option<Vec<LoadCurve>> {
+            let mut out: Vec<LoadCurve> = Vec::new();
+            for f in fits.into_iter().filter(at) {
+                if out.iter().any(|(l, _, _)| (l - f.load_n).abs() < 0.05 * f.load_n.abs().max(1.0)) {
+                    continue;
+                }
+                let curve = match choice {
+                    CurveChoice::Poly => Curve::Poly(f.poly.clone()?),
+                    CurveChoice::Magic => Curve::Magic(f.magic),
+                };
+                let range = match &curve {
+                    Curve::Poly(p) => (p.shift - p.scale, p.shift + p.scale),
+                    Curve::Magic(_) => f.range,
+                };
+                out.push((f.load_n, curve, range));
+            }
+            out.sort_by(|a, b| a.0.total_cmp(&b.0));
+            Some(out)
+        };
+        let lateral = pick(lat)?;
+        if lateral.is_empty() {
+            return None;
+        }
+        let longitudinal = pick(
+            sweeps
+                .iter()
+                .filter(|f| {
+                    f.swept == Swept::SlipRatio && f.kind != Kind::Warmup && seg.segments[f.segment].fixed_slip.abs() < 0.5f64.to_radians()
+                })
+                .collect(),
+        )
+        .unwrap_or_default();
+        Some(SweepTyre {
+            name: format!(
+                "{name} ({} sweeps, {:.1} kPa, IA {:.1} deg)",
+                match choice {
+                    CurveChoice::Poly => "polynomial",
+                    CurveChoice::Magic => "Magic Formula curve",
+                },
+                p / 1e3,
+                g.to_degrees() + 0.0
+            ),
+            pressure_pa: p,
+            inclination_rad: g,
+            lateral,
+            longitudinal,
+            radius,
+        })
+    }
+
+    /// The measured load levels of the lateral sweeps [N].
+    pub fn loads(&self) -> Vec<f64> {
+        self.lateral.iter().map(|l| l.0).collect()
+    }
+
+    fn interpolate(curves: &[LoadCurve], fz: f64, x: f64) -> f64 {
+        match curves.len() {
+            0 => f64::NAN,
+            1 => curves[0].1.eval(x, curves[0].2) * fz / curves[0].0,
+            n => {
+                if fz <= curves[0].0 {
+                    return curves[0].1.eval(x, curves[0].2) * fz / curves[0].0;
+                }
+                let i = curves.iter().position(|c| c.0 >= fz).unwrap_or(n - 1).max(1);
+                let (a, b) = (&curves[i - 1], &curves[i]);
+                let t = (fz - a.0) / (b.0 - a.0);
+                (1.0 - t) * a.1.eval(x, a.2) + t * b.1.eval(x, b.2)
+            }
+        }
+    }
+}
+
+impl kingpin_tire::TireModel for SweepTyre {
+    fn evaluate(&self, op: &kingpin_tire::OperatingPoint) -> Result<kingpin_tire::TireOutput, kingpin_tire::ModelError> {
+        if !op.is_finite() {
+            return Err(kingpin_tire::ModelError::Other("input is not finite".into()));
+        }
+        Ok(kingpin_tire::TireOutput {
+            fx: Self::interpolate(&self.longitudinal, op.fz, op.kappa),
+            fy: Self::interpolate(&self.lateral, op.fz, op.alpha),
+            fz: op.fz,
+            mx: f64::NAN,
+            my: f64::NAN,
+            mz: f64::NAN,
+            mzr: f64::NAN,
+            trail: f64::NAN,
+            kappa: op.kappa,
+            alpha: op.alpha,
+            gamma: op.gamma,
+            vx: op.vx,
+            p: self.pressure_pa,
+            ..kingpin_tire::TireOutput::default()
+        })
+    }
+    /// Richardson differences in load and slip; NaN for inclination, pressure, speed and turn
+    /// slip, which one condition's curves know nothing about.
+    fn derivative(
+        &self,
+        op: &kingpin_tire::OperatingPoint,
+        wrt: kingpin_tire::Input,
+    ) -> Result<kingpin_tire::TireOutput, kingpin_tire::ModelError> {
+        use kingpin_tire::Input;
+        match wrt {
+            Input::Fz | Input::Alpha | Input::Kappa => kingpin_tire::richardson(self, op, wrt),
+            Input::Gamma | Input::P | Input::Vx | Input::Phit => Ok(kingpin_tire::TireOutput::from_array(&[f64::NAN; 30])),
+        }
+    }
+    fn nominal_load(&self) -> f64 {
+        let l = self.loads();
+        l.get(l.len() / 2).copied().unwrap_or(f64::NAN)
+    }
+    fn nominal_pressure(&self) -> Option<f64> {
+        Some(self.pressure_pa)
+    }
+    fn unloaded_radius(&self) -> f64 {
+        self.radius
+    }
+    fn name(&self) -> String {
+        self.name.clone()
+    }
 }

@@ -77,3 +77,77 @@ fn sweep_curves_recover_stiffness_and_peak() {
         );
     }
 }
+
+/// The per-sweep curves as a tyre (seed 001's polyfit model): its characteristics at the
+/// measured loads match the truth's, and it interpolates between loads.
+#[test]
+fn a_tyre_of_sweep_curves_gives_the_truths_characteristics() {
+    use kingpin_fit::sweep::{CurveChoice, SweepTyre};
+    use kingpin_tire::characteristics::{characteristics, Spec};
+    use kingpin_tire::TireModel;
+    let mf = MagicFormula::from_file(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/tir/simscape__MagicFormula61_Paramerters.tir"),
+    )
+    .expect("fixture");
+    let loads = vec![2000.0, 4000.0, 6000.0, 8000.0];
+    let p = Protocol::cornering(loads.clone(), vec![260e3], vec![0.0, 0.035]);
+    let run = generate(&mf, &p).expect("run");
+    let seg = segment(&run, &SegmentOptions::default());
+    let fits = fit_sweeps(&run, &seg, Some(7), false);
+    let mut spec = Spec::for_model(&mf);
+    spec.loads = loads.clone();
+    spec.pressure = 260e3;
+    spec.speed = p.speed_mps;
+    spec.alpha_max = 11f64.to_radians(); // inside the 12 deg sweeps
+    spec.points = 61;
+    let truth = characteristics(&mf, &spec).expect("truth");
+    for choice in [CurveChoice::Magic, CurveChoice::Poly] {
+        let t = SweepTyre::from_sweeps("virtual", &fits, &seg, choice, None, None, 0.3).expect("sweep tyre");
+        assert_eq!(t.loads().len(), 4, "one sweep per load at zero camber");
+        assert!(t.inclination_rad.abs() < 1e-3 && (t.pressure_pa - 260e3).abs() < 3000.0);
+        let ch = characteristics(&t, &spec).expect("characteristics");
+        for (a, b) in ch.loads.iter().zip(&truth.loads) {
+            let (dp, dc) = (
+                (a.fy_peak - b.fy_peak) / b.fy_peak,
+                (a.cornering_stiffness - b.cornering_stiffness) / b.cornering_stiffness,
+            );
+            eprintln!("{choice:?} Fz {:.0}: peak {dp:+.4}, C_alpha {dc:+.4}", a.load);
+            // (a polynomial's wiggle overshoots the flat top by a few per cent)
+            let ptol = if choice == CurveChoice::Magic { 0.01 } else { 0.04 };
+            assert!(dp.abs() < ptol, "{choice:?} Fz {}: peak {} vs {}", a.load, a.fy_peak, b.fy_peak);
+            // a 7th-order polynomial through the whole sweep flattens the slope at zero (seed 001's
+            // polyfit; see the --model poly table): the Magic curve is the one to trust there
+            let tol = if choice == CurveChoice::Magic { 0.02 } else { 0.25 };
+            assert!(
+                dc.abs() < tol,
+                "{choice:?} Fz {}: C_alpha {} vs {}",
+                a.load,
+                a.cornering_stiffness,
+                b.cornering_stiffness
+            );
+            assert!(a.mz_peak.is_nan(), "no moments in a sweep-curve tyre");
+        }
+        // between loads: linear in load
+        let op = |fz: f64| OperatingPoint {
+            fz,
+            kappa: 0.0,
+            alpha: 0.05,
+            gamma: 0.0,
+            phit: 0.0,
+            vx: p.speed_mps,
+            p: 0.0,
+        };
+        let l = t.loads();
+        let (a, b, m) = (
+            t.evaluate(&op(l[1])).expect("e").fy,
+            t.evaluate(&op(l[2])).expect("e").fy,
+            t.evaluate(&op(0.5 * (l[1] + l[2]))).expect("e").fy,
+        );
+        assert!((m - 0.5 * (a + b)).abs() < 1e-9 * a.abs());
+        // below the lowest load: proportional to load
+        let (l0, h) = (t.evaluate(&op(l[0])).expect("e").fy, t.evaluate(&op(0.5 * l[0])).expect("e").fy);
+        assert!((h - 0.5 * l0).abs() < 1e-9 * l0.abs());
+    }
+    // a condition with no sweeps: none
+    assert!(SweepTyre::from_sweeps("virtual", &fits, &seg, CurveChoice::Magic, Some(100e3), None, 0.3).is_none());
+}

@@ -432,6 +432,10 @@ pub fn peak(f: &dyn Fn(f64) -> Result<f64, ModelError>, lo: f64, hi: f64, n: usi
         }
     }
     let i = best.0;
+    if !best.1.is_finite() {
+        // nothing to maximise (a model without this quantity gives NaN)
+        return Ok((f64::NAN, f64::NAN, false));
+    }
     if i == n - 1 {
         return Ok((hi, best.1, false));
     }
@@ -584,6 +588,8 @@ mod tests {
         assert_eq!((x, v, inside), (1.0, 1f64.atan(), false));
         let (x, _, inside) = peak(&|x: f64| Ok(-(x - 0.3).powi(2)), 0.0, 1.0, 11).unwrap();
         assert!((x - 0.3).abs() < 1e-8 && inside);
+        let (x, v, inside) = peak(&|_| Ok(f64::NAN), 0.0, 1.0, 11).unwrap();
+        assert!(x.is_nan() && v.is_nan() && !inside);
         let i = integrate(&|x: f64| Ok(x.powi(15)), 0.0, 2.0).unwrap();
         assert!((i - 2f64.powi(16) / 16.0).abs() < 1e-10);
     }
