@@ -1,0 +1,229 @@
+//! Steady-state lateral load transfer and the peak lateral acceleration.
+//!
+//! Two forms, both named in results:
+//! * [`seed`]: seed 001, equations (1)-(5): M_roll = Ay m h, theta = M_roll / (K_f + K_r),
+//!   Fz = rho m g / 2 +- theta K_f / t_f, Ay = (Fy_r + Fy_l) / (rho m). h is the CG height above
+//!   the roll axis; the front axle only; no geometric (roll-centre) transfer.
+//! * [`milliken`]: Milliken & Milliken, *Race Car Vehicle Dynamics* (1995), ch. 16, level ground:
+//!   dW_F = Ay W / t_F [H K_F / (K_F + K_R) + (b / L) z_RF], dW_R = Ay W / t_R [H K_R / (K_F + K_R)
+//!   + (a / L) z_RR], roll gradient -W H / (K_F + K_R); with the unsprung masses' own transfer
+//!   m_u Ay z_u / t added per axle when given.
+//!
+//! Units SI: masses kg, lengths m, roll stiffnesses N m/rad, accelerations m/s^2.
+
+use kingpin_tire::characteristics::peak;
+use kingpin_tire::{ModelError, OperatingPoint, TireModel};
+use serde::{Deserialize, Serialize};
+
+/// Standard gravity [m/s^2].
+pub const G: f64 = 9.80665;
+
+/// What the load-transfer forms need of a vehicle.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Chassis {
+    /// Total mass with driver [kg].
+    pub mass: f64,
+    /// Fraction of the weight on the front axle [-].
+    pub front_fraction: f64,
+    /// Wheelbase [m].
+    pub wheelbase: f64,
+    /// Front track [m].
+    pub track_front: f64,
+    /// Rear track [m].
+    pub track_rear: f64,
+    /// CG height above ground [m].
+    pub cg_height: f64,
+    /// Front roll-centre height [m].
+    pub roll_centre_front: f64,
+    /// Rear roll-centre height [m].
+    pub roll_centre_rear: f64,
+    /// Front roll stiffness [N m/rad].
+    pub roll_stiffness_front: f64,
+    /// Rear roll stiffness [N m/rad].
+    pub roll_stiffness_rear: f64,
+    /// Front unsprung mass, both wheels [kg] (0: none).
+    pub unsprung_front: f64,
+    /// Rear unsprung mass, both wheels [kg].
+    pub unsprung_rear: f64,
+    /// Height of the unsprung masses' centres [m].
+    pub unsprung_height: f64,
+}
+
+/// Wheel loads of one axle in a turn.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AxleLoads {
+    /// Outer wheel load [N].
+    pub outer: f64,
+    /// Inner wheel load [N].
+    pub inner: f64,
+    /// Load transferred from inner to outer [N].
+    pub transfer: f64,
+}
+
+/// The CG height above the roll axis at the CG (the roll axis interpolated between the roll
+/// centres at the CG's position along the wheelbase).
+pub fn roll_arm(c: &Chassis) -> f64 {
+    let a = c.wheelbase * (1.0 - c.front_fraction); // CG to front axle
+    c.cg_height - (c.roll_centre_front + (c.roll_centre_rear - c.roll_centre_front) * a / c.wheelbase)
+}
+
+/// Seed 001 (1)-(4): the front wheel loads at lateral acceleration `ay`, with the roll arm `h`
+/// (CG above the roll axis).
+pub fn seed(c: &Chassis, h: f64, ay: f64) -> AxleLoads {
+    let m_roll = ay * c.mass * h; // (1)
+    let theta = m_roll / (c.roll_stiffness_front + c.roll_stiffness_rear); // (2)
+    let half = 0.5 * c.front_fraction * c.mass * G;
+    let dw = theta * c.roll_stiffness_front / c.track_front; // (3), (4)
+    AxleLoads {
+        outer: half + dw,
+        inner: half - dw,
+        transfer: dw,
+    }
+}
+
+/// Milliken's form: front and rear axle loads at lateral acceleration `ay`.
+pub fn milliken(c: &Chassis, ay: f64) -> (AxleLoads, AxleLoads, f64) {
+    let w = c.mass * G;
+    let (kf, kr) = (c.roll_stiffness_front, c.roll_stiffness_rear);
+    let a = c.wheelbase * (1.0 - c.front_fraction);
+    let b = c.wheelbase - a;
+    let h = roll_arm(c);
+    let ms = c.mass - c.unsprung_front - c.unsprung_rear;
+    // sprung mass: elastic share through the springs, geometric share through the roll centres
+    let ws = ms * G;
+    let (gf, gr) = (ay / G, ay / G);
+    let mut dwf = gf * ws / c.track_front * (h * kf / (kf + kr) + b / c.wheelbase * c.roll_centre_front);
+    let mut dwr = gr * ws / c.track_rear * (h * kr / (kf + kr) + a / c.wheelbase * c.roll_centre_rear);
+    dwf += c.unsprung_front * ay * c.unsprung_height / c.track_front;
+    dwr += c.unsprung_rear * ay * c.unsprung_height / c.track_rear;
+    let roll_gradient = -ws * h / (kf + kr); // rad per g
+    let f = 0.5 * w * c.front_fraction;
+    let r = 0.5 * w * (1.0 - c.front_fraction);
+    (
+        AxleLoads {
+            outer: f + dwf,
+            inner: f - dwf,
+            transfer: dwf,
+        },
+        AxleLoads {
+            outer: r + dwr,
+            inner: r - dwr,
+            transfer: dwr,
+        },
+        roll_gradient,
+    )
+}
+
+/// The peak steady-state lateral acceleration by seed 001's iteration: loads from (1)-(4) at
+/// the current Ay, each front wheel's peak lateral force at its load and inclination from the
+/// tyre model, Ay = (Fy_outer + Fy_inner) / (rho m) (5), until Ay changes by less than 1e-9
+/// relative. Returns (Ay, loads, peak forces (outer, inner)).
+pub fn peak_ay_seed(
+    c: &Chassis,
+    h: f64,
+    tyre: &dyn TireModel,
+    inclination: f64,
+    speed: f64,
+) -> Result<(f64, AxleLoads, (f64, f64)), ModelError> {
+    let fy_peak = |fz: f64| -> Result<f64, ModelError> {
+        if fz <= 0.0 {
+            return Ok(0.0);
+        }
+        let f = |a: f64| {
+            tyre.evaluate(&OperatingPoint {
+                fz,
+                kappa: 0.0,
+                alpha: a,
+                gamma: inclination,
+                phit: 0.0,
+                vx: speed,
+                p: 0.0,
+            })
+            .map(|o| -o.fy)
+        };
+        Ok(peak(&f, 0.0, 25f64.to_radians(), 101)?.1)
+    };
+    let mut ay = G;
+    for _ in 0..200 {
+        let l = seed(c, h, ay);
+        let (fo, fi) = (fy_peak(l.outer)?, fy_peak(l.inner.max(0.0))?);
+        let next = (fo + fi) / (c.front_fraction * c.mass); // (5)
+        if (next - ay).abs() <= 1e-9 * next.abs() {
+            return Ok((next, seed(c, h, next), (fo, fi)));
+        }
+        ay = next;
+    }
+    Err(ModelError::Other(
+        "peak lateral acceleration: the iteration did not settle in 200 steps".into(),
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const LB: f64 = 0.453_592_37; // kg
+    const FT: f64 = 0.3048; // m
+    const LBF_FT_PER_DEG: f64 = 4.448_221_615_260_5 * 0.3048 * 180.0 / std::f64::consts::PI; // N m/rad
+
+    /// Reference case S4 (Milliken ch. 16): 538.3 lb front and 481.7 lb rear at 1 g, the moment
+    /// check dW_F tF + dW_R tR = W h, the roll gradient -1.785 deg/g.
+    #[test]
+    fn milliken_case_s4() {
+        let c = Chassis {
+            mass: 3400.0 * LB,
+            front_fraction: 2040.0 / 3400.0,
+            wheelbase: 9.5 * FT,
+            track_front: 5.0 * FT,
+            track_rear: 5.0 * FT,
+            cg_height: 1.5 * FT,
+            roll_centre_front: 0.25 * FT,
+            roll_centre_rear: 0.625 * FT,
+            roll_stiffness_front: 1222.0 * LBF_FT_PER_DEG,
+            roll_stiffness_rear: 873.0 * LBF_FT_PER_DEG,
+            unsprung_front: 0.0,
+            unsprung_rear: 0.0,
+            unsprung_height: 0.0,
+        };
+        // H = 1.1 ft: the roll axis at the CG is 0.4 ft high
+        assert!((roll_arm(&c) / FT - 1.1).abs() < 1e-12);
+        let (f, r, grad) = milliken(&c, G);
+        let lbf = |n: f64| n / (LB * G);
+        assert_eq!((lbf(f.transfer) * 10.0).round() / 10.0, 538.3);
+        assert_eq!((lbf(r.transfer) * 10.0).round() / 10.0, 481.7);
+        let moment = lbf(f.transfer) * 5.0 + lbf(r.transfer) * 5.0;
+        assert!((moment - 3400.0 * 1.5).abs() < 1e-9, "{moment}");
+        // the roll gradient, rad per g, in deg/g
+        assert_eq!((grad.to_degrees() * 1000.0).round() / 1000.0, -1.785);
+        assert!((f.outer + f.inner - 2040.0 * LB * G).abs() < 1e-9);
+    }
+
+    /// Seed 001 Table 4: the front loads 1046 / 106.52 N and forces 2258 / 245.3 N satisfy
+    /// equation (5) at the published Ay (21.31 m/s^2): rho m = (Fz_o + Fz_i) / g.
+    #[test]
+    fn seed_table_4_is_consistent_with_equation_5() {
+        let (fzo, fzi, fyo, fyi): (f64, f64, f64, f64) = (1046.0, 106.52, 2258.0, 245.3);
+        let rho_m = (fzo + fzi) / 9.81;
+        let ay = (fyo + fyi) / rho_m;
+        assert!((ay - 21.312).abs() < 0.01, "{ay}");
+        // and (3)-(4) split the axle load symmetrically about rho m g / 2
+        let c = Chassis {
+            mass: rho_m / 0.5,
+            front_fraction: 0.5,
+            wheelbase: 1.53,
+            track_front: 1.2,
+            track_rear: 1.2,
+            cg_height: 0.3,
+            roll_centre_front: 0.0,
+            roll_centre_rear: 0.0,
+            roll_stiffness_front: 30_000.0,
+            roll_stiffness_rear: 30_000.0,
+            unsprung_front: 0.0,
+            unsprung_rear: 0.0,
+            unsprung_height: 0.0,
+        };
+        let l = seed(&c, 0.3, ay);
+        assert!((l.outer + l.inner - 0.5 * c.mass * G).abs() < 1e-9);
+        assert!(l.outer > l.inner);
+    }
+}
