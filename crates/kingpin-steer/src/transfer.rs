@@ -5,9 +5,9 @@
 //!   Fz = rho m g / 2 +- theta K_f / t_f, Ay = (Fy_r + Fy_l) / (rho m). h is the CG height above
 //!   the roll axis; the front axle only; no geometric (roll-centre) transfer.
 //! * [`milliken`]: Milliken & Milliken, *Race Car Vehicle Dynamics* (1995), ch. 16, level ground:
-//!   dW_F = Ay W / t_F [H K_F / (K_F + K_R) + (b / L) z_RF], dW_R = Ay W / t_R [H K_R / (K_F + K_R)
-//!   + (a / L) z_RR], roll gradient -W H / (K_F + K_R); with the unsprung masses' own transfer
-//!   m_u Ay z_u / t added per axle when given.
+//!   dW_F = Ay W / t_F [H K_F / (K_F + K_R) + (b / L) z_RF], dW_R = Ay W / t_R [H K_R /
+//!   (K_F + K_R) plus (a / L) z_RR], roll gradient -W H / (K_F + K_R); with the unsprung masses'
+//!   own transfer m_u Ay z_u / t added per axle when given (W is then the sprung weight).
 //!
 //! Units SI: masses kg, lengths m, roll stiffnesses N m/rad, accelerations m/s^2.
 
