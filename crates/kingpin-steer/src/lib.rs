@@ -16,4 +16,5 @@
 
 pub mod ackermann;
 pub mod geometry;
+pub mod kinematics;
 pub mod transfer;
