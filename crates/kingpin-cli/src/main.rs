@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 mod data;
 mod doe;
 mod fitreport;
+mod steer;
 mod tyre;
 
 #[derive(Parser)]
@@ -85,6 +86,16 @@ full-factorial | latin-hypercube (points, seed) | central-composite (alpha, cent
 alpha_mz_peak | steer_moment_peak | alpha_steer_peak | steer_peak_ratio, goal = max | min |\n\
 target (with target = value). A quadratic response surface is fitted to every response.")]
     Doe(doe::DoeArgs),
+    /// Steering geometry of a vehicle: kinematics from hardpoints, Ackermann, load transfer, the toe the tyres ask for.
+    #[command(
+        after_help = "Example:\n  kingpin steer examples/vehicles/fsae.toml --report steer/\n  kingpin steer examples/vehicles/passenger.toml --json\n\n\
+Static kingpin geometry (castor, kingpin inclination, trails, offsets, scrub radius), bump and\n\
+roll steer, the Ackermann curve over the rack travel with percent Ackermann by definitions A,\n\
+B and C (named in the output), load transfer (Milliken) and the peak lateral acceleration by\n\
+seed 001's iteration with the tyre, and the toe difference the tyres ask for over the radius\n\
+range against the linkage, with the static toe that meets it best."
+    )]
+    Steer(steer::SteerArgs),
 }
 
 #[derive(Args, Default)]
@@ -313,6 +324,7 @@ fn main() {
         Command::Analyze(a) => tyre::analyze(a),
         Command::Compare(a) => tyre::compare(a),
         Command::Doe(a) => doe::run(a),
+        Command::Steer(a) => steer::run(a),
     };
     match result {
         Ok(code) => std::process::exit(code),

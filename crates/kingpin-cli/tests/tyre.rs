@@ -366,3 +366,70 @@ fn analyze_reads_test_data_through_per_sweep_curves() {
     assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("no slip-angle sweeps at the condition"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn steer_reports_geometry_ackermann_transfer_and_toe_need() {
+    let pass = root().join("examples/vehicles/passenger.toml").display().to_string();
+    let v = json_of(&["steer", &pass, "--json"]);
+    let k = &v["static_left"]["kingpin"];
+    let mm = |x: &serde_json::Value| (x.as_f64().expect("num") * 1e5).round() / 100.0;
+    let deg = |x: &serde_json::Value| (x.as_f64().expect("num").to_degrees() * 100.0).round() / 100.0;
+    // reference case S1 through the whole chain (file, Lotus axes, mirroring to the left side)
+    assert_eq!(deg(&k["castor"]), 16.22);
+    assert_eq!(deg(&k["kingpin_inclination"]), 9.75);
+    assert_eq!(mm(&k["castor_trail_ground"]), 76.31);
+    assert_eq!(mm(&k["scrub_radius"]), 50.13);
+    assert_eq!(mm(&k["kingpin_offset_hub"]), 98.13);
+    // the Ackermann curve: both wheels steer left, the inner more than the outer here
+    let ack = v["ackermann"].as_array().expect("ackermann");
+    assert!(ack.len() > 50);
+    let last = ack.last().expect("last");
+    assert!(last["inner"].as_f64() > last["outer"].as_f64() && last["outer"].as_f64() > Some(0.0));
+    assert_eq!(last["percent"].as_array().expect("pct").len(), 3);
+    // load transfer and the peak lateral acceleration
+    assert!(v["transfer_1g"][0].as_f64().expect("f") > 0.0);
+    let ay = v["peak_ay"][0].as_f64().expect("ay");
+    assert!(ay > 5.0 && ay < 15.0, "{ay}");
+    assert_eq!(v["toe"].as_array().expect("toe").len(), 15);
+    // the FSAE example has seed 001's angles and trail
+    let f = json_of(&["steer", &root().join("examples/vehicles/fsae.toml").display().to_string(), "--json"]);
+    let k = &f["static_left"]["kingpin"];
+    assert_eq!(deg(&k["castor"]), 2.87);
+    assert_eq!(deg(&k["kingpin_inclination"]), 8.75);
+    assert!((mm(&k["mechanical_trail"]) - 9.8).abs() < 0.05);
+    // a report, and bad vehicles
+    let dir = tmp("steer");
+    kingpin()
+        .args(["steer", &pass, "--report", dir.to_str().expect("dir")])
+        .assert()
+        .success();
+    let html = std::fs::read_to_string(dir.join("index.html")).expect("html");
+    for needle in [
+        "Bump steer",
+        "Roll steer",
+        "Ackermann curve",
+        "Percent Ackermann by definition",
+        "Toe difference the tyres ask for",
+    ] {
+        assert!(html.contains(needle), "{needle}");
+    }
+    let text = std::fs::read_to_string(&pass)
+        .expect("vehicle")
+        .replace("../../tests", &root().join("tests").display().to_string());
+    let bad = dir.join("bad.toml");
+    for (t, msg) in [
+        (text.replace("hardpoint_unit = \"mm\"", "hardpoint_unit = \"in\""), "not mm or m"),
+        (text.replace("total_kg = 1400.0", "total_kg = -1.0"), "mass.total_kg"),
+        (text.replace("wheelbase_m = 2.6\n", ""), "wheelbase_m"),
+        (
+            text.replace("tie_outer = [125.0, 545.0, -35.0]", "tie_outer = [125.0, 545.0, -35.0]\ncolour = 1"),
+            "colour",
+        ),
+    ] {
+        std::fs::write(&bad, t).expect("write");
+        let o = kingpin().args(["steer", bad.to_str().expect("bad")]).assert().code(2);
+        let err = String::from_utf8_lossy(&o.get_output().stderr).to_string();
+        assert!(err.contains(msg) && err.contains("bad.toml"), "{msg}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

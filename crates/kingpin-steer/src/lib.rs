@@ -18,3 +18,4 @@ pub mod ackermann;
 pub mod geometry;
 pub mod kinematics;
 pub mod transfer;
+pub mod vehicle;
