@@ -117,6 +117,11 @@ fn print_summary(v: &Vehicle, r: &SteerReport) {
         fys.0,
         fys.1
     );
+    let m = &r.peak_ay_milliken;
+    println!(
+        "  peak lateral acceleration (Milliken, both axles): {:.3} m/s^2, limited by the {} axle (capacities {:.3} / {:.3} m/s^2)",
+        m.ay, m.limiting_axle, m.capacity.0, m.capacity.1
+    );
     println!("  toe the tyres ask for at that acceleration (outer minus inner steer) against the linkage:");
     println!("    {:>6} {:>10} {:>10} {:>10}", "R m", "Ack. deg", "need deg", "link deg");
     for t in &r.toe {

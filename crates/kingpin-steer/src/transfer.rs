@@ -158,6 +158,66 @@ pub fn peak_ay_seed(
     ))
 }
 
+/// The peak lateral acceleration with Milliken's transfer on both axles (the same tyre front
+/// and rear): at each Ay, each axle's capacity is (Fy_outer + Fy_inner) / (axle mass), and the
+/// next Ay is the smaller one; the axle that sets it is the limiting one.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PeakAy {
+    /// Peak lateral acceleration [m/s^2].
+    pub ay: f64,
+    /// "front" or "rear".
+    pub limiting_axle: &'static str,
+    /// Front wheel loads at the peak.
+    pub front: AxleLoads,
+    /// Rear wheel loads at the peak.
+    pub rear: AxleLoads,
+    /// What each axle could carry at those loads [m/s^2] (front, rear).
+    pub capacity: (f64, f64),
+}
+
+/// Milliken's form of the peak-Ay iteration (see [`PeakAy`]).
+pub fn peak_ay_milliken(c: &Chassis, tyre: &dyn TireModel, inclination: f64, speed: f64) -> Result<PeakAy, ModelError> {
+    let fy_peak = |fz: f64| -> Result<f64, ModelError> {
+        if fz <= 0.0 {
+            return Ok(0.0);
+        }
+        let f = |a: f64| {
+            tyre.evaluate(&OperatingPoint {
+                fz,
+                kappa: 0.0,
+                alpha: a,
+                gamma: inclination,
+                phit: 0.0,
+                vx: speed,
+                p: 0.0,
+            })
+            .map(|o| -o.fy)
+        };
+        Ok(peak(&f, 0.0, 25f64.to_radians(), 101)?.1)
+    };
+    let mut ay = G;
+    for _ in 0..200 {
+        let (f, r, _) = milliken(c, ay);
+        let cf = (fy_peak(f.outer)? + fy_peak(f.inner.max(0.0))?) / (c.front_fraction * c.mass);
+        let cr = (fy_peak(r.outer)? + fy_peak(r.inner.max(0.0))?) / ((1.0 - c.front_fraction) * c.mass);
+        let next = cf.min(cr);
+        if (next - ay).abs() <= 1e-9 * next.abs() {
+            let (f, r, _) = milliken(c, next);
+            return Ok(PeakAy {
+                ay: next,
+                limiting_axle: if cf <= cr { "front" } else { "rear" },
+                front: f,
+                rear: r,
+                capacity: (cf, cr),
+            });
+        }
+        ay = next;
+    }
+    Err(ModelError::Other(
+        "peak lateral acceleration (Milliken): the iteration did not settle in 200 steps".into(),
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -196,6 +256,47 @@ mod tests {
         // the roll gradient, rad per g, in deg/g
         assert_eq!((grad.to_degrees() * 1000.0).round() / 1000.0, -1.785);
         assert!((f.outer + f.inner - 2040.0 * LB * G).abs() < 1e-9);
+    }
+
+    /// A tyre of constant friction mu: each axle carries mu g whatever the transfer (below
+    /// lift-off), so the peak is mu g; with more front roll stiffness the front transfers more
+    /// and, with a load-sensitive tyre, limits.
+    #[test]
+    fn peak_ay_of_a_constant_friction_tyre_is_mu_g() {
+        struct Mu(f64);
+        impl TireModel for Mu {
+            fn evaluate(&self, op: &OperatingPoint) -> Result<kingpin_tire::TireOutput, ModelError> {
+                Ok(kingpin_tire::TireOutput {
+                    fy: -self.0 * op.fz * (10.0 * op.alpha).atan() / (10.0 * 25f64.to_radians()).atan(),
+                    fz: op.fz,
+                    ..Default::default()
+                })
+            }
+            fn nominal_load(&self) -> f64 {
+                3000.0
+            }
+            fn unloaded_radius(&self) -> f64 {
+                0.3
+            }
+        }
+        let c = Chassis {
+            mass: 1200.0,
+            front_fraction: 0.55,
+            wheelbase: 2.6,
+            track_front: 1.5,
+            track_rear: 1.5,
+            cg_height: 0.5,
+            roll_centre_front: 0.05,
+            roll_centre_rear: 0.1,
+            roll_stiffness_front: 60_000.0,
+            roll_stiffness_rear: 40_000.0,
+            unsprung_front: 0.0,
+            unsprung_rear: 0.0,
+            unsprung_height: 0.0,
+        };
+        let p = peak_ay_milliken(&c, &Mu(1.1), 0.0, 20.0).expect("peak");
+        assert!((p.ay - 1.1 * G).abs() < 1e-6 * G, "{p:?}");
+        assert!((p.front.outer + p.front.inner - 0.55 * 1200.0 * G).abs() < 1e-6);
     }
 
     /// Seed 001 Table 4: the front loads 1046 / 106.52 N and forces 2258 / 245.3 N satisfy

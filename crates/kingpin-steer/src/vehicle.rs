@@ -25,7 +25,7 @@
 use crate::ackermann::{percent, toe_need, AckermannDefinition, ToeNeed};
 use crate::geometry::{Axes, Vec3};
 use crate::kinematics::{Corner, KinematicsError, Solver, State};
-use crate::transfer::{milliken, peak_ay_seed, roll_arm, Chassis, G};
+use crate::transfer::{milliken, peak_ay_milliken, peak_ay_seed, roll_arm, Chassis, PeakAy, G};
 use kingpin_tire::characteristics::peak;
 use kingpin_tire::{OperatingPoint, TireModel};
 use serde::{Deserialize, Serialize};
@@ -385,6 +385,9 @@ pub struct AckermannPoint {
     pub ideal_inner: f64,
     /// Turn radius L / tan((inner + outer)/2) to the rear-axle mid-point [m].
     pub radius: f64,
+    /// Steering ratios d(steer)/d(rack) of the inner and outer wheel [rad/m] (central
+    /// differences along the sweep).
+    pub d_steer_d_rack: (f64, f64),
     /// Percent Ackermann by A, B, C (fractions).
     pub percent: [f64; 3],
     /// The same three without the static toe (the linkage's own steer) (fractions).
@@ -411,6 +414,8 @@ pub struct SteerReport {
     /// Peak lateral acceleration by seed 001's iteration [m/s^2], the front loads (outer,
     /// inner) [N] and the peak forces (outer, inner) [N].
     pub peak_ay: (f64, (f64, f64), (f64, f64)),
+    /// The same by Milliken's transfer on both axles, with the limiting axle.
+    pub peak_ay_milliken: PeakAy,
     /// The tyres' toe need over the radius range, and what the linkage gives there.
     pub toe: Vec<ToeRow>,
     /// Static toe-in change that best meets the need (least squares over the radii) [rad], and
@@ -483,9 +488,20 @@ pub fn analyse(v: &Vehicle, tyre: &dyn TireModel) -> Result<SteerReport, Kinemat
             outer,
             ideal_inner: crate::ackermann::ideal_inner(l, t, outer),
             radius: l / (0.5 * (inner + outer)).tan(),
+            d_steer_d_rack: (f64::NAN, f64::NAN),
             percent: pct(inner, outer),
             percent_no_toe: pct(i0, o0),
         });
+    }
+    for i in 0..ackermann.len() {
+        let (a, b) = (i.saturating_sub(1), (i + 1).min(ackermann.len() - 1));
+        if b > a {
+            let dx = ackermann[b].rack - ackermann[a].rack;
+            ackermann[i].d_steer_d_rack = (
+                (ackermann[b].inner - ackermann[a].inner) / dx,
+                (ackermann[b].outer - ackermann[a].outer) / dx,
+            );
+        }
     }
     let steering_ratio = ackermann
         .first()
@@ -493,6 +509,8 @@ pub fn analyse(v: &Vehicle, tyre: &dyn TireModel) -> Result<SteerReport, Kinemat
     let (f1, r1, grad) = milliken(&v.chassis, G);
     let h = roll_arm(&v.chassis);
     let (ay, loads, fys) = peak_ay_seed(&v.chassis, h, tyre, v.inclination, tyre.nominal_speed().unwrap_or(16.7))
+        .map_err(|e| KinematicsError::Geometry(format!("tyre: {e}")))?;
+    let peak_m = peak_ay_milliken(&v.chassis, tyre, v.inclination, tyre.nominal_speed().unwrap_or(16.7))
         .map_err(|e| KinematicsError::Geometry(format!("tyre: {e}")))?;
     // the tyres' need at each radius, at the peak lateral acceleration's loads
     let slip_of_peak = |fz: f64| -> f64 {
@@ -563,6 +581,7 @@ pub fn analyse(v: &Vehicle, tyre: &dyn TireModel) -> Result<SteerReport, Kinemat
         steering_ratio,
         transfer_1g: (f1.transfer, r1.transfer, grad),
         peak_ay: (ay, (loads.outer, loads.inner), fys),
+        peak_ay_milliken: peak_m,
         toe,
         best_toe_change: best,
     })
