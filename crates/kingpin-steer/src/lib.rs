@@ -17,5 +17,6 @@
 pub mod ackermann;
 pub mod geometry;
 pub mod kinematics;
+pub mod loads;
 pub mod transfer;
 pub mod vehicle;

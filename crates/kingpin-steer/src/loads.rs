@@ -1,0 +1,316 @@
+//! Steering loads: the moment of the tyre's wrench about the kingpin axis, its decomposition by
+//! source, the small-angle scalar forms, tie-rod and rack forces, and seed 001's steering torque
+//! chain (Tables 4 to 7) with the places where the paper's numbers disagree with its formulas.
+//!
+//! ## Equations
+//! * Vector form: M_kp = k . [(P - G) x F + M], k the unit steering axis, G a point on it (here
+//!   where it meets the ground), P the contact point, F and M the tyre's forces and moments in
+//!   vehicle axes (the W axis system yawed by the road-wheel steer: W is road-aligned, so camber
+//!   does not rotate it). Each force component and each moment gives its own term: Fx through
+//!   the scrub radius, Fy through the trail, Fz through kingpin inclination and caster (lift and
+//!   jacking), Mx, My, Mz.
+//! * Scalar forms (Gillespie, *Fundamentals of Vehicle Dynamics*, ch. 8; seed 001 Table 5):
+//!   caster moment M_L = Fy r tan(caster); aligning moment about the axis
+//!   M_S = Mz cos(sqrt(kpi^2 + caster^2)).
+//! * Tie-rod force by moment balance about the axis: the force along the tie rod whose moment
+//!   about k cancels M_kp: F = -M_kp / (k . ((T - G) x u)), T the outer tie-rod point, u the unit
+//!   vector from the outer to the inner point. Rack force by virtual work:
+//!   F_rack = -sum_i M_kp,i d(delta_i)/d(rack).
+//!
+//! Signs: ISO vehicle axes; a moment about k is positive when it would turn the wheel to the
+//! left (k points up).
+
+use crate::geometry::Vec3;
+use serde::Serialize;
+
+/// The moment about the kingpin axis and its parts [N m].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct KingpinMoment {
+    /// Total.
+    pub total: f64,
+    /// From Fx (through the scrub radius).
+    pub fx: f64,
+    /// From Fy (through the trail).
+    pub fy: f64,
+    /// From Fz (kingpin inclination and caster).
+    pub fz: f64,
+    /// From Mx.
+    pub mx: f64,
+    /// From My.
+    pub my: f64,
+    /// From Mz.
+    pub mz: f64,
+}
+
+/// The vector form: `k` the unit axis, `g` a point on it, `p` the contact point, `f` and `m`
+/// the tyre's forces and moments at `p` in vehicle axes.
+pub fn kingpin_moment(k: Vec3, g: Vec3, p: Vec3, f: Vec3, m: Vec3) -> KingpinMoment {
+    let k = k.normalize();
+    let r = p - g;
+    let part = |e: Vec3| k.dot(&r.cross(&e));
+    let (fx, fy, fz) = (
+        part(Vec3::new(f.x, 0.0, 0.0)),
+        part(Vec3::new(0.0, f.y, 0.0)),
+        part(Vec3::new(0.0, 0.0, f.z)),
+    );
+    let (mx, my, mz) = (k.x * m.x, k.y * m.y, k.z * m.z);
+    KingpinMoment {
+        total: fx + fy + fz + mx + my + mz,
+        fx,
+        fy,
+        fz,
+        mx,
+        my,
+        mz,
+    }
+}
+
+/// A force or moment in the wheel's W axes (x along the wheel heading on the ground) in vehicle
+/// axes, for a road-wheel steer (yaw) `steer`.
+pub fn wheel_to_vehicle(steer: f64, w: Vec3) -> Vec3 {
+    let (s, c) = steer.sin_cos();
+    Vec3::new(c * w.x - s * w.y, s * w.x + c * w.y, w.z)
+}
+
+/// Seed 001 / Gillespie: caster moment Fy r tan(caster).
+pub fn caster_moment(fy: f64, radius: f64, caster: f64) -> f64 {
+    fy * radius * caster.tan()
+}
+
+/// Seed 001 Table 5: the aligning moment about the steering axis, Mz cos(sqrt(kpi^2 + caster^2)).
+pub fn aligning_about_axis(mz: f64, kpi: f64, caster: f64) -> f64 {
+    mz * (kpi * kpi + caster * caster).sqrt().cos()
+}
+
+/// The tie-rod force (tension positive) that balances `m_kp` about the axis (`k`, `g`), with the
+/// tie rod from `outer` to `inner`.
+pub fn tie_rod_force(m_kp: f64, k: Vec3, g: Vec3, outer: Vec3, inner: Vec3) -> f64 {
+    let u = (inner - outer).normalize();
+    let arm = k.normalize().dot(&(outer - g).cross(&u));
+    -m_kp / arm
+}
+
+/// Rack force by virtual work from each wheel's kingpin moment and d(steer)/d(rack).
+pub fn rack_force(moments_and_ratios: &[(f64, f64)]) -> f64 {
+    -moments_and_ratios.iter().map(|(m, r)| m * r).sum::<f64>()
+}
+
+/// Seed 001 Tables 4 to 7: inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SeedChainInputs {
+    /// Tyre radius r [m].
+    pub radius: f64,
+    /// Caster [rad].
+    pub caster: f64,
+    /// Kingpin inclination [rad].
+    pub kpi: f64,
+    /// Lateral forces (outer, inner) [N].
+    pub fy: (f64, f64),
+    /// Aligning moments (outer, inner) [N m].
+    pub mz: (f64, f64),
+    /// Steering-arm moment arm [m].
+    pub arm: f64,
+    /// Tie-rod force components along the tie rods (outer, inner) [N] (the seed gives them).
+    pub along_tie_rods: (f64, f64),
+    /// Distance from the tie rods to the steering column [m].
+    pub column_arm: f64,
+}
+
+/// One formula's result against the paper's printed number.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Check {
+    /// What.
+    pub name: String,
+    /// The formula on the paper's own printed inputs of this step.
+    pub stepwise: f64,
+    /// The whole chain computed from the inputs.
+    pub chained: f64,
+    /// The paper's number.
+    pub published: f64,
+    /// Whether the stepwise value agrees with the printed one to its printed digits (within one
+    /// unit of the last digit: the paper truncates, 104.0499 printed as 104.049).
+    pub agrees: bool,
+}
+
+/// Seed 001's chain, formula by formula: caster moments, aligning moments about the axis,
+/// totals, tie-rod reactions (total / arm), the sum of the forces along the tie rods, the column
+/// torque (that sum x the column arm). `published` holds the paper's numbers as printed, in
+/// that order: M_L outer, M_L inner, M_S outer, M_S inner, total outer, total inner, tie-rod
+/// outer, tie-rod inner, sum along the tie rods, column torque. Each step is checked on the
+/// paper's own printed inputs, so a disagreement points at the step where the paper slipped.
+pub fn seed_chain(i: &SeedChainInputs, published: &[&str; 10]) -> Result<Vec<Check>, String> {
+    let pv: Vec<(f64, f64)> = published
+        .iter()
+        .map(|t| {
+            let v: f64 = t.trim().parse().map_err(|_| format!("'{t}' is not a number"))?;
+            let dec = t.trim().split('.').nth(1).map_or(0, str::len) as i32;
+            Ok((v, 10f64.powi(-dec)))
+        })
+        .collect::<Result<_, String>>()?;
+    let p = |k: usize| pv[k].0;
+    // chained from the inputs
+    let ml = (caster_moment(i.fy.0, i.radius, i.caster), caster_moment(i.fy.1, i.radius, i.caster));
+    let ms = (
+        aligning_about_axis(i.mz.0, i.kpi, i.caster),
+        aligning_about_axis(i.mz.1, i.kpi, i.caster),
+    );
+    let tot = (ml.0 + ms.0, ml.1 + ms.1);
+    let sum = i.along_tie_rods.0 + i.along_tie_rods.1;
+    let chained = [
+        ml.0,
+        ml.1,
+        ms.0,
+        ms.1,
+        tot.0,
+        tot.1,
+        tot.0 / i.arm,
+        tot.1 / i.arm,
+        sum,
+        sum * i.column_arm,
+    ];
+    // stepwise, on the printed inputs of each step
+    let stepwise = [
+        ml.0,
+        ml.1,
+        ms.0,
+        ms.1,
+        p(0) + p(2),
+        p(1) + p(3),
+        p(4) / i.arm,
+        p(5) / i.arm,
+        sum,
+        p(8) * i.column_arm,
+    ];
+    let names = [
+        "caster moment outer M_L = Fy r tan(caster)",
+        "caster moment inner",
+        "aligning moment about the axis outer M_S = Mz cos(sqrt(kpi^2 + caster^2))",
+        "aligning moment about the axis inner",
+        "total outer M_L + M_S",
+        "total inner",
+        "tie-rod reaction outer = total / arm",
+        "tie-rod reaction inner",
+        "sum of the forces along the tie rods",
+        "column torque = sum x column arm",
+    ];
+    Ok((0..10)
+        .map(|k| Check {
+            name: names[k].to_string(),
+            stepwise: stepwise[k],
+            chained: chained[k],
+            published: pv[k].0,
+            agrees: (stepwise[k] - pv[k].0).abs() <= pv[k].1 + 1e-12,
+        })
+        .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Axes, KingpinGeometry};
+
+    fn s1_left() -> (Vec3, Vec3, Vec3, Vec3) {
+        let mm = |x: f64, y: f64, z: f64| {
+            let p = Axes::Lotus.to_iso(Vec3::new(x, y, z) * 1e-3);
+            Vec3::new(p.x, -p.y, p.z) // mirrored to the left side
+        };
+        let (l, u, wc) = (mm(-12.46, 562.18, -60.0), mm(28.28, 538.13, 80.0), mm(0.0, 650.0, 0.0));
+        (l, u, wc, Vec3::new(wc.x, wc.y, wc.z - 0.2794))
+    }
+
+    /// Reference case S5: the vector moment and its parts to the digits given.
+    #[test]
+    fn vector_kingpin_moment_of_s5() {
+        let (l, u, wc, p) = s1_left();
+        let g = KingpinGeometry::new(l, u, wc, p).expect("geometry");
+        let gp = Vec3::new(g.ground_point[0], g.ground_point[1], g.ground_point[2]);
+        let f = Vec3::new(-1000.0, 2000.0, 3000.0);
+        let m = Vec3::new(0.0, 0.0, -0.020 * f.y);
+        let km = kingpin_moment(u - l, gp, p, f, m);
+        let r2 = |v: f64| (v * 100.0).round() / 100.0;
+        assert_eq!(
+            (r2(km.total), r2(km.fy), r2(km.fx), r2(km.fz), r2(km.mz)),
+            (-213.70, -144.58, 47.49, -78.72, -37.89)
+        );
+        // the scalar small-angle forms tell the same story for the lateral part: Fy through the
+        // trail ~ -Fy x mechanical trail, Mz about the axis ~ Mz cos(sqrt(kpi^2 + caster^2))
+        assert!((km.mz - aligning_about_axis(m.z, g.kingpin_inclination, g.castor)).abs() < 0.02 * km.mz.abs());
+        assert!(
+            (km.fy + f.y * g.mechanical_trail).abs() < 0.05 * km.fy.abs(),
+            "{} vs {}",
+            km.fy,
+            -f.y * g.mechanical_trail
+        );
+    }
+
+    /// Positive caster restores, braking with positive scrub toes out, the sides mirror.
+    #[test]
+    fn sign_rules() {
+        let (l, u, wc, p) = s1_left();
+        let g = KingpinGeometry::new(l, u, wc, p).expect("geometry");
+        let gp = Vec3::new(g.ground_point[0], g.ground_point[1], g.ground_point[2]);
+        let k = u - l;
+        // a left turn: Fy to the left on a wheel steered left; the moment turns it back right
+        let turn = kingpin_moment(k, gp, p, Vec3::new(0.0, 2000.0, 0.0), Vec3::zeros());
+        assert!(g.castor > 0.0 && turn.total < 0.0);
+        // braking (Fx < 0) with positive scrub turns the left wheel's nose left: toe-out
+        let brake = kingpin_moment(k, gp, p, Vec3::new(-1500.0, 0.0, 0.0), Vec3::zeros());
+        assert!(g.scrub_radius > 0.0 && brake.total > 0.0);
+        // the right wheel is the mirror: the same braking turns it right (toe-out again)
+        let mir = |v: Vec3| Vec3::new(v.x, -v.y, v.z);
+        let right = kingpin_moment(mir(k), mir(gp), mir(p), Vec3::new(-1500.0, 0.0, 0.0), Vec3::zeros());
+        assert!((right.total + brake.total).abs() < 1e-9);
+        let rturn = kingpin_moment(mir(k), mir(gp), mir(p), Vec3::new(0.0, -2000.0, 0.0), Vec3::zeros());
+        assert!((rturn.total + turn.total).abs() < 1e-9);
+        // W axes yawed by the steer: a force along the heading of a wheel steered 90 deg points +y
+        let v = wheel_to_vehicle(std::f64::consts::FRAC_PI_2, Vec3::new(1.0, 0.0, 0.0));
+        assert!((v - Vec3::new(0.0, 1.0, 0.0)).norm() < 1e-15);
+        // the tie rod balances the moment: a force along the rod with the opposite moment
+        let (outer, inner) = (Vec3::new(-0.12, 0.55, -0.03), Vec3::new(-0.12, 0.25, -0.02));
+        let ft = tie_rod_force(turn.total, k, gp, outer, inner);
+        let u_rod = (inner - outer).normalize();
+        let back = kingpin_moment(k, gp, outer, u_rod * ft, Vec3::zeros()).total;
+        assert!((back + turn.total).abs() < 1e-9);
+        assert_eq!(rack_force(&[(10.0, 2.0), (-4.0, 1.0)]), -16.0);
+    }
+
+    /// Reference case S6: every formula of seed 001 Tables 5 to 7 reproduced, and the three
+    /// places where the printed numbers do not follow from the formulas found.
+    #[test]
+    fn seed_001_torque_chain_of_s6() {
+        let i = SeedChainInputs {
+            radius: 0.2,
+            caster: 2.87f64.to_radians(),
+            kpi: 8.75f64.to_radians(),
+            fy: (2258.0, 245.3),
+            mz: (54.46, 3.303),
+            arm: 0.05531,
+            along_tie_rods: (1302.1, 89.83),
+            column_arm: 0.01727,
+        };
+        let published = [
+            "22.64", "2.4595", "53.758", "3.260", "76.390", "5.755", "1327.71", "104.049", "1391.93", "24.038",
+        ];
+        let checks = seed_chain(&i, &published).expect("chain");
+        for c in &checks {
+            eprintln!(
+                "{:<75} stepwise {:>10.4}  chained {:>10.4}  published {:>10.4}  {}",
+                c.name,
+                c.stepwise,
+                c.chained,
+                c.published,
+                if c.agrees { "ok" } else { "DISAGREES" }
+            );
+        }
+        let agree: Vec<bool> = checks.iter().map(|c| c.agrees).collect();
+        // total outer 22.64 + 53.758 = 76.398 (printed 76.390); total inner 2.4595 + 3.260 =
+        // 5.7195 (printed 5.755, i.e. with 2.495); tie-rod outer 76.390 / 0.05531 = 1381.1
+        // (printed 1327.71); everything else follows from its printed inputs
+        assert_eq!(agree, vec![true, true, true, true, false, false, false, true, true, true]);
+        assert!((checks[4].stepwise - 76.398).abs() < 1e-3);
+        assert!((checks[5].stepwise - 5.7195).abs() < 1e-3);
+        assert!((checks[6].stepwise - 1381.1).abs() < 0.1);
+        assert!((checks[9].chained - 24.038).abs() < 1e-3);
+        assert!(seed_chain(&i, &["x"; 10]).is_err());
+    }
+}
