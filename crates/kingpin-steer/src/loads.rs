@@ -95,6 +95,44 @@ pub fn rack_force(moments_and_ratios: &[(f64, f64)]) -> f64 {
     -moments_and_ratios.iter().map(|(m, r)| m * r).sum::<f64>()
 }
 
+/// A round shaft (steering column or universal-joint shaft).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Shaft {
+    /// Outer diameter [m].
+    pub outer_diameter: f64,
+    /// Inner diameter [m] (0 for a solid shaft).
+    pub inner_diameter: f64,
+    /// Yield stress of the material [Pa] (mild steel: 245 MPa, seed 001).
+    pub yield_stress: f64,
+}
+
+/// Torsion of a shaft under a torque.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ShaftStress {
+    /// Peak shear stress 16 T D / (pi (D^4 - d^4)) [Pa].
+    pub shear: f64,
+    /// Von Mises equivalent stress sqrt(3) tau [Pa].
+    pub von_mises: f64,
+    /// Factor of safety on the equivalent stress: yield / von Mises.
+    pub safety_von_mises: f64,
+    /// Factor of safety in shear by Tresca (shear yield = yield / 2).
+    pub safety_shear_tresca: f64,
+}
+
+/// The torsional stress of `shaft` under `torque` (pure torsion, no bending or stress
+/// concentration: a universal joint's yokes need a finite-element model, as seed 001 used).
+pub fn shaft_stress(shaft: &Shaft, torque: f64) -> ShaftStress {
+    let (d_o, d_i) = (shaft.outer_diameter, shaft.inner_diameter);
+    let shear = 16.0 * torque.abs() * d_o / (std::f64::consts::PI * (d_o.powi(4) - d_i.powi(4)));
+    let von_mises = 3f64.sqrt() * shear;
+    ShaftStress {
+        shear,
+        von_mises,
+        safety_von_mises: shaft.yield_stress / von_mises,
+        safety_shear_tresca: 0.5 * shaft.yield_stress / shear,
+    }
+}
+
 /// Seed 001 Tables 4 to 7: inputs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SeedChainInputs {
@@ -272,6 +310,32 @@ mod tests {
         let back = kingpin_moment(k, gp, outer, u_rod * ft, Vec3::zeros()).total;
         assert!((back + turn.total).abs() < 1e-9);
         assert_eq!(rack_force(&[(10.0, 2.0), (-4.0, 1.0)]), -16.0);
+    }
+
+    /// Torsion of round shafts: the closed forms, and hollow against solid.
+    #[test]
+    fn shaft_torsion() {
+        let solid = Shaft {
+            outer_diameter: 0.02,
+            inner_diameter: 0.0,
+            yield_stress: 245e6,
+        };
+        // seed 001's column torque on a 20 mm solid mild-steel shaft
+        let s = shaft_stress(&solid, 24.038);
+        assert!((s.shear - 16.0 * 24.038 / (std::f64::consts::PI * 0.02f64.powi(3))).abs() < 1e-6);
+        assert!((s.von_mises / s.shear - 3f64.sqrt()).abs() < 1e-15);
+        assert!((s.safety_von_mises - 245e6 / s.von_mises).abs() < 1e-12);
+        // a tube of the same outer diameter is stressed more; the torque sign does not matter
+        let tube = shaft_stress(
+            &Shaft {
+                inner_diameter: 0.016,
+                ..solid
+            },
+            -24.038,
+        );
+        let ratio = 0.02f64.powi(4) / (0.02f64.powi(4) - 0.016f64.powi(4));
+        assert!((tube.shear / s.shear - ratio).abs() < 1e-12);
+        assert!(tube.safety_shear_tresca < s.safety_shear_tresca);
     }
 
     /// Reference case S6: every formula of seed 001 Tables 5 to 7 reproduced, and the three
