@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 
 mod data;
 mod doe;
+mod eps;
 mod fitreport;
 mod steer;
 mod tyre;
@@ -96,6 +97,15 @@ seed 001's iteration with the tyre, and the toe difference the tyres ask for ove
 range against the linkage, with the static toe that meets it best."
     )]
     Steer(steer::SteerArgs),
+    /// EPS resistant torque against steering-wheel angle and speed (seed 003), by source.
+    #[command(
+        after_help = "Example:\n  kingpin eps examples/vehicles/passenger.toml --speeds-kph 10,50,100 --steer-max-deg 90 --report eps/\n\n\
+Linear tyre (Fy = C_alpha alpha, pneumatic trail falling linearly from t_p0 = 0.03 m, rolling\n\
+resistance 0.011 Fz, forces capped at mu Fz), slip angles from the steady-state bicycle model,\n\
+wheel loads by Milliken's transfer, the kingpin moments in vector form at the linkage's steered\n\
+positions, the rack force by virtual work, the pinion and steering-wheel torque."
+    )]
+    Eps(eps::EpsArgs),
 }
 
 #[derive(Args, Default)]
@@ -325,6 +335,7 @@ fn main() {
         Command::Compare(a) => tyre::compare(a),
         Command::Doe(a) => doe::run(a),
         Command::Steer(a) => steer::run(a),
+        Command::Eps(a) => eps::run(a),
     };
     match result {
         Ok(code) => std::process::exit(code),

@@ -433,3 +433,47 @@ fn steer_reports_geometry_ackermann_transfer_and_toe_need() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn eps_maps_the_resistant_torque_by_source() {
+    let pass = root().join("examples/vehicles/passenger.toml").display().to_string();
+    let v = json_of(&["eps", &pass, "--speeds-kph", "30,100", "--steer-max-deg", "60", "--json"]);
+    let map = v["map"].as_array().expect("map");
+    assert_eq!(map.len(), 2 * 25);
+    let at = |kph: f64, deg: f64| {
+        map.iter()
+            .find(|p| {
+                (p["speed"].as_f64().expect("u") * 3.6 - kph).abs() < 1e-9
+                    && (p["steering_wheel"].as_f64().expect("sw").to_degrees() - deg).abs() < 1e-9
+            })
+            .unwrap_or_else(|| panic!("{kph} {deg}"))
+    };
+    let w = |kph: f64, deg: f64| at(kph, deg)["wheel_torque"].as_f64().expect("torque");
+    assert!(w(30.0, 0.0).abs() < 1e-3, "straight ahead: the two sides cancel");
+    // below the friction limit the torque rises with angle; at the limit the trail falls and so
+    // does the torque (the steering goes light)
+    assert!(w(30.0, 15.0) > 0.0 && w(30.0, 30.0) > w(30.0, 15.0) && w(30.0, 60.0) > w(30.0, 30.0));
+    let ay = |kph: f64, deg: f64| at(kph, deg)["ay"].as_f64().expect("ay");
+    assert!((ay(100.0, 60.0) - 0.375 * 9.80665).abs() < 1e-6, "held at mu g");
+    assert!(w(100.0, 60.0) < w(100.0, 15.0));
+    // the parts add up to the rack force
+    let p = at(30.0, 45.0);
+    let parts: f64 = p["rack_parts"]
+        .as_array()
+        .expect("parts")
+        .iter()
+        .map(|x| x.as_f64().expect("x"))
+        .sum();
+    assert!((parts - p["rack_force"].as_f64().expect("f")).abs() < 1e-9);
+    // the default C_alpha comes from the vehicle's .tir; bad inputs are refused
+    assert!(v["tyre"]["cornering_coefficient"].as_f64().expect("c") > 5.0);
+    for (arg, name) in [
+        ("--efficiency=1.5", "--efficiency"),
+        ("--speeds-kph=0", "--speeds-kph"),
+        ("--friction=-1", "--friction"),
+    ] {
+        let o = kingpin().args(["eps", &pass, arg]).assert().code(2);
+        let err = String::from_utf8_lossy(&o.get_output().stderr).to_string();
+        assert!(err.contains(name), "{arg}: {err}");
+    }
+}

@@ -15,6 +15,7 @@
 //! and steering design), equations (1)-(10). Each module states its equations.
 
 pub mod ackermann;
+pub mod eps;
 pub mod geometry;
 pub mod kinematics;
 pub mod loads;

@@ -1,0 +1,213 @@
+//! `kingpin eps VEHICLE.toml`: the EPS resistant torque against steering-wheel angle and speed
+//! (seed 003), with each source apart.
+
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use kingpin_report::html::fmt_num;
+use kingpin_report::{Chart, Report, Section, Series, Table};
+use kingpin_steer::eps::{eps_map, LinearTyre};
+use kingpin_steer::vehicle::Vehicle;
+use kingpin_tire::{OperatingPoint, TireModel};
+use std::path::{Path, PathBuf};
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+#[derive(Args)]
+pub struct EpsArgs {
+    /// The vehicle file (as for `kingpin steer`).
+    pub vehicle: PathBuf,
+    /// Speeds [km/h], comma-separated.
+    #[arg(long, value_delimiter = ',', default_values_t = vec![10.0, 30.0, 60.0, 100.0])]
+    pub speeds_kph: Vec<f64>,
+    /// Largest steering-wheel angle [deg] (swept from minus to plus in 5 deg steps).
+    #[arg(long, default_value_t = 90.0)]
+    pub steer_max_deg: f64,
+    /// Cornering stiffness per unit load of the linear tyre [1/rad] (default: the vehicle's
+    /// .tir at its nominal load, |Kya| / Fz).
+    #[arg(long)]
+    pub cornering_coefficient: Option<f64>,
+    /// Pneumatic trail at zero slip [m] (seed 003: 0.03).
+    #[arg(long, default_value_t = 0.03)]
+    pub trail_zero: f64,
+    /// Slip angle where the pneumatic trail reaches zero [deg].
+    #[arg(long, default_value_t = 10.0)]
+    pub trail_zero_slip_deg: f64,
+    /// Rolling-resistance coefficient (seed 003: 0.011).
+    #[arg(long, default_value_t = 0.011)]
+    pub rolling_resistance: f64,
+    /// Friction coefficient capping the forces (seed 003: 0.35 to 0.4).
+    #[arg(long, default_value_t = 0.375)]
+    pub friction: f64,
+    /// Forward efficiency of the column (pinion to steering wheel).
+    #[arg(long, default_value_t = 0.9)]
+    pub efficiency: f64,
+    /// Print the map as JSON on standard output instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// Write an HTML report into this folder.
+    #[arg(long)]
+    pub report: Option<PathBuf>,
+    /// With --report: each chart as PNG too.
+    #[arg(long, requires = "report")]
+    pub png: bool,
+}
+
+pub fn run(a: EpsArgs) -> Result<i32> {
+    let text = std::fs::read_to_string(&a.vehicle).with_context(|| format!("cannot read {}", a.vehicle.display()))?;
+    let v = Vehicle::parse(&text, &a.vehicle.display().to_string())?;
+    let base = a.vehicle.parent().unwrap_or(Path::new("."));
+    let tir = base.join(&v.tyre_file);
+    let mf = kingpin_mf::MagicFormula::from_file(&tir).map_err(anyhow::Error::from)?;
+    let fz0 = mf.nominal_load();
+    let coef = match a.cornering_coefficient {
+        Some(c) => c,
+        None => {
+            let o = TireModel::evaluate(
+                &mf,
+                &OperatingPoint {
+                    fz: fz0,
+                    kappa: 0.0,
+                    alpha: 0.0,
+                    gamma: 0.0,
+                    phit: 0.0,
+                    vx: mf.nominal_speed().unwrap_or(16.7),
+                    p: 0.0,
+                },
+            )?;
+            o.kya.abs() / fz0
+        }
+    };
+    for (name, val, ok) in [
+        ("--cornering-coefficient", coef, coef > 0.0),
+        ("--trail-zero", a.trail_zero, a.trail_zero >= 0.0),
+        ("--trail-zero-slip-deg", a.trail_zero_slip_deg, a.trail_zero_slip_deg > 0.0),
+        ("--rolling-resistance", a.rolling_resistance, a.rolling_resistance >= 0.0),
+        ("--friction", a.friction, a.friction > 0.0),
+        ("--efficiency", a.efficiency, a.efficiency > 0.0 && a.efficiency <= 1.0),
+        (
+            "--steer-max-deg",
+            a.steer_max_deg,
+            a.steer_max_deg > 0.0 && a.steer_max_deg <= 1080.0,
+        ),
+    ] {
+        if !(val.is_finite() && ok) {
+            bail!("{name} = {val} is out of range");
+        }
+    }
+    if let Some(s) = a.speeds_kph.iter().find(|s| !(s.is_finite() && **s > 0.5)) {
+        bail!("--speeds-kph: {s} is not a speed above 0.5 km/h (standstill is the parking case, not built yet)");
+    }
+    let tyre = LinearTyre {
+        cornering_coefficient: coef,
+        camber_coefficient: 0.0,
+        trail_zero: a.trail_zero,
+        trail_zero_slip: a.trail_zero_slip_deg / DEG,
+        rolling_resistance: a.rolling_resistance,
+        friction: a.friction,
+        nominal_load: fz0,
+        radius: mf.unloaded_radius(),
+    };
+    let n = (a.steer_max_deg / 5.0).ceil() as i64;
+    let angles: Vec<f64> = (-n..=n)
+        .map(|k| (k as f64 * 5.0).clamp(-a.steer_max_deg, a.steer_max_deg) / DEG)
+        .collect();
+    let speeds: Vec<f64> = a.speeds_kph.iter().map(|s| s / 3.6).collect();
+    let map = eps_map(&v, &tyre, &speeds, &angles, a.efficiency).with_context(|| format!("{}: EPS map", a.vehicle.display()))?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&serde_json::json!({"tyre": tyre, "map": map}))?);
+    } else {
+        println!(
+            "{}: linear tyre C_alpha/Fz {:.2} 1/rad, t_p0 {} m, f_r {}, mu {}; column efficiency {}",
+            v.name, coef, a.trail_zero, a.rolling_resistance, a.friction, a.efficiency
+        );
+        println!(
+            "  {:>8} {:>8} {:>8} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10}",
+            "V km/h", "SW deg", "RW deg", "Ay m/s2", "rack N", "from Fx", "from Fy+Mz", "from Fz", "wheel Nm"
+        );
+        for p in map
+            .iter()
+            .filter(|p| p.steering_wheel >= 0.0 && (p.steering_wheel * DEG).round() as i64 % 15 == 0)
+        {
+            println!(
+                "  {:>8.0} {:>8.0} {:>8.2} {:>8.2} {:>10.1} {:>10.1} {:>10.1} {:>10.1} {:>10.3}",
+                p.speed * 3.6,
+                p.steering_wheel * DEG,
+                0.5 * (p.road_wheel.0 + p.road_wheel.1) * DEG,
+                p.ay,
+                p.rack_force,
+                p.rack_parts.0,
+                p.rack_parts.1,
+                p.rack_parts.2,
+                p.wheel_torque
+            );
+        }
+    }
+    if let Some(dir) = &a.report {
+        let mut torque = Chart::new(
+            "Resistant torque at the steering wheel",
+            "steering-wheel angle [deg]",
+            "torque [N m]",
+        );
+        let mut parts = Chart::new(
+            format!("Rack force by source at {:.0} km/h", a.speeds_kph.last().copied().unwrap_or(0.0)),
+            "steering-wheel angle [deg]",
+            "rack force [N]",
+        );
+        for &u in &speeds {
+            let pts: Vec<_> = map.iter().filter(|p| p.speed == u).collect();
+            torque.series.push(Series::line(
+                format!("{:.0} km/h", u * 3.6),
+                pts.iter().map(|p| p.steering_wheel * DEG).collect(),
+                pts.iter().map(|p| p.wheel_torque).collect(),
+            ));
+        }
+        if let Some(&u) = speeds.last() {
+            let pts: Vec<_> = map.iter().filter(|p| p.speed == u).collect();
+            let x: Vec<f64> = pts.iter().map(|p| p.steering_wheel * DEG).collect();
+            parts.series.push(Series::line(
+                "Fx (scrub radius)",
+                x.clone(),
+                pts.iter().map(|p| p.rack_parts.0).collect(),
+            ));
+            parts.series.push(Series::line(
+                "Fy and Mz (trail)",
+                x.clone(),
+                pts.iter().map(|p| p.rack_parts.1).collect(),
+            ));
+            parts.series.push(Series::line(
+                "Fz (kingpin inclination, caster)",
+                x.clone(),
+                pts.iter().map(|p| p.rack_parts.2).collect(),
+            ));
+            parts
+                .series
+                .push(Series::line("total", x, pts.iter().map(|p| p.rack_force).collect()).dashed());
+        }
+        let table = Table {
+            caption: "Linear tyre (seed 003)".into(),
+            header: vec!["parameter".into(), "value".into()],
+            rows: vec![
+                vec!["cornering stiffness per load [1/rad]".into(), fmt_num(coef)],
+                vec!["pneumatic trail at zero slip [m]".into(), fmt_num(a.trail_zero)],
+                vec!["slip of zero trail [deg]".into(), fmt_num(a.trail_zero_slip_deg)],
+                vec!["rolling resistance [-]".into(), fmt_num(a.rolling_resistance)],
+                vec!["friction [-]".into(), fmt_num(a.friction)],
+                vec!["column efficiency [-]".into(), fmt_num(a.efficiency)],
+            ],
+        };
+        let r = Report {
+            title: format!("EPS resistant torque: {}", v.name),
+            subtitle: "Seed 003: the tyre forces' moments about the kingpin axes, through the rack, at the pinion and the wheel".into(),
+            inputs: vec![("vehicle".into(), a.vehicle.display().to_string()), ("tyre (for C_alpha)".into(), tir.display().to_string())],
+            sections: vec![Section {
+                title: "Resistant torque".into(),
+                text: vec!["Steady-state bicycle model for the slip angles, Milliken's transfer for the wheel loads, the vector kingpin moment at each wheel's steered position, the rack force by virtual work.".into()],
+                tables: vec![table],
+                charts: vec![torque, parts],
+            }],
+        };
+        let p = r.write_with(dir, a.png)?;
+        eprintln!("report written to {}", p.display());
+    }
+    Ok(0)
+}

@@ -1,0 +1,316 @@
+//! The resistant torque an electric power steering (EPS) system works against (seed 003): the
+//! moments of the front tyres' forces about the kingpin axes, through the rack, at the pinion and
+//! the steering wheel, against steering-wheel angle and speed, with each source (Fx, Fy, Fz, Mz)
+//! apart.
+//!
+//! ## Model (seed 003's choices, as its summary states them)
+//! * Tyre: [`LinearTyre`], Fy = -C_alpha Fz alpha + C_gamma Fz gamma (ISO-W: a positive slip
+//!   angle gives a negative force), pneumatic trail t_p = t_p0 (1 - |alpha| / alpha_0), zero
+//!   beyond alpha_0 (t_p0 = 0.03 m), Mz = -t_p Fy, rolling resistance Fx = -f_r Fz (f_r =
+//!   0.011), forces capped at mu Fz.
+//! * Slip angles: the steady-state linear bicycle model, lateral and yaw balance
+//!   m u r = C_f a_f + C_r a_r, 0 = l_f C_f a_f - l_r C_r a_r, with a_f = delta - beta - l_f r / u
+//!   and a_r = -beta + l_r r / u (positive when the axle's force points into a left turn; the
+//!   seed writes alpha_f = beta + l_f r / u - delta in SAE signs, the same up to sign), C the
+//!   axle cornering stiffnesses C_alpha Fz. Each front wheel takes its own road-wheel angle from
+//!   the linkage and its load from Milliken's transfer at Ay = u r. The linear model has no
+//!   limit of its own: where u r would exceed mu g the yaw rate and body slip are scaled back to
+//!   it (the car at its friction limit).
+//! * Moments: the vector form of [`crate::loads::kingpin_moment`] at each wheel's steered and
+//!   loaded position; the rack force by virtual work, the pinion torque F_rack c / (2 pi) with
+//!   c the rack travel per pinion turn; the steering-wheel torque divided by the forward
+//!   efficiency of the column.
+//!
+//! Deviation: seed 003's scalar moment arms (scrub radius, total trail, kingpin and caster
+//! angles) are replaced by the vector form at the actual geometry, which contains them.
+
+use crate::geometry::Vec3;
+use crate::kinematics::{KinematicsError, Solver};
+use crate::loads::{kingpin_moment, wheel_to_vehicle, KingpinMoment};
+use crate::transfer::{milliken, G};
+use crate::vehicle::Vehicle;
+use kingpin_tire::{ModelError, OperatingPoint, TireModel, TireOutput};
+use serde::{Deserialize, Serialize};
+
+/// Seed 003's linear tyre.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LinearTyre {
+    /// Cornering stiffness per unit load [1/rad] (C_alpha = this x Fz).
+    pub cornering_coefficient: f64,
+    /// Camber thrust per unit load [1/rad], ISO-W sign (Fy += this x Fz x gamma).
+    #[serde(default)]
+    pub camber_coefficient: f64,
+    /// Pneumatic trail at zero slip [m].
+    #[serde(default = "tp0")]
+    pub trail_zero: f64,
+    /// Slip angle where the pneumatic trail reaches zero [rad].
+    #[serde(default = "alpha0")]
+    pub trail_zero_slip: f64,
+    /// Rolling-resistance coefficient [-].
+    #[serde(default = "fr")]
+    pub rolling_resistance: f64,
+    /// Friction coefficient capping |Fx| and |Fy| at mu Fz [-].
+    #[serde(default = "mu")]
+    pub friction: f64,
+    /// Nominal load [N].
+    pub nominal_load: f64,
+    /// Unloaded radius [m].
+    pub radius: f64,
+}
+
+fn tp0() -> f64 {
+    0.03
+}
+fn alpha0() -> f64 {
+    10f64.to_radians()
+}
+fn fr() -> f64 {
+    0.011
+}
+fn mu() -> f64 {
+    0.375
+}
+
+impl TireModel for LinearTyre {
+    fn evaluate(&self, op: &OperatingPoint) -> Result<TireOutput, ModelError> {
+        if !op.is_finite() {
+            return Err(ModelError::Other("input is not finite".into()));
+        }
+        let fz = op.fz.max(0.0);
+        let cap = self.friction * fz;
+        let fy = (-self.cornering_coefficient * fz * op.alpha + self.camber_coefficient * fz * op.gamma).clamp(-cap, cap);
+        let tp = self.trail_zero * (1.0 - op.alpha.abs() / self.trail_zero_slip).max(0.0);
+        Ok(TireOutput {
+            fx: (-self.rolling_resistance * fz).clamp(-cap, cap),
+            fy,
+            fz,
+            mz: -tp * fy,
+            trail: tp,
+            kappa: op.kappa,
+            alpha: op.alpha,
+            gamma: op.gamma,
+            vx: op.vx,
+            p: op.p,
+            kya: -self.cornering_coefficient * fz,
+            ..TireOutput::default()
+        })
+    }
+    fn nominal_load(&self) -> f64 {
+        self.nominal_load
+    }
+    fn unloaded_radius(&self) -> f64 {
+        self.radius
+    }
+    fn name(&self) -> String {
+        "linear tyre (seed 003)".into()
+    }
+}
+
+/// One point of the EPS map.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EpsPoint {
+    /// Speed [m/s].
+    pub speed: f64,
+    /// Steering-wheel angle [rad] (positive: a left turn).
+    pub steering_wheel: f64,
+    /// Road-wheel angles (left, right) [rad].
+    pub road_wheel: (f64, f64),
+    /// Body slip angle [rad] and yaw rate [rad/s] of the bicycle model.
+    pub beta_r: (f64, f64),
+    /// Lateral acceleration u r [m/s^2].
+    pub ay: f64,
+    /// Kingpin moments (left, right) by source.
+    pub kingpin: (KingpinMoment, KingpinMoment),
+    /// Rack force [N] (the force the steering must supply, positive towards +y).
+    pub rack_force: f64,
+    /// Its parts from Fx, Fy (with Mz through the pneumatic trail), Fz [N].
+    pub rack_parts: (f64, f64, f64),
+    /// Resistant torque at the pinion [N m].
+    pub pinion_torque: f64,
+    /// At the steering wheel (pinion torque / column efficiency) [N m].
+    pub wheel_torque: f64,
+}
+
+/// The resistant torque over steering-wheel angles at each speed. `tyre` gives the forces;
+/// `efficiency` is the column's forward efficiency.
+pub fn eps_map(v: &Vehicle, tyre: &LinearTyre, speeds: &[f64], angles: &[f64], efficiency: f64) -> Result<Vec<EpsPoint>, KinematicsError> {
+    let c = &v.chassis;
+    let l = c.wheelbase;
+    let (lf, lr) = (l * (1.0 - c.front_fraction), l * c.front_fraction);
+    let m = c.mass;
+    let (wf, wr) = (m * G * c.front_fraction, m * G * (1.0 - c.front_fraction));
+    let (cf, cr) = (tyre.cornering_coefficient * wf, tyre.cornering_coefficient * wr);
+    let per_rad = v.rack_gain / (2.0 * std::f64::consts::PI);
+    let mut out = Vec::new();
+    for &u in speeds {
+        let mut left = Solver::new(v.left)?;
+        let mut right = Solver::new(v.left.mirrored())?;
+        for &sw in angles {
+            let rack_of = |sw: f64| sw * per_rad;
+            // the rack direction that turns the car left
+            let probe = left.solve(0.0, 1e-4)?.steer - left.solve(0.0, 0.0)?.steer;
+            let dir = probe.signum();
+            let x = dir * rack_of(sw);
+            let h = 1e-5;
+            let (sl, sr) = (left.solve(0.0, x)?, right.solve(0.0, x)?);
+            let (sl2, sr2) = (left.solve(0.0, x + h)?, right.solve(0.0, x + h)?);
+            let (dl, dr) = ((sl2.steer - sl.steer) / h, (sr2.steer - sr.steer) / h);
+            let (sl, sr) = (left.solve(0.0, x)?, right.solve(0.0, x)?);
+            let delta = 0.5 * (sl.steer + sr.steer);
+            // steady-state bicycle model: unknowns beta, r
+            // a_f = delta - beta - lf r/u, a_r = -beta + lr r/u
+            // m u r = cf a_f + cr a_r ; 0 = lf cf a_f - lr cr a_r
+            let a = [
+                [-(cf + cr), -(cf * lf - cr * lr) / u - m * u],
+                [-(lf * cf - lr * cr), -(lf * lf * cf + lr * lr * cr) / u],
+            ];
+            let b = [-cf * delta, -lf * cf * delta];
+            let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+            let mut beta = (b[0] * a[1][1] - a[0][1] * b[1]) / det;
+            let mut r = (a[0][0] * b[1] - b[0] * a[1][0]) / det;
+            // the linear model knows no limit: beyond mu g the car is held at it
+            let limit = tyre.friction * G;
+            if (u * r).abs() > limit {
+                let k = limit / (u * r).abs();
+                beta *= k;
+                r *= k;
+            }
+            let ay = u * r;
+            let (fr_loads, _, _) = milliken(c, ay.abs());
+            // in a left turn (ay > 0) the right wheel is the outer one
+            let (fz_l, fz_r) = if ay >= 0.0 {
+                (fr_loads.inner, fr_loads.outer)
+            } else {
+                (fr_loads.outer, fr_loads.inner)
+            };
+            let wheel = |st: &crate::kinematics::State, fz: f64, steer_rate: f64| -> Result<(KingpinMoment, [f64; 3]), KinematicsError> {
+                // the ISO-W slip angle: a wheel steered left of its path has alpha < 0
+                let alpha = -(st.steer - beta - lf * r / u);
+                let o = tyre
+                    .evaluate(&OperatingPoint {
+                        fz,
+                        kappa: 0.0,
+                        alpha,
+                        // ISO inclination: a positive rotation about x, the top towards -y; camber
+                        // is top-outboard positive on either side
+                        gamma: if st.wheel_centre[1] > 0.0 { -st.camber } else { st.camber },
+                        phit: 0.0,
+                        vx: u,
+                        p: 0.0,
+                    })
+                    .map_err(|e| KinematicsError::Geometry(e.to_string()))?;
+                let f = wheel_to_vehicle(st.steer, Vec3::new(o.fx, o.fy, o.fz));
+                let mw = wheel_to_vehicle(st.steer, Vec3::new(o.mx, o.my, o.mz));
+                let k = Vec3::new(st.kingpin.axis[0], st.kingpin.axis[1], st.kingpin.axis[2]);
+                let g = Vec3::new(st.kingpin.ground_point[0], st.kingpin.ground_point[1], st.kingpin.ground_point[2]);
+                let p = Vec3::new(st.contact[0], st.contact[1], st.contact[2]);
+                let km = kingpin_moment(k, g, p, f, mw);
+                Ok((
+                    km,
+                    [km.fx * steer_rate, (km.fy + km.mz + km.mx + km.my) * steer_rate, km.fz * steer_rate],
+                ))
+            };
+            let (kl, pl) = wheel(&sl, fz_l, dl)?;
+            let (kr, pr) = wheel(&sr, fz_r, dr)?;
+            // virtual work: the rack must supply F with F dx + sum M_kp d(delta) = 0
+            let parts = (-(pl[0] + pr[0]), -(pl[1] + pr[1]), -(pl[2] + pr[2]));
+            let rack_force = parts.0 + parts.1 + parts.2;
+            let pinion_torque = rack_force * per_rad * dir;
+            out.push(EpsPoint {
+                speed: u,
+                steering_wheel: sw,
+                road_wheel: (sl.steer, sr.steer),
+                beta_r: (beta, r),
+                ay,
+                kingpin: (kl, kr),
+                rack_force,
+                rack_parts: parts,
+                pinion_torque,
+                wheel_torque: pinion_torque / efficiency,
+            });
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn passenger() -> Vehicle {
+        let text =
+            std::fs::read_to_string(std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/vehicles/passenger.toml"))
+                .expect("example");
+        Vehicle::parse(&text, "passenger.toml").expect("vehicle")
+    }
+
+    fn tyre() -> LinearTyre {
+        LinearTyre {
+            cornering_coefficient: 12.0,
+            camber_coefficient: 0.0,
+            trail_zero: 0.03,
+            trail_zero_slip: 10f64.to_radians(),
+            rolling_resistance: 0.011,
+            friction: 1.0,
+            nominal_load: 4000.0,
+            radius: 0.29,
+        }
+    }
+
+    #[test]
+    fn linear_tyre_follows_seed_003() {
+        let t = tyre();
+        let op = |a: f64| OperatingPoint {
+            fz: 4000.0,
+            kappa: 0.0,
+            alpha: a,
+            gamma: 0.0,
+            phit: 0.0,
+            vx: 20.0,
+            p: 0.0,
+        };
+        let o = t.evaluate(&op(0.01)).expect("e");
+        assert!((o.fy + 12.0 * 4000.0 * 0.01).abs() < 1e-9, "ISO-W: positive slip, negative force");
+        assert!((o.fx + 0.011 * 4000.0).abs() < 1e-12);
+        // trail 0.03 m falling linearly to zero at 10 deg; Mz = -t Fy restores
+        assert!((o.trail - 0.03 * (1.0 - 0.01 / 10f64.to_radians())).abs() < 1e-15 && o.mz > 0.0);
+        assert_eq!(t.evaluate(&op(0.3)).expect("e").trail, 0.0);
+        assert_eq!(t.evaluate(&op(0.5)).expect("e").fy, -4000.0, "capped at mu Fz");
+    }
+
+    /// The resistant torque: zero straight ahead, rising with the steering-wheel angle, the
+    /// lateral force's part restoring (the steering must push against it), growing with speed
+    /// at the same angle; mirror-symmetric in the steering direction.
+    #[test]
+    fn resistant_torque_grows_with_angle_and_speed_and_is_odd() {
+        let v = passenger();
+        let t = tyre();
+        let angles: Vec<f64> = [-30.0f64, -10.0, 0.0, 10.0, 30.0, 60.0].iter().map(|d| d.to_radians()).collect();
+        let map = eps_map(&v, &t, &[5.0, 20.0], &angles, 0.9).expect("map");
+        let at = |u: f64, a: f64| {
+            map.iter()
+                .find(|p| p.speed == u && (p.steering_wheel - a.to_radians()).abs() < 1e-12)
+                .expect("point")
+        };
+        let z = at(20.0, 0.0);
+        assert!(z.pinion_torque.abs() < 0.05, "straight ahead {}", z.pinion_torque);
+        assert!(at(20.0, 10.0).ay > 0.0 && at(20.0, 10.0).road_wheel.0 > 0.0, "a left turn");
+        let (t10, t30, t60) = (
+            at(20.0, 10.0).pinion_torque,
+            at(20.0, 30.0).pinion_torque,
+            at(20.0, 60.0).pinion_torque,
+        );
+        assert!(t10 > 0.0 && t30 > t10 && t60 > t30, "{t10} {t30} {t60}");
+        assert!(
+            at(20.0, 30.0).pinion_torque > at(5.0, 30.0).pinion_torque,
+            "more speed, more lateral force"
+        );
+        assert!(
+            (at(20.0, 30.0).pinion_torque + at(20.0, -30.0).pinion_torque).abs() < 0.05 * t30,
+            "odd"
+        );
+        // the lateral part dominates at speed and resists
+        let p = at(20.0, 30.0);
+        assert!(p.rack_parts.1.abs() > p.rack_parts.0.abs() && p.wheel_torque > p.pinion_torque);
+    }
+}
