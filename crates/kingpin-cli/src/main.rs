@@ -13,6 +13,7 @@ mod data;
 mod doe;
 mod eps;
 mod fitreport;
+mod rig;
 mod steer;
 mod tyre;
 
@@ -106,6 +107,14 @@ wheel loads by Milliken's transfer, the kingpin moments in vector form at the li
 positions, the rack force by virtual work, the pinion and steering-wheel torque."
     )]
     Eps(eps::EpsArgs),
+    /// Virtual test rig on the physical (brush) tyre: footprint, stiffness, cornering, a protocol run.
+    #[command(
+        after_help = "Example:\n  kingpin rig examples/truck/rhs_315_80r22_5.toml --test cornering --report rig/\n  kingpin rig examples/truck/rhs_315_80r22_5.toml --test protocol -o truck.dat && kingpin fit truck.dat -o truck.tir\n\n\
+Tests (seed 002): footprint (contact area and length vs load and pressure), stiffness (vertical\n\
+stiffness vs pressure from a load ramp), cornering (Fy, Mz vs slip 0-12 deg over loads, pressures\n\
+and speeds; cornering stiffness as the 0-2 deg slope), protocol (a TTC-like cornering run for the fitter)."
+    )]
+    Rig(rig::RigArgs),
 }
 
 #[derive(Args, Default)]
@@ -336,6 +345,7 @@ fn main() {
         Command::Doe(a) => doe::run(a),
         Command::Steer(a) => steer::run(a),
         Command::Eps(a) => eps::run(a),
+        Command::Rig(a) => rig::run(a),
     };
     match result {
         Ok(code) => std::process::exit(code),

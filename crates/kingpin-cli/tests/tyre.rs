@@ -477,3 +477,70 @@ fn eps_maps_the_resistant_torque_by_source() {
         assert!(err.contains(name), "{arg}: {err}");
     }
 }
+
+/// The physical tyre through the virtual rig: its tests, and the loop seed 002 is after: a
+/// protocol run from the rig, a Magic Formula fitted to it, the fit's characteristics matching
+/// the physical tyre's.
+#[test]
+fn rig_tests_and_the_physical_tyre_to_magic_formula_loop() {
+    let tyre = root().join("examples/truck/rhs_315_80r22_5.toml").display().to_string();
+    let k = json_of(&["rig", &tyre, "--test", "stiffness", "--json"]);
+    let ks: Vec<f64> = k["stiffness"]
+        .as_array()
+        .expect("k")
+        .iter()
+        .map(|x| x["stiffness_n_per_m"].as_f64().expect("k"))
+        .collect();
+    assert_eq!(ks.len(), 3);
+    // linear in pressure: equal steps for equal pressure steps (half, nominal, 1.5 x nominal)
+    assert!(((ks[1] - ks[0]) - (ks[2] - ks[1])).abs() < 1e-6 * ks[1]);
+    let c = json_of(&[
+        "rig",
+        &tyre,
+        "--test",
+        "cornering",
+        "--pressures-kpa",
+        "848.1",
+        "--speeds-kph",
+        "100",
+        "--json",
+    ]);
+    assert_eq!(c["cornering"].as_array().expect("c").len(), 3);
+    let f = json_of(&["rig", &tyre, "--test", "footprint", "--json"]);
+    assert_eq!(f["footprint"].as_array().expect("f").len(), 9);
+    // the loop
+    let dir = tmp("rig");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let dat = dir.join("truck.dat").display().to_string();
+    let tir_out = dir.join("truck.tir").display().to_string();
+    kingpin()
+        .args(["rig", &tyre, "--test", "protocol", "--pressures-kpa", "848.1", "-o", &dat])
+        .assert()
+        .success();
+    kingpin()
+        .args(["fit", &dat, "-o", &tir_out, "--stages", "fy0,mz0"])
+        .assert()
+        .success();
+    let cmp = json_of(&[
+        "compare",
+        &tir_out,
+        &tyre,
+        "--loads",
+        "26700,40000,53400",
+        "--pressure-kpa",
+        "848.1",
+        "--speed-kph",
+        "50",
+        "--json",
+    ]);
+    let (fitted, physical) = (&cmp["tyres"][0]["loads"], &cmp["tyres"][1]["loads"]);
+    for i in 0..3 {
+        let rel = |k: &str| (fitted[i][k].as_f64().expect(k) - physical[i][k].as_f64().expect(k)) / physical[i][k].as_f64().expect(k);
+        assert!(rel("fy_peak").abs() < 0.02, "peak {i}: {}", rel("fy_peak"));
+        assert!(rel("mz_peak").abs() < 0.06, "Mz peak {i}: {}", rel("mz_peak"));
+    }
+    // the protocol needs an output file
+    let o = kingpin().args(["rig", &tyre, "--test", "protocol"]).assert().code(2);
+    assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("-o OUT"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
