@@ -15,6 +15,7 @@ mod eps;
 mod fitreport;
 mod rig;
 mod steer;
+mod study;
 mod tyre;
 
 #[derive(Parser)]
@@ -115,6 +116,14 @@ stiffness vs pressure from a load ramp), cornering (Fy, Mz vs slip 0-12 deg over
 and speeds; cornering stiffness as the 0-2 deg slope), protocol (a TTC-like cornering run for the fitter)."
     )]
     Rig(rig::RigArgs),
+    /// The whole chain from one study file: fit, compare and choose, steering, loads, EPS, report.
+    #[command(after_help = "Example:\n  kingpin study examples/fsae/study.toml --report report/\n\n\
+Steps: 1 read, segment and fit the tyres given as data; 2 load the others; 3 characteristics,\n\
+comparison and the choice by the study's weights; 4 (DOE: run `kingpin doe`); 5-6 load transfer,\n\
+peak lateral acceleration, Ackermann and the static toe the tyres ask for; 7 kingpin moments,\n\
+tie-rod force, column torque and stress at the tightest radius; 8 EPS resistant torque; 9 report.\n\
+The study file format is in the kingpin-cli study module docs and examples/fsae/study.toml.")]
+    Study(study::StudyArgs),
 }
 
 #[derive(Args, Default)]
@@ -173,7 +182,7 @@ enum FitModel {
 }
 
 #[derive(Args)]
-struct FitArgs {
+pub(crate) struct FitArgs {
     /// Test data files.
     #[arg(required = true)]
     files: Vec<PathBuf>,
@@ -231,6 +240,31 @@ struct FitArgs {
     /// With --report: each chart as PNG too.
     #[arg(long, requires = "report")]
     png: bool,
+}
+
+impl FitArgs {
+    /// The defaults of `kingpin fit DATA... -o OUT` (MF 6.1, every stage the data supports).
+    pub(crate) fn for_study(files: Vec<PathBuf>, output: PathBuf) -> FitArgs {
+        FitArgs {
+            files,
+            output,
+            input: DataIn::default(),
+            model: FitModel::Mf61,
+            order: 5,
+            template: None,
+            stages: Vec::new(),
+            unloaded_radius: None,
+            include_warmup: false,
+            nominal_load: None,
+            nominal_pressure: None,
+            holdout: None,
+            seed: 0,
+            starts: kingpin_fit::mf::DEFAULT_STARTS,
+            json: None,
+            report: None,
+            png: false,
+        }
+    }
 }
 
 #[derive(Args)]
@@ -346,6 +380,7 @@ fn main() {
         Command::Steer(a) => steer::run(a),
         Command::Eps(a) => eps::run(a),
         Command::Rig(a) => rig::run(a),
+        Command::Study(a) => study::run(a),
     };
     match result {
         Ok(code) => std::process::exit(code),

@@ -544,3 +544,56 @@ fn rig_tests_and_the_physical_tyre_to_magic_formula_loop() {
     assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("-o OUT"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The README's main job: the FSAE study runs every step and writes one report.
+#[test]
+fn the_fsae_study_runs_the_whole_chain() {
+    let dir = tmp("study");
+    let v = json_of(&[
+        "study",
+        &root().join("examples/fsae/study.toml").display().to_string(),
+        "--report",
+        dir.to_str().expect("dir"),
+        "--json",
+    ]);
+    assert_eq!(v["ranking"].as_array().expect("ranking").len(), 2);
+    // the fitted tyre A (the truth) beats the softer B on grip and stiffness
+    assert_eq!(v["chosen_tyre"], "A (fitted from test data)");
+    let ay = v["peak_ay_mps2"].as_f64().expect("ay");
+    assert!(ay > 15.0 && ay < 30.0, "{ay}");
+    assert!(v["column_stress"]["safety_von_mises"].as_f64().expect("fos") > 1.0);
+    assert!(v["eps_max_wheel_torque_nm"].as_f64().expect("eps") > 0.0);
+    let html = std::fs::read_to_string(dir.join("index.html")).expect("report");
+    for needle in [
+        "Decisions",
+        "chosen tyre",
+        "Ranking",
+        "Key numbers",
+        "Toe difference",
+        "EPS resistant torque",
+    ] {
+        assert!(html.contains(needle), "{needle}");
+    }
+    assert!(dir.join("A__fitted_from_test_data_.tir").exists(), "the fitted tyre is kept");
+    // a failing step names itself and the input
+    let bad = dir.join("bad.toml");
+    let text = std::fs::read_to_string(root().join("examples/fsae/study.toml"))
+        .expect("study")
+        .replace(
+            "../vehicles/fsae.toml",
+            &root().join("examples/vehicles/missing.toml").display().to_string(),
+        )
+        .replace("../../tests", &root().join("tests").display().to_string())
+        .replace(
+            "tyre_b_lower_grip.tir",
+            &root().join("examples/fsae/tyre_b_lower_grip.tir").display().to_string(),
+        );
+    std::fs::write(&bad, text).expect("write");
+    let o = kingpin()
+        .args(["study", bad.to_str().expect("bad"), "--report", dir.to_str().expect("dir")])
+        .assert()
+        .code(2);
+    let err = String::from_utf8_lossy(&o.get_output().stderr).to_string();
+    assert!(err.contains("missing.toml"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
