@@ -7,7 +7,7 @@ use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
 use kingpin_steer::eps::{eps_map, LinearTyre};
 use kingpin_steer::vehicle::Vehicle;
-use kingpin_tire::{OperatingPoint, TireModel};
+use kingpin_tire::OperatingPoint;
 use std::path::{Path, PathBuf};
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
@@ -57,23 +57,20 @@ pub fn run(a: EpsArgs) -> Result<i32> {
     let v = Vehicle::parse(&text, &a.vehicle.display().to_string())?;
     let base = a.vehicle.parent().unwrap_or(Path::new("."));
     let tir = base.join(&v.tyre_file);
-    let mf = kingpin_mf::MagicFormula::from_file(&tir).map_err(anyhow::Error::from)?;
+    let mf = crate::steer::load_tyre(&tir)?;
     let fz0 = mf.nominal_load();
     let coef = match a.cornering_coefficient {
         Some(c) => c,
         None => {
-            let o = TireModel::evaluate(
-                &mf,
-                &OperatingPoint {
-                    fz: fz0,
-                    kappa: 0.0,
-                    alpha: 0.0,
-                    gamma: 0.0,
-                    phit: 0.0,
-                    vx: mf.nominal_speed().unwrap_or(16.7),
-                    p: 0.0,
-                },
-            )?;
+            let o = mf.evaluate(&OperatingPoint {
+                fz: fz0,
+                kappa: 0.0,
+                alpha: 0.0,
+                gamma: 0.0,
+                phit: 0.0,
+                vx: mf.nominal_speed().unwrap_or(16.7),
+                p: 0.0,
+            })?;
             o.kya.abs() / fz0
         }
     };

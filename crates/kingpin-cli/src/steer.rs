@@ -35,8 +35,8 @@ pub fn run(a: SteerArgs) -> Result<i32> {
     } else {
         base.join(&v.tyre_file)
     };
-    let tyre = kingpin_mf::MagicFormula::from_file(&tyre_path).map_err(anyhow::Error::from)?;
-    let r = analyse(&v, &tyre).with_context(|| format!("{}: analysis", a.vehicle.display()))?;
+    let tyre = load_tyre(&tyre_path)?;
+    let r = analyse(&v, tyre.as_ref()).with_context(|| format!("{}: analysis", a.vehicle.display()))?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&r)?);
     } else {
@@ -48,6 +48,19 @@ pub fn run(a: SteerArgs) -> Result<i32> {
         eprintln!("report written to {}", p.display());
     }
     Ok(0)
+}
+
+/// A vehicle's tyre: a Magic Formula `.tir` or a physical (brush) tyre's `.toml`.
+pub(crate) fn load_tyre(path: &Path) -> Result<Box<dyn kingpin_tire::TireModel>> {
+    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {
+        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        Ok(Box::new(kingpin_physics::brush::BrushTyre::from_toml(
+            &text,
+            &path.display().to_string(),
+        )?))
+    } else {
+        Ok(Box::new(kingpin_mf::MagicFormula::from_file(path).map_err(anyhow::Error::from)?))
+    }
 }
 
 fn print_summary(v: &Vehicle, r: &SteerReport) {
