@@ -1,21 +1,8 @@
 //! The `kingpin` binary: exit codes, messages, formats (insta snapshots of help and errors).
 
-use assert_cmd::Command;
-use std::path::PathBuf;
+mod common;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn tir(name: &str) -> String {
-    root().join("tests/fixtures/tir").join(name).display().to_string()
-}
-
-fn kingpin() -> Command {
-    let mut c = Command::cargo_bin("kingpin").expect("binary");
-    c.current_dir(root()).env("COLUMNS", "100").env_remove("TERM");
-    c
-}
+use common::{kingpin, root, tir};
 
 #[test]
 fn eval_matches_mfeval_reference_rows_through_the_cli() {

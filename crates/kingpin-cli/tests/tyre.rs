@@ -1,22 +1,11 @@
 //! `kingpin analyze` and `kingpin compare`: numbers, ranking, report files, errors, and the
 //! report rendered in headless Chromium.
 
-use assert_cmd::Command;
 use std::path::PathBuf;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+mod common;
 
-fn tir(name: &str) -> String {
-    root().join("tests/fixtures/tir").join(name).display().to_string()
-}
-
-fn kingpin() -> Command {
-    let mut c = Command::cargo_bin("kingpin").expect("binary");
-    c.current_dir(root()).env("COLUMNS", "100").env_remove("TERM");
-    c
-}
+use common::{kingpin, root, tir};
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("kingpin-cli-tyre-{}-{name}", std::process::id()));

@@ -347,32 +347,36 @@ impl Corner {
     }
 }
 
+/// Reference case S1's corner (the Lotus report "4x4V23.shk", right-hand side, converted to ISO
+/// metres) with an illustrative tie rod behind the axle, roughly parallel to the lower wishbone:
+/// the corner of `examples/vehicles/passenger.toml`, for tests and benchmarks.
+pub fn lotus_s1_corner() -> Corner {
+    let mm = |x: f64, y: f64, z: f64| {
+        let p = crate::geometry::Axes::Lotus.to_iso(Vec3::new(x, y, z) * 1e-3);
+        [p.x, p.y, p.z]
+    };
+    Corner {
+        lower_front: mm(-105.88, 240.00, 65.40),
+        lower_rear: mm(116.32, 240.00, 25.57),
+        lower_ball: mm(-12.46, 562.18, -60.00),
+        upper_front: mm(-184.08, 240.00, 206.34),
+        upper_rear: mm(167.42, 240.00, 135.02),
+        upper_ball: mm(28.28, 538.13, 80.00),
+        tie_inner: mm(120.0, 250.0, -20.0),
+        tie_outer: mm(125.0, 545.0, -35.0),
+        wheel_centre: mm(0.0, 650.0, 0.0),
+        spindle: mm(0.0, 600.0, 0.0),
+        loaded_radius: 0.2794,
+        rack_axis: [0.0, 1.0, 0.0],
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::Axes;
 
-    /// The Lotus S1 corner (right-hand side) with a steering linkage added: tie rod behind the
-    /// axle, roughly parallel to the lower wishbone.
     pub(crate) fn s1_corner() -> Corner {
-        let mm = |x: f64, y: f64, z: f64| {
-            let p = Axes::Lotus.to_iso(Vec3::new(x, y, z) * 1e-3);
-            [p.x, p.y, p.z]
-        };
-        Corner {
-            lower_front: mm(-105.88, 240.00, 65.40),
-            lower_rear: mm(116.32, 240.00, 25.57),
-            lower_ball: mm(-12.46, 562.18, -60.00),
-            upper_front: mm(-184.08, 240.00, 206.34),
-            upper_rear: mm(167.42, 240.00, 135.02),
-            upper_ball: mm(28.28, 538.13, 80.00),
-            tie_inner: mm(120.0, 250.0, -20.0),
-            tie_outer: mm(125.0, 545.0, -35.0),
-            wheel_centre: mm(0.0, 650.0, 0.0),
-            spindle: mm(0.0, 600.0, 0.0),
-            loaded_radius: 0.2794,
-            rack_axis: [0.0, 1.0, 0.0],
-        }
+        lotus_s1_corner()
     }
 
     #[test]

@@ -114,6 +114,28 @@ pub fn milliken(c: &Chassis, ay: f64) -> (AxleLoads, AxleLoads, f64) {
     )
 }
 
+/// The peak lateral force magnitude of `tyre` at load `fz` (positive-slip side, slip angles to
+/// 25 deg) and the slip angle of that peak: (alpha, |Fy|). Zero load gives (0, 0).
+pub fn peak_lateral(tyre: &dyn TireModel, fz: f64, inclination: f64, speed: f64) -> Result<(f64, f64), ModelError> {
+    if fz <= 0.0 {
+        return Ok((0.0, 0.0));
+    }
+    let f = |a: f64| {
+        tyre.evaluate(&OperatingPoint {
+            fz,
+            kappa: 0.0,
+            alpha: a,
+            gamma: inclination,
+            phit: 0.0,
+            vx: speed,
+            p: 0.0,
+        })
+        .map(|o| -o.fy)
+    };
+    let (a, v, _) = peak(&f, 0.0, 25f64.to_radians(), 101)?;
+    Ok((a, v))
+}
+
 /// The peak steady-state lateral acceleration by seed 001's iteration: loads from (1)-(4) at
 /// the current Ay, each front wheel's peak lateral force at its load and inclination from the
 /// tyre model, Ay = (Fy_outer + Fy_inner) / (rho m) (5), until Ay changes by less than 1e-9
@@ -125,24 +147,7 @@ pub fn peak_ay_seed(
     inclination: f64,
     speed: f64,
 ) -> Result<(f64, AxleLoads, (f64, f64)), ModelError> {
-    let fy_peak = |fz: f64| -> Result<f64, ModelError> {
-        if fz <= 0.0 {
-            return Ok(0.0);
-        }
-        let f = |a: f64| {
-            tyre.evaluate(&OperatingPoint {
-                fz,
-                kappa: 0.0,
-                alpha: a,
-                gamma: inclination,
-                phit: 0.0,
-                vx: speed,
-                p: 0.0,
-            })
-            .map(|o| -o.fy)
-        };
-        Ok(peak(&f, 0.0, 25f64.to_radians(), 101)?.1)
-    };
+    let fy_peak = |fz: f64| peak_lateral(tyre, fz, inclination, speed).map(|p| p.1);
     let mut ay = G;
     for _ in 0..200 {
         let l = seed(c, h, ay);
@@ -177,24 +182,7 @@ pub struct PeakAy {
 
 /// Milliken's form of the peak-Ay iteration (see [`PeakAy`]).
 pub fn peak_ay_milliken(c: &Chassis, tyre: &dyn TireModel, inclination: f64, speed: f64) -> Result<PeakAy, ModelError> {
-    let fy_peak = |fz: f64| -> Result<f64, ModelError> {
-        if fz <= 0.0 {
-            return Ok(0.0);
-        }
-        let f = |a: f64| {
-            tyre.evaluate(&OperatingPoint {
-                fz,
-                kappa: 0.0,
-                alpha: a,
-                gamma: inclination,
-                phit: 0.0,
-                vx: speed,
-                p: 0.0,
-            })
-            .map(|o| -o.fy)
-        };
-        Ok(peak(&f, 0.0, 25f64.to_radians(), 101)?.1)
-    };
+    let fy_peak = |fz: f64| peak_lateral(tyre, fz, inclination, speed).map(|p| p.1);
     let mut ay = G;
     for _ in 0..200 {
         let (f, r, _) = milliken(c, ay);

@@ -26,8 +26,7 @@ use crate::ackermann::{percent, toe_need, AckermannDefinition, ToeNeed};
 use crate::geometry::{Axes, Vec3};
 use crate::kinematics::{Corner, KinematicsError, Solver, State};
 use crate::transfer::{milliken, peak_ay_milliken, peak_ay_seed, roll_arm, Chassis, PeakAy, G};
-use kingpin_tire::characteristics::peak;
-use kingpin_tire::{OperatingPoint, TireModel};
+use kingpin_tire::TireModel;
 use serde::{Deserialize, Serialize};
 
 /// The vehicle file as written.
@@ -513,21 +512,8 @@ pub fn analyse(v: &Vehicle, tyre: &dyn TireModel) -> Result<SteerReport, Kinemat
     let peak_m = peak_ay_milliken(&v.chassis, tyre, v.inclination, tyre.nominal_speed().unwrap_or(16.7))
         .map_err(|e| KinematicsError::Geometry(format!("tyre: {e}")))?;
     // the tyres' need at each radius, at the peak lateral acceleration's loads
-    let slip_of_peak = |fz: f64| -> f64 {
-        let f = |a: f64| {
-            tyre.evaluate(&OperatingPoint {
-                fz,
-                kappa: 0.0,
-                alpha: a,
-                gamma: v.inclination,
-                phit: 0.0,
-                vx: tyre.nominal_speed().unwrap_or(16.7),
-                p: 0.0,
-            })
-            .map(|o| -o.fy)
-        };
-        peak(&f, 0.0, 25f64.to_radians(), 101).map_or(f64::NAN, |p| p.0)
-    };
+    let speed = tyre.nominal_speed().unwrap_or(16.7);
+    let slip_of_peak = |fz: f64| crate::transfer::peak_lateral(tyre, fz, v.inclination, speed).map_or(f64::NAN, |p| p.0);
     let (so, si) = (slip_of_peak(loads.outer), slip_of_peak(loads.inner.max(1.0)));
     let mut toe = Vec::new();
     let a = &v.analysis;
