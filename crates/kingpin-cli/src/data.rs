@@ -387,7 +387,11 @@ pub fn fit(a: FitArgs) -> Result<i32> {
             _ => None,
         };
         if let Some((signal, what)) = moment {
-            if !runs.iter().any(|(_, r, _)| r.signal(signal).is_some()) {
+            // a channel of NaN only (a model without that moment made the data) is no channel
+            if !runs
+                .iter()
+                .any(|(_, r, _)| r.signal(signal).is_some_and(|v| v.iter().any(|x| x.is_finite())))
+            {
                 if !a.stages.is_empty() {
                     bail!("stage {name}: no {what}-moment channel in the data");
                 }

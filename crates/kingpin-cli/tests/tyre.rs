@@ -586,3 +586,30 @@ fn the_fsae_study_runs_the_whole_chain() {
     assert!(err.contains("missing.toml"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// examples/truck: the physical tyre through the rig and the fitter into the truck's steering
+/// and EPS study; a data channel of NaN only (the brush model has no Mx) is skipped, not fitted.
+#[test]
+fn the_truck_study_runs_from_the_physical_tyre() {
+    let dir = tmp("truck");
+    let v = json_of(&[
+        "study",
+        &root().join("examples/truck/study.toml").display().to_string(),
+        "--report",
+        dir.to_str().expect("dir"),
+        "--json",
+    ]);
+    let scores: Vec<f64> = v["ranking"]
+        .as_array()
+        .expect("ranking")
+        .iter()
+        .map(|r| r["score"].as_f64().expect("score"))
+        .collect();
+    assert_eq!(scores.len(), 2);
+    let ay = v["peak_ay_mps2"].as_f64().expect("ay");
+    assert!(ay > 4.0 && ay < 9.0, "{ay}");
+    assert!(v["column_stress"]["safety_von_mises"].as_f64().expect("fos") > 1.0);
+    let fitted = std::fs::read_to_string(dir.join("MF_fitted_to_the_virtual_rig.tir")).expect("fitted tyre");
+    assert!(fitted.contains("FNOMIN"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
