@@ -41,6 +41,24 @@ pub struct EpsArgs {
     /// Forward efficiency of the column (pinion to steering wheel).
     #[arg(long, default_value_t = 0.9)]
     pub efficiency: f64,
+    /// Boost curve: driver torque below which there is no assist [N m].
+    #[arg(long, default_value_t = 1.0)]
+    pub assist_threshold: f64,
+    /// Boost curve: assist gain at standstill [-].
+    #[arg(long, default_value_t = 4.0)]
+    pub assist_gain: f64,
+    /// Boost curve: speed at which the gain has halved [km/h].
+    #[arg(long, default_value_t = 60.0)]
+    pub assist_fade_kph: f64,
+    /// Motor-to-column gear ratio.
+    #[arg(long, default_value_t = 16.0)]
+    pub motor_ratio: f64,
+    /// Steering-wheel rate for the motor power [deg/s].
+    #[arg(long, default_value_t = 360.0)]
+    pub wheel_rate_deg_s: f64,
+    /// Friction coefficient of the parking (standstill) scrub torque.
+    #[arg(long, default_value_t = 0.8)]
+    pub parking_friction: f64,
     /// Print the map as JSON on standard output instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -110,8 +128,63 @@ pub fn run(a: EpsArgs) -> Result<i32> {
         .collect();
     let speeds: Vec<f64> = a.speeds_kph.iter().map(|s| s / 3.6).collect();
     let map = eps_map(&v, &tyre, &speeds, &angles, a.efficiency).with_context(|| format!("{}: EPS map", a.vehicle.display()))?;
+    for (name, val) in [
+        ("--assist-gain", a.assist_gain),
+        ("--assist-fade-kph", a.assist_fade_kph),
+        ("--motor-ratio", a.motor_ratio),
+    ] {
+        if !(val.is_finite() && val > 0.0) {
+            bail!("{name} = {val} must be positive");
+        }
+    }
+    let boost = kingpin_steer::eps::Boost {
+        threshold: a.assist_threshold.max(0.0),
+        gain: a.assist_gain,
+        fade_speed: a.assist_fade_kph / 3.6,
+        gear_ratio: a.motor_ratio,
+    };
+    let rate = a.wheel_rate_deg_s / DEG;
+    let assist: Vec<serde_json::Value> = map
+        .iter()
+        .map(|p| {
+            let (d, t) = boost.split(p.wheel_torque, p.speed);
+            let (tm, pw) = boost.motor(t, rate);
+            serde_json::json!({"speed": p.speed, "steering_wheel": p.steering_wheel, "driver_torque": d, "assist_torque": t, "motor_torque": tm, "motor_power_w": pw})
+        })
+        .collect();
+    // parking: the scrub friction torque of both front contact patches about their kingpin
+    // ground points (static loads, patch from the tyre's contact length and width), through the
+    // rack at the straight-ahead ratio
+    let fz_static = 0.25 * v.chassis.mass * kingpin_steer::transfer::G * 2.0 * v.chassis.front_fraction;
+    let o = mf.evaluate(&OperatingPoint {
+        fz: fz_static,
+        kappa: 0.0,
+        alpha: 0.0,
+        gamma: 0.0,
+        phit: 0.0,
+        vx: 0.0,
+        p: 0.0,
+    })?;
+    let st = kingpin_steer::kinematics::Solver::new(v.left)?.solve(0.0, 0.0)?;
+    let (half_l, half_w) = (0.5 * o.contact_length, 0.5 * o.contact_width.max(0.5 * o.contact_length));
+    let m_park = kingpin_steer::loads::scrub_friction_torque(a.parking_friction, fz_static, half_l, half_w, st.kingpin.scrub_radius);
+    let ratio = map
+        .iter()
+        .find(|p| p.steering_wheel > 0.0)
+        .map_or(f64::NAN, |p| 0.5 * (p.road_wheel.0 + p.road_wheel.1) / p.steering_wheel);
+    let park_wheel = 2.0 * m_park * ratio / a.efficiency;
+    let (park_d, park_a) = boost.split(park_wheel, 0.0);
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&serde_json::json!({"tyre": tyre, "map": map}))?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({
+                "tyre": tyre,
+                "map": map,
+                "assist": assist,
+                "boost": boost,
+                "parking": {"scrub_torque_per_wheel_nm": m_park, "wheel_torque_nm": park_wheel, "driver_torque_nm": park_d, "assist_torque_nm": park_a},
+            }))?
+        );
     } else {
         println!(
             "{}: linear tyre C_alpha/Fz {:.2} 1/rad, t_p0 {} m, f_r {}, mu {}; column efficiency {}",
@@ -120,6 +193,10 @@ pub fn run(a: EpsArgs) -> Result<i32> {
         println!(
             "  {:>8} {:>8} {:>8} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10}",
             "V km/h", "SW deg", "RW deg", "Ay m/s2", "rack N", "from Fx", "from Fy+Mz", "from Fz", "wheel Nm"
+        );
+        println!(
+            "  parking (standstill, friction {}): scrub torque {:.1} N m per wheel, {:.2} N m at the wheel; driver {:.2} N m with {:.2} N m of assist",
+            a.parking_friction, m_park, park_wheel, park_d, park_a
         );
         for p in map
             .iter()

@@ -454,6 +454,17 @@ fn eps_maps_the_resistant_torque_by_source() {
         .map(|x| x.as_f64().expect("x"))
         .sum();
     assert!((parts - p["rack_force"].as_f64().expect("f")).abs() < 1e-9);
+    // the boost curve splits every wheel torque; parking at standstill: scrub friction through
+    // the rack, split between driver and assist
+    for (pt, asst) in map.iter().zip(v["assist"].as_array().expect("assist")) {
+        let sum = asst["driver_torque"].as_f64().expect("d") + asst["assist_torque"].as_f64().expect("a");
+        assert!((sum - pt["wheel_torque"].as_f64().expect("w")).abs() < 1e-9);
+    }
+    let park = &v["parking"];
+    let pw = park["wheel_torque_nm"].as_f64().expect("parking");
+    assert!(pw > 5.0 && pw < 100.0, "{pw}");
+    assert!((park["driver_torque_nm"].as_f64().expect("d") + park["assist_torque_nm"].as_f64().expect("a") - pw).abs() < 1e-9);
+    assert!(park["driver_torque_nm"].as_f64().expect("d") < pw);
     // the default C_alpha comes from the vehicle's .tir; bad inputs are refused
     assert!(v["tyre"]["cornering_coefficient"].as_f64().expect("c") > 5.0);
     for (arg, name) in [

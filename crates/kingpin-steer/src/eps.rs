@@ -106,6 +106,48 @@ impl TireModel for LinearTyre {
     }
 }
 
+/// A column-assist boost curve: no assist up to a driver torque `threshold`, then assist in
+/// proportion to the driver torque above it, the gain fading with speed:
+/// T_assist = k(v) max(0, |T_d| - T_0) sign(T_d), k(v) = k_0 / (1 + v / v_f).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Boost {
+    /// Driver torque below which there is no assist, T_0 [N m].
+    pub threshold: f64,
+    /// Assist gain at standstill, k_0 [-].
+    pub gain: f64,
+    /// Speed at which the gain has halved, v_f [m/s].
+    pub fade_speed: f64,
+    /// Motor-to-column gear ratio [-].
+    pub gear_ratio: f64,
+}
+
+impl Boost {
+    /// The gain at speed `v`.
+    pub fn gain_at(&self, v: f64) -> f64 {
+        self.gain / (1.0 + v.abs() / self.fade_speed)
+    }
+
+    /// Driver and assist torque for a required column torque `t` at speed `v`:
+    /// T_d + T_assist(T_d) = t, solved in closed form (the curve is piecewise linear).
+    pub fn split(&self, t: f64, v: f64) -> (f64, f64) {
+        let k = self.gain_at(v);
+        let a = t.abs();
+        let d = if a <= self.threshold {
+            a
+        } else {
+            (a + k * self.threshold) / (1.0 + k)
+        };
+        (d * t.signum(), (a - d) * t.signum())
+    }
+
+    /// Motor torque [N m] and mechanical power [W] for an assist torque at the column and a
+    /// steering-wheel rate [rad/s].
+    pub fn motor(&self, assist: f64, wheel_rate: f64) -> (f64, f64) {
+        let tm = assist / self.gear_ratio;
+        (tm, (tm * wheel_rate * self.gear_ratio).abs())
+    }
+}
+
 /// One point of the EPS map.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct EpsPoint {
@@ -255,6 +297,26 @@ mod tests {
             nominal_load: 4000.0,
             radius: 0.29,
         }
+    }
+
+    /// The boost curve: no assist below the threshold, the split adds up, less assist at speed,
+    /// motor power = assist x wheel rate.
+    #[test]
+    fn boost_curve_splits_driver_and_assist() {
+        let b = Boost {
+            threshold: 1.0,
+            gain: 4.0,
+            fade_speed: 20.0,
+            gear_ratio: 16.0,
+        };
+        assert_eq!(b.split(0.8, 0.0), (0.8, 0.0));
+        let (d, a) = b.split(21.0, 0.0);
+        assert!((d + a - 21.0).abs() < 1e-12 && (a - 4.0 * (d - 1.0)).abs() < 1e-12);
+        let (d_fast, a_fast) = b.split(21.0, 30.0);
+        assert!(d_fast > d && a_fast < a, "the gain fades with speed");
+        assert_eq!(b.split(-21.0, 0.0), (-d, -a));
+        let (tm, pw) = b.motor(a, 2.0);
+        assert!((tm - a / 16.0).abs() < 1e-12 && (pw - a * 2.0).abs() < 1e-9);
     }
 
     #[test]

@@ -95,6 +95,59 @@ pub fn rack_force(moments_and_ratios: &[(f64, f64)]) -> f64 {
     -moments_and_ratios.iter().map(|(m, r)| m * r).sum::<f64>()
 }
 
+/// The column between the pinion and the steering wheel: a friction torque and efficiencies that
+/// depend on the direction of power flow.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Column {
+    /// Efficiency when the driver drives the road wheels (forward) [-].
+    pub forward_efficiency: f64,
+    /// Efficiency when the road wheels drive the steering wheel back (backward) [-].
+    pub backward_efficiency: f64,
+    /// Coulomb friction torque at the steering wheel [N m].
+    pub friction_torque: f64,
+}
+
+impl Column {
+    /// The steering-wheel torque against a pinion load torque `t_pinion` (positive: resisting a
+    /// positive steer). Steering further (`steering_further`): the driver's power flows forward,
+    /// T = t_pinion / eta_f + friction. Letting it return: the load drives back,
+    /// T = t_pinion eta_b - friction (what the driver must still hold).
+    pub fn wheel_torque(&self, t_pinion: f64, steering_further: bool) -> f64 {
+        if steering_further {
+            t_pinion / self.forward_efficiency + self.friction_torque * t_pinion.signum()
+        } else {
+            t_pinion * self.backward_efficiency - self.friction_torque * t_pinion.signum()
+        }
+    }
+}
+
+/// The friction torque of a contact patch turned on the spot (parking): uniform pressure over an
+/// elliptic patch of semi-axes `a` (along the wheel) and `b` (across), turning about a point
+/// `offset` from the patch centre across the wheel (the scrub radius), friction `mu`:
+/// M = mu (Fz / (pi a b)) integral |r| dA, integrated numerically (midpoint rule on a 200 x 200
+/// grid over the ellipse; 1e-4 relative). A centred circle gives (2/3) mu Fz a; a large offset
+/// mu Fz offset.
+pub fn scrub_friction_torque(mu: f64, fz: f64, a: f64, b: f64, offset: f64) -> f64 {
+    if !(a > 0.0 && b > 0.0) || fz <= 0.0 {
+        return 0.0;
+    }
+    const N: usize = 200;
+    let (dx, dy) = (2.0 * a / N as f64, 2.0 * b / N as f64);
+    let mut sum = 0.0;
+    let mut area = 0.0;
+    for i in 0..N {
+        let x = -a + (i as f64 + 0.5) * dx;
+        for j in 0..N {
+            let y = -b + (j as f64 + 0.5) * dy;
+            if (x / a).powi(2) + (y / b).powi(2) <= 1.0 {
+                sum += (x * x + (y - offset).powi(2)).sqrt();
+                area += 1.0;
+            }
+        }
+    }
+    mu * fz * sum / area
+}
+
 /// A round shaft (steering column or universal-joint shaft).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Shaft {
@@ -310,6 +363,33 @@ mod tests {
         let back = kingpin_moment(k, gp, outer, u_rod * ft, Vec3::zeros()).total;
         assert!((back + turn.total).abs() < 1e-9);
         assert_eq!(rack_force(&[(10.0, 2.0), (-4.0, 1.0)]), -16.0);
+    }
+
+    /// Direction of power flow: steering further costs more than the load, letting go less.
+    #[test]
+    fn column_efficiency_and_friction_by_direction() {
+        let c = Column {
+            forward_efficiency: 0.85,
+            backward_efficiency: 0.75,
+            friction_torque: 0.5,
+        };
+        assert!((c.wheel_torque(10.0, true) - (10.0 / 0.85 + 0.5)).abs() < 1e-12);
+        assert!((c.wheel_torque(10.0, false) - (10.0 * 0.75 - 0.5)).abs() < 1e-12);
+        assert!(c.wheel_torque(10.0, true) > 10.0 && c.wheel_torque(10.0, false) < 10.0);
+        assert_eq!(c.wheel_torque(-10.0, true), -c.wheel_torque(10.0, true));
+    }
+
+    /// The parking (scrub) friction torque: a centred circle gives (2/3) mu Fz r, a far offset
+    /// mu Fz e, and it grows with the offset.
+    #[test]
+    fn parking_friction_torque() {
+        let (mu, fz, r) = (1.0, 4000.0, 0.08);
+        let centred = scrub_friction_torque(mu, fz, r, r, 0.0);
+        assert!((centred / (2.0 / 3.0 * mu * fz * r) - 1.0).abs() < 2e-3, "{centred}");
+        let far = scrub_friction_torque(mu, fz, r, r, 5.0);
+        assert!((far / (mu * fz * 5.0) - 1.0).abs() < 1e-3);
+        assert!(scrub_friction_torque(mu, fz, 0.1, 0.07, 0.05) > scrub_friction_torque(mu, fz, 0.1, 0.07, 0.0));
+        assert_eq!(scrub_friction_torque(mu, 0.0, r, r, 0.0), 0.0);
     }
 
     /// Torsion of round shafts: the closed forms, and hollow against solid.
