@@ -117,7 +117,7 @@ fn response(r: &Responses, name: &str) -> f64 {
 }
 
 struct Prepared {
-    model: kingpin_mf::MagicFormula,
+    model: Box<dyn TireModel>,
     study: Study,
     factors: Vec<Factor>,
     design: Design,
@@ -125,7 +125,7 @@ struct Prepared {
     objective: String,
 }
 
-fn prepare(path: &Path) -> Result<Prepared> {
+fn prepare(path: &Path, tyre_override: Option<&Path>) -> Result<Prepared> {
     let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
     let study: Study = toml::from_str(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let base = path.parent().unwrap_or(Path::new("."));
@@ -134,7 +134,7 @@ fn prepare(path: &Path) -> Result<Prepared> {
     } else {
         base.join(&study.tyre)
     };
-    let model = kingpin_mf::MagicFormula::from_file(&tyre).map_err(anyhow::Error::from)?;
+    let model = crate::steer::load_tyre(tyre_override.unwrap_or(&tyre))?;
     if !(study.load_n.is_finite() && study.load_n > 0.0) {
         bail!("{}: load_n must be a positive load in N, got {}", path.display(), study.load_n);
     }
@@ -233,7 +233,7 @@ fn setup(p: &Prepared, v: &[f64]) -> Setup {
     if let Some(c) = caster {
         // mechanical trail at the ground of an axis through the wheel centre: R_l tan(caster)
         let rl = TireModel::evaluate(
-            &p.model,
+            p.model.as_ref(),
             &OperatingPoint {
                 fz: s.load_n,
                 kappa: 0.0,
@@ -259,26 +259,72 @@ fn setup(p: &Prepared, v: &[f64]) -> Setup {
     }
 }
 
-pub fn run(a: DoeArgs) -> Result<i32> {
-    let p = prepare(&a.study)?;
-    let pts = doe::points(&p.factors, &p.design).map_err(|e| anyhow::anyhow!("{}: {e}", a.study.display()))?;
+/// A design evaluated: the responses at every run, a surface per response, the objective's
+/// optimum and best run.
+pub(crate) struct Evaluated {
+    p: Prepared,
+    pts: Vec<Vec<f64>>,
+    res: Vec<Responses>,
+    surfaces: Vec<(&'static str, Surface)>,
+    x_opt: Vec<f64>,
+    y_opt: f64,
+    best_run: usize,
+}
+
+impl Evaluated {
+    /// The objective, the optimum of its surface ("name value unit" per factor) and its value.
+    pub(crate) fn decision(&self) -> (String, String, f64, f64) {
+        let at: Vec<String> = self
+            .p
+            .factors
+            .iter()
+            .zip(&self.x_opt)
+            .map(|(f, v)| format!("{} {} {}", f.name, fmt_num(*v), f.unit))
+            .collect();
+        let r2 = self
+            .surfaces
+            .iter()
+            .find(|(n, _)| *n == self.p.objective)
+            .map_or(f64::NAN, |s| s.1.r2);
+        (self.p.objective.clone(), at.join(", "), self.y_opt, r2)
+    }
+
+    /// The report of the design.
+    pub(crate) fn report(&self, study: &Path) -> Report {
+        report(
+            study,
+            &self.p,
+            &self.pts,
+            &self.res,
+            &self.surfaces,
+            &self.x_opt,
+            self.y_opt,
+            self.best_run,
+        )
+    }
+}
+
+/// Evaluate a DOE study file, on `tyre_override` instead of the file's tyre when given.
+pub(crate) fn evaluate(study: &Path, tyre_override: Option<&Path>) -> Result<Evaluated> {
+    let p = prepare(study, tyre_override)?;
+    let pts = doe::points(&p.factors, &p.design).map_err(|e| anyhow::anyhow!("{}: {e}", study.display()))?;
     let bar = indicatif::ProgressBar::new(pts.len() as u64).with_style(
         indicatif::ProgressStyle::with_template("  design points [{bar:24}] {pos}/{len} ({elapsed})")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     let alpha_max = p.study.alpha_max_deg / DEG;
     if !(alpha_max > 0.0 && alpha_max < 1.4) {
-        bail!("{}: alpha_max_deg must be in (0, 80)", a.study.display());
+        bail!("{}: alpha_max_deg must be in (0, 80)", study.display());
     }
-    let res = doe::run(&pts, |v| responses(&p.model, &setup(&p, v), alpha_max, 121), &|| bar.inc(1))
-        .with_context(|| format!("{}: evaluating the design", a.study.display()))?;
+    let res = doe::run(&pts, |v| responses(p.model.as_ref(), &setup(&p, v), alpha_max, 121), &|| bar.inc(1))
+        .with_context(|| format!("{}: evaluating the design", study.display()))?;
     bar.finish_and_clear();
     let mut surfaces = Vec::new();
     for (name, _) in RESPONSES {
         let y: Vec<f64> = res.iter().map(|r| response(r, name)).collect();
         surfaces.push((
             name,
-            Surface::fit(&p.factors, &pts, &y).map_err(|e| anyhow::anyhow!("{}: {e}", a.study.display()))?,
+            Surface::fit(&p.factors, &pts, &y).map_err(|e| anyhow::anyhow!("{}: {e}", study.display()))?,
         ));
     }
     let obj = surfaces
@@ -302,12 +348,37 @@ pub fn run(a: DoeArgs) -> Result<i32> {
             }
         })
         .unwrap_or(0);
+    Ok(Evaluated {
+        p,
+        pts,
+        res,
+        surfaces,
+        x_opt,
+        y_opt,
+        best_run,
+    })
+}
+
+pub fn run(a: DoeArgs) -> Result<i32> {
+    let e = evaluate(&a.study, None)?;
+    let Evaluated {
+        p,
+        pts,
+        res,
+        surfaces,
+        x_opt,
+        y_opt,
+        best_run,
+    } = &e;
+    let (x_opt, y_opt, best_run) = (x_opt.as_slice(), *y_opt, *best_run);
+    let obj = &surfaces.iter().find(|(n, _)| *n == p.objective).context("objective surface")?.1;
+    let ys: Vec<f64> = res.iter().map(|r| response(r, &p.objective)).collect();
     let unit_of = |r: &str| RESPONSES.iter().find(|(n, _)| *n == r).map_or("", |x| x.1);
     if a.json {
         let v = json!({
             "study": a.study.display().to_string(),
             "factors": p.factors,
-            "runs": pts.iter().zip(&res).map(|(x, r)| json!({"factors": x, "responses": r})).collect::<Vec<_>>(),
+            "runs": pts.iter().zip(res.iter()).map(|(x, r)| json!({"factors": x, "responses": r})).collect::<Vec<_>>(),
             "surfaces": surfaces.iter().map(|(n, s)| json!({
                 "response": n,
                 "terms": s.terms.iter().map(|t| t.label(&s.factors)).collect::<Vec<_>>(),
@@ -358,7 +429,7 @@ pub fn run(a: DoeArgs) -> Result<i32> {
         let at: Vec<String> = p
             .factors
             .iter()
-            .zip(&x_opt)
+            .zip(x_opt.iter())
             .map(|(f, v)| format!("{} {} {}", f.name, fmt_num(*v), f.unit))
             .collect();
         println!(
@@ -377,7 +448,7 @@ pub fn run(a: DoeArgs) -> Result<i32> {
         println!("best run: {} ({}) -> {}", best_run + 1, bx.join(", "), fmt_num(ys[best_run]));
     }
     if let Some(dir) = &a.report {
-        let r = report(&a.study, &p, &pts, &res, &surfaces, &x_opt, y_opt, best_run);
+        let r = e.report(&a.study);
         let path = r.write_with(dir, a.png)?;
         eprintln!("report written to {}", path.display());
     }

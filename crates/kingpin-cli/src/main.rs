@@ -119,7 +119,7 @@ and speeds; cornering stiffness as the 0-2 deg slope), protocol (a TTC-like corn
     /// The whole chain from one study file: fit, compare and choose, steering, loads, EPS, report.
     #[command(after_help = "Example:\n  kingpin study examples/fsae/study.toml --report report/\n\n\
 Steps: 1 read, segment and fit the tyres given as data; 2 load the others; 3 characteristics,\n\
-comparison and the choice by the study's weights; 4 (DOE: run `kingpin doe`); 5-6 load transfer,\n\
+comparison and the choice by the study's weights; 4 DOE on the chosen tyre ([doe]); 5-6 load transfer,\n\
 peak lateral acceleration, Ackermann and the static toe the tyres ask for; 7 kingpin moments,\n\
 tie-rod force, column torque and stress at the tightest radius; 8 EPS resistant torque; 9 report.\n\
 The study file format is in the kingpin-cli study module docs and examples/fsae/study.toml.")]

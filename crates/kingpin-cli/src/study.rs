@@ -20,6 +20,8 @@
 //! outer_diameter_mm = 19.05
 //! inner_diameter_mm = 0.0
 //! yield_mpa = 245.0                             # mild steel (seed 001)
+//! [doe]                                         # optional: a `kingpin doe` file, run on the chosen tyre
+//! file = "../doe/fsae_camber_pressure.toml"
 //! [eps]                                         # optional
 //! speeds_kph = [10.0, 50.0, 100.0]
 //! steer_max_deg = 90.0
@@ -63,6 +65,14 @@ struct StudyFile {
     selection: Selection,
     column: Option<ColumnSpec>,
     eps: Option<EpsSpec>,
+    doe: Option<DoeSpec>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DoeSpec {
+    /// A `kingpin doe` study file; its tyre is replaced by the chosen one.
+    file: PathBuf,
 }
 
 #[derive(Deserialize)]
@@ -73,8 +83,8 @@ struct TyreEntry {
     #[serde(default)]
     data: Vec<PathBuf>,
     /// A tyre model (.tir or physical .toml) to make virtual test data from (a cornering
-    /// protocol at 0.5, 1 and 1.5 x its nominal load, 0 and 2 deg, its nominal pressure), which
-    /// is then fitted like measured data.
+    /// protocol at 0.5, 1 and 1.5 x its nominal load, 0 and 2 deg, 0.85, 1 and 1.15 x its
+    /// nominal pressure), which is then fitted like measured data.
     synth: Option<PathBuf>,
 }
 
@@ -150,8 +160,9 @@ pub fn run(a: StudyArgs) -> Result<i32> {
                         };
                         let f0 = model.nominal_load();
                         let p0 = model.nominal_pressure().unwrap_or(0.0);
+                        let pressures = if p0 > 0.0 { vec![0.85 * p0, p0, 1.15 * p0] } else { vec![0.0] };
                         let proto =
-                            kingpin_data::synth::Protocol::cornering(vec![0.5 * f0, f0, 1.5 * f0], vec![p0], vec![0.0, 2f64.to_radians()]);
+                            kingpin_data::synth::Protocol::cornering(vec![0.5 * f0, f0, 1.5 * f0], pressures, vec![0.0, 2f64.to_radians()]);
                         let run = kingpin_data::synth::generate(model.as_ref(), &proto)?;
                         let out = out_dir.join(format!("{}_virtual.dat", t.name.replace(|c: char| !c.is_ascii_alphanumeric(), "_")));
                         kingpin_data::io::write(&run, &out, None)?;
@@ -219,7 +230,15 @@ pub fn run(a: StudyArgs) -> Result<i32> {
     })?;
     let chosen = ranked[0].index;
     eprintln!("      chosen: {} (score {:.3})", s.tyre[chosen].name, ranked[0].score);
-    eprintln!("[4/9] design of experiments: not part of this study file (run `kingpin doe` on the chosen tyre)");
+    let doe = match &s.doe {
+        Some(d) => Some(step(4, "design of experiments on the chosen tyre", &a.study, || {
+            crate::doe::evaluate(&rel(&d.file), Some(&tyre_files[chosen]))
+        })?),
+        None => {
+            eprintln!("[4/9] design of experiments: no [doe] in the study");
+            None
+        }
+    };
     // 5-6: vehicle with the chosen tyre: transfer, peak Ay, Ackermann, static toe
     let vpath = rel(&s.vehicle);
     let vtext = std::fs::read_to_string(&vpath).with_context(|| format!("cannot read {}", vpath.display()))?;
@@ -405,6 +424,17 @@ pub fn run(a: StudyArgs) -> Result<i32> {
             format!("{} N m", fmt_num(best_eps)),
         ],
     ];
+    let mut summary_rows = summary_rows;
+    if let Some(e) = &doe {
+        let (objective, at, value, r2) = e.decision();
+        summary_rows.insert(
+            2,
+            vec![
+                format!("set-up by DOE ({objective})"),
+                format!("{at} -> {} (surface R^2 {:.4})", fmt_num(value), r2),
+            ],
+        );
+    }
     let mut secs = vec![Section {
         title: "Decisions".into(),
         text: vec![format!("Study {} on {}.", s.name, v.name)],
@@ -458,6 +488,12 @@ pub fn run(a: StudyArgs) -> Result<i32> {
         charts: vec![toe, eps_chart],
         ..Section::default()
     });
+    if let (Some(e), Some(d)) = (&doe, &s.doe) {
+        for mut sec in e.report(&rel(&d.file)).sections {
+            sec.title = format!("DOE: {}", sec.title);
+            secs.push(sec);
+        }
+    }
     let report = Report {
         title: format!("Study: {}", s.name),
         subtitle: "From tyre data to steering design in one run".into(),
@@ -484,6 +520,7 @@ pub fn run(a: StudyArgs) -> Result<i32> {
             "column_torque_nm": column,
             "column_stress": stress,
             "eps_max_wheel_torque_nm": best_eps,
+            "doe": doe.as_ref().map(|e| { let (o, at, v, r2) = e.decision(); json!({"objective": o, "optimum": at, "value": v, "r2": r2}) }),
             "report": page.display().to_string(),
         });
         println!("{}", serde_json::to_string_pretty(&v)?);

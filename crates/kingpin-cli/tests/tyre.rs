@@ -587,6 +587,10 @@ fn the_fsae_study_runs_the_whole_chain() {
         .replace(
             "tyre_b_lower_grip.tir",
             &root().join("examples/fsae/tyre_b_lower_grip.tir").display().to_string(),
+        )
+        .replace(
+            "../doe/fsae_camber_pressure.toml",
+            &root().join("examples/doe/fsae_camber_pressure.toml").display().to_string(),
         );
     std::fs::write(&bad, text).expect("write");
     let o = kingpin()
