@@ -74,8 +74,7 @@ pub fn run(a: EpsArgs) -> Result<i32> {
     let text = std::fs::read_to_string(&a.vehicle).with_context(|| format!("cannot read {}", a.vehicle.display()))?;
     let v = Vehicle::parse(&text, &a.vehicle.display().to_string())?;
     let base = a.vehicle.parent().unwrap_or(Path::new("."));
-    let tir = base.join(&v.tyre_file);
-    let mf = crate::steer::load_tyre(&tir)?;
+    let (mf, tir) = crate::steer::vehicle_tyre(&v, base)?;
     let fz0 = mf.nominal_load();
     let coef = match a.cornering_coefficient {
         Some(c) => c,

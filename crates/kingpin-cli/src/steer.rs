@@ -30,12 +30,7 @@ pub fn run(a: SteerArgs) -> Result<i32> {
     let text = std::fs::read_to_string(&a.vehicle).with_context(|| format!("cannot read {}", a.vehicle.display()))?;
     let v = Vehicle::parse(&text, &a.vehicle.display().to_string())?;
     let base = a.vehicle.parent().unwrap_or(Path::new("."));
-    let tyre_path = if Path::new(&v.tyre_file).is_absolute() {
-        PathBuf::from(&v.tyre_file)
-    } else {
-        base.join(&v.tyre_file)
-    };
-    let tyre = load_tyre(&tyre_path)?;
+    let (tyre, tyre_path) = vehicle_tyre(&v, base)?;
     let r = analyse(&v, tyre.as_ref()).with_context(|| format!("{}: analysis", a.vehicle.display()))?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&r)?);
@@ -48,6 +43,23 @@ pub fn run(a: SteerArgs) -> Result<i32> {
         eprintln!("report written to {}", p.display());
     }
     Ok(0)
+}
+
+/// The vehicle's tyre (a file relative to the vehicle file, or its inline linear tyre) and a
+/// name for reports.
+pub(crate) fn vehicle_tyre(v: &Vehicle, base: &Path) -> Result<(Box<dyn kingpin_tire::TireModel>, PathBuf)> {
+    match (&v.tyre_file, &v.linear_tyre) {
+        (Some(f), _) => {
+            let p = if Path::new(f).is_absolute() {
+                PathBuf::from(f)
+            } else {
+                base.join(f)
+            };
+            Ok((load_tyre(&p)?, p))
+        }
+        (None, Some(l)) => Ok((Box::new(*l), PathBuf::from("(linear tyre in the vehicle file)"))),
+        (None, None) => anyhow::bail!("the vehicle file names no tyre"),
+    }
 }
 
 /// A vehicle's tyre: a Magic Formula `.tir` or a physical (brush) tyre's `.toml`.

@@ -628,3 +628,39 @@ fn the_truck_study_runs_from_the_physical_tyre() {
     assert!(fitted.contains("FNOMIN"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A vehicle with seed 003's linear tyre inline: steer and eps run on it; a tyre must be given
+/// exactly once.
+#[test]
+fn a_vehicle_with_an_inline_linear_tyre() {
+    let dir = tmp("linear");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let text = std::fs::read_to_string(root().join("examples/vehicles/passenger.toml")).expect("vehicle");
+    let file_line = "file = \"../../tests/fixtures/tir/chrono__mf_185_80R14.tir\"";
+    assert!(text.contains(file_line));
+    let linear = text.replace(
+        file_line,
+        "linear = { cornering_coefficient = 12.0, nominal_load = 4000.0, radius = 0.29, friction = 1.0 }",
+    );
+    let p = dir.join("linear.toml");
+    std::fs::write(&p, &linear).expect("write");
+    let v = json_of(&["steer", p.to_str().expect("p"), "--json"]);
+    // the linear tyre saturates at mu Fz: both axles carry mu g, so the peak is about 1 g
+    let ay = v["peak_ay_milliken"]["ay"].as_f64().expect("ay");
+    assert!((ay - 9.80665).abs() < 0.05 * 9.80665, "{ay}");
+    let e = json_of(&[
+        "eps",
+        p.to_str().expect("p"),
+        "--speeds-kph",
+        "30",
+        "--steer-max-deg",
+        "30",
+        "--json",
+    ]);
+    assert_eq!(e["tyre"]["cornering_coefficient"].as_f64(), Some(12.0));
+    let both = linear.replace("[tyre]\n", &format!("[tyre]\n{file_line}\n"));
+    std::fs::write(&p, both).expect("write");
+    let o = kingpin().args(["steer", p.to_str().expect("p")]).assert().code(2);
+    assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("exactly one"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -12,7 +12,9 @@
 //! [dimensions]                 # wheelbase_m, track_front_m, track_rear_m
 //! [roll]                       # stiffness_front_nm_per_deg, stiffness_rear_nm_per_deg,
 //!                              # centre_front_m, centre_rear_m
-//! [tyre]                       # file = "x.tir" (relative to this file), inclination_deg
+//! [tyre]                       # file = "x.tir" or "x.toml" (relative to this file), or
+//!                              # linear = { cornering_coefficient, nominal_load, radius, ... };
+//!                              # inclination_deg
 //! [front_corner]               # ONE front corner (either side; the other is its mirror):
 //!                              # lower_front, lower_rear, lower_ball, upper_front, upper_rear,
 //!                              # upper_ball, tie_inner, tie_outer, wheel_centre, spindle
@@ -115,8 +117,12 @@ pub struct RollSpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TyreSpec {
-    /// Property file, relative to the vehicle file.
-    pub file: String,
+    /// Property file (`.tir`) or physical tyre (`.toml`), relative to the vehicle file.
+    pub file: Option<String>,
+    /// Or seed 003's linear tyre, inline: `linear = { cornering_coefficient = 12.0,
+    /// nominal_load = 4000.0, radius = 0.3 }` (and optionally trail_zero, trail_zero_slip,
+    /// rolling_resistance, friction, camber_coefficient).
+    pub linear: Option<crate::eps::LinearTyre>,
     /// Inclination of the front wheels for the tyre forces [deg].
     #[serde(default)]
     pub inclination_deg: f64,
@@ -257,8 +263,10 @@ pub struct Vehicle {
     pub rack_travel: f64,
     /// Rack travel per pinion revolution [m].
     pub rack_gain: f64,
-    /// The tyre's file (as written, relative to the vehicle file).
-    pub tyre_file: String,
+    /// The tyre's file (as written, relative to the vehicle file), if the tyre is a file.
+    pub tyre_file: Option<String>,
+    /// The inline linear tyre, if the tyre is one.
+    pub linear_tyre: Option<crate::eps::LinearTyre>,
     /// Front inclination [rad].
     pub inclination: f64,
     /// The analysis ranges.
@@ -305,6 +313,12 @@ impl Vehicle {
                 a.radius_min_m,
                 "needs track/2 < radius_min <= radius_max and radius_steps >= 1",
             ));
+        }
+        if f.tyre.file.is_some() == f.tyre.linear.is_some() {
+            return Err(VehicleError::File {
+                file: file.into(),
+                message: "[tyre] needs exactly one of file = \"...\" and linear = { ... }".into(),
+            });
         }
         let scale = match f.hardpoint_unit.as_str() {
             "mm" => 1e-3,
@@ -363,6 +377,7 @@ impl Vehicle {
             rack_travel: f.steering.rack_travel_mm * 1e-3,
             rack_gain: f.steering.rack_gain_mm_per_rev * 1e-3,
             tyre_file: f.tyre.file,
+            linear_tyre: f.tyre.linear,
             inclination: f.tyre.inclination_deg.to_radians(),
             analysis: f.analysis,
         })
