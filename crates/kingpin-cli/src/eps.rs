@@ -75,22 +75,8 @@ pub fn run(a: EpsArgs) -> Result<i32> {
     let v = Vehicle::parse(&text, &a.vehicle.display().to_string())?;
     let base = a.vehicle.parent().unwrap_or(Path::new("."));
     let (mf, tir) = crate::steer::vehicle_tyre(&v, base)?;
-    let fz0 = mf.nominal_load();
-    let coef = match a.cornering_coefficient {
-        Some(c) => c,
-        None => {
-            let o = mf.evaluate(&OperatingPoint {
-                fz: fz0,
-                kappa: 0.0,
-                alpha: 0.0,
-                gamma: 0.0,
-                phit: 0.0,
-                vx: mf.nominal_speed().unwrap_or(16.7),
-                p: 0.0,
-            })?;
-            o.kya.abs() / fz0
-        }
-    };
+    let seed = kingpin_steer::eps::LinearTyre::seed_003(mf.as_ref())?;
+    let coef = a.cornering_coefficient.unwrap_or(seed.cornering_coefficient);
     for (name, val, ok) in [
         ("--cornering-coefficient", coef, coef > 0.0),
         ("--trail-zero", a.trail_zero, a.trail_zero >= 0.0),
@@ -113,13 +99,11 @@ pub fn run(a: EpsArgs) -> Result<i32> {
     }
     let tyre = LinearTyre {
         cornering_coefficient: coef,
-        camber_coefficient: 0.0,
         trail_zero: a.trail_zero,
         trail_zero_slip: a.trail_zero_slip_deg / DEG,
         rolling_resistance: a.rolling_resistance,
         friction: a.friction,
-        nominal_load: fz0,
-        radius: mf.unloaded_radius(),
+        ..seed
     };
     let n = (a.steer_max_deg / 5.0).ceil() as i64;
     let angles: Vec<f64> = (-n..=n)

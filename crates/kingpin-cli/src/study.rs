@@ -32,7 +32,8 @@ use clap::Args;
 use kingpin_report::html::fmt_num;
 use kingpin_report::tyre::{rank, ranking_section, sections, Criterion};
 use kingpin_report::{Chart, Report, Section, Series, Table};
-use kingpin_steer::loads::{kingpin_moment, shaft_stress, tie_rod_force, wheel_to_vehicle, Shaft};
+use kingpin_steer::geometry::Vec3;
+use kingpin_steer::loads::{shaft_stress, tie_rod_force, Shaft};
 use kingpin_steer::vehicle::{analyse, Vehicle};
 use kingpin_tire::characteristics::{characteristics, Spec};
 use kingpin_tire::{OperatingPoint, TireModel};
@@ -152,12 +153,7 @@ pub fn run(a: StudyArgs) -> Result<i32> {
                 let data: Vec<PathBuf> = match &t.synth {
                     Some(src) if t.tir.is_none() && t.data.is_empty() => {
                         let src = rel(src);
-                        let model: Box<dyn TireModel> = if src.extension().is_some_and(|e| e == "toml") {
-                            let text = std::fs::read_to_string(&src).with_context(|| format!("cannot read {}", src.display()))?;
-                            Box::new(kingpin_physics::brush::BrushTyre::from_toml(&text, &src.display().to_string())?)
-                        } else {
-                            Box::new(kingpin_mf::MagicFormula::from_file(&src).map_err(anyhow::Error::from)?)
-                        };
+                        let model = crate::steer::load_tyre(&src)?;
                         let f0 = model.nominal_load();
                         let p0 = model.nominal_pressure().unwrap_or(0.0);
                         let pressures = if p0 > 0.0 { vec![0.85 * p0, p0, 1.15 * p0] } else { vec![0.0] };
@@ -192,20 +188,7 @@ pub fn run(a: StudyArgs) -> Result<i32> {
             })
             .collect()
     })?;
-    let models: Vec<Box<dyn TireModel>> = tyre_files
-        .iter()
-        .map(|f| -> Result<Box<dyn TireModel>> {
-            if f.extension().is_some_and(|e| e == "toml") {
-                let text = std::fs::read_to_string(f).with_context(|| format!("cannot read {}", f.display()))?;
-                Ok(Box::new(kingpin_physics::brush::BrushTyre::from_toml(
-                    &text,
-                    &f.display().to_string(),
-                )?))
-            } else {
-                Ok(Box::new(kingpin_mf::MagicFormula::from_file(f).map_err(anyhow::Error::from)?))
-            }
-        })
-        .collect::<Result<_>>()?;
+    let models: Vec<Box<dyn TireModel>> = tyre_files.iter().map(|f| crate::steer::load_tyre(f)).collect::<Result<_>>()?;
     eprintln!(
         "[2/9] tyres: {}",
         tyre_files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", ")
@@ -281,37 +264,21 @@ pub fn run(a: StudyArgs) -> Result<i32> {
                 p: 0.0,
             })?;
             let mz = if o.mz.is_finite() { o.mz } else { 0.0 };
-            let f = wheel_to_vehicle(st.steer, kingpin_steer::geometry::Vec3::new(o.fx, o.fy, o.fz));
-            let m = wheel_to_vehicle(st.steer, kingpin_steer::geometry::Vec3::new(0.0, 0.0, mz));
-            let k = st.kingpin.axis;
-            let g = st.kingpin.ground_point;
-            let c = st.contact;
-            Ok(kingpin_moment(
-                kingpin_steer::geometry::Vec3::new(k[0], k[1], k[2]),
-                kingpin_steer::geometry::Vec3::new(g[0], g[1], g[2]),
-                kingpin_steer::geometry::Vec3::new(c[0], c[1], c[2]),
-                f,
-                m,
-            )
-            .total)
+            Ok(kingpin_steer::loads::wheel_moment(st, Vec3::new(o.fx, o.fy, o.fz), Vec3::new(0.0, 0.0, mz)).total)
         };
         // a left turn: forces to the left, so ISO-W slip angles negative
         let (ml, mr) = (wheel(&sl, inner_fz, -ai)?, wheel(&srr, outer_fz, -ao)?);
         let (dl, dr) = p.d_steer_d_rack;
         let rack = kingpin_steer::loads::rack_force(&[(ml, dl), (mr, dr)]);
         let pinion = rack * v.rack_gain / (2.0 * std::f64::consts::PI);
-        let tie_left = {
-            let k = sl.kingpin.axis;
-            let g = sl.kingpin.ground_point;
-            let c = v.left;
-            tie_rod_force(
-                ml,
-                kingpin_steer::geometry::Vec3::new(k[0], k[1], k[2]),
-                kingpin_steer::geometry::Vec3::new(g[0], g[1], g[2]),
-                kingpin_steer::geometry::Vec3::new(c.tie_outer[0], c.tie_outer[1], c.tie_outer[2]),
-                kingpin_steer::geometry::Vec3::new(c.tie_inner[0], c.tie_inner[1] + p.rack, c.tie_inner[2]),
-            )
-        };
+        let v3 = |p: [f64; 3]| Vec3::new(p[0], p[1], p[2]);
+        let tie_left = tie_rod_force(
+            ml,
+            v3(sl.kingpin.axis),
+            v3(sl.kingpin.ground_point),
+            v3(sl.tie_rod.0),
+            v3(sl.tie_rod.1),
+        );
         let stress = s.column.as_ref().map(|c| {
             shaft_stress(
                 &Shaft {
@@ -333,26 +300,7 @@ pub fn run(a: StudyArgs) -> Result<i32> {
             .map(|v| v / 3.6)
             .collect();
         let steer_max = e.map_or_else(eps_steer, |e| e.steer_max_deg);
-        let f0 = tyre.nominal_load();
-        let o = tyre.evaluate(&OperatingPoint {
-            fz: f0,
-            kappa: 0.0,
-            alpha: 0.0,
-            gamma: 0.0,
-            phit: 0.0,
-            vx: tyre.nominal_speed().unwrap_or(16.7),
-            p: 0.0,
-        })?;
-        let lin = kingpin_steer::eps::LinearTyre {
-            cornering_coefficient: o.kya.abs() / f0,
-            camber_coefficient: 0.0,
-            trail_zero: 0.03,
-            trail_zero_slip: 10f64.to_radians(),
-            rolling_resistance: 0.011,
-            friction: 0.375,
-            nominal_load: f0,
-            radius: tyre.unloaded_radius(),
-        };
+        let lin = kingpin_steer::eps::LinearTyre::seed_003(tyre)?;
         let n = (steer_max / 10.0).ceil() as i64;
         let angles: Vec<f64> = (0..=n).map(|k| (k as f64 * 10.0).min(steer_max) / DEG).collect();
         kingpin_steer::eps::eps_map(&v, &lin, &speeds, &angles, 0.9).map_err(anyhow::Error::from)

@@ -104,17 +104,11 @@ fn load_models(files: &[PathBuf], a: &SweepArgs) -> Result<Vec<Loaded>> {
     files
         .iter()
         .map(|f| -> Result<Loaded> {
-            let is_tir = f.extension().is_some_and(|e| e.eq_ignore_ascii_case("tir"));
-            if f.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {
-                // a physical (brush) tyre's parameter file
-                let text = std::fs::read_to_string(f).with_context(|| format!("cannot read {}", f.display()))?;
-                return Ok((
-                    Box::new(kingpin_physics::brush::BrushTyre::from_toml(&text, &f.display().to_string())?),
-                    None,
-                ));
-            }
-            if is_tir {
-                return Ok((Box::new(kingpin_mf::MagicFormula::from_file(f).map_err(anyhow::Error::from)?), None));
+            // a property file or a physical (brush) tyre; anything else is test data
+            if f.extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("tir") || e.eq_ignore_ascii_case("toml"))
+            {
+                return Ok((crate::steer::load_tyre(f)?, None));
             }
             let run = crate::data::read(f, &crate::DataIn::default())?;
             let seg = kingpin_data::segment::segment(&run, &kingpin_data::segment::SegmentOptions::default());

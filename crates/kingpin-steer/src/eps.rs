@@ -26,7 +26,7 @@
 
 use crate::geometry::Vec3;
 use crate::kinematics::{KinematicsError, Solver};
-use crate::loads::{kingpin_moment, wheel_to_vehicle, KingpinMoment};
+use crate::loads::KingpinMoment;
 use crate::transfer::{milliken, G};
 use crate::vehicle::Vehicle;
 use kingpin_tire::{ModelError, OperatingPoint, TireModel, TireOutput};
@@ -69,6 +69,33 @@ fn fr() -> f64 {
 }
 fn mu() -> f64 {
     0.375
+}
+
+impl LinearTyre {
+    /// Seed 003's defaults (t_p0 0.03 m to zero at 10 deg, f_r 0.011, mu 0.375, no camber thrust)
+    /// with the cornering stiffness per unit load of `model` at its nominal load, |Kya| / Fz.
+    pub fn seed_003(model: &dyn TireModel) -> Result<LinearTyre, ModelError> {
+        let f0 = model.nominal_load();
+        let o = model.evaluate(&OperatingPoint {
+            fz: f0,
+            kappa: 0.0,
+            alpha: 0.0,
+            gamma: 0.0,
+            phit: 0.0,
+            vx: model.nominal_speed().unwrap_or(16.7),
+            p: 0.0,
+        })?;
+        Ok(LinearTyre {
+            cornering_coefficient: o.kya.abs() / f0,
+            camber_coefficient: 0.0,
+            trail_zero: tp0(),
+            trail_zero_slip: alpha0(),
+            rolling_resistance: fr(),
+            friction: mu(),
+            nominal_load: f0,
+            radius: model.unloaded_radius(),
+        })
+    }
 }
 
 impl TireModel for LinearTyre {
@@ -187,17 +214,14 @@ pub fn eps_map(v: &Vehicle, tyre: &LinearTyre, speeds: &[f64], angles: &[f64], e
     for &u in speeds {
         let mut left = Solver::new(v.left)?;
         let mut right = Solver::new(v.left.mirrored())?;
+        // the rack direction that turns the car left
+        let dir = left.left_turn_rack_sign()?;
         for &sw in angles {
-            let rack_of = |sw: f64| sw * per_rad;
-            // the rack direction that turns the car left
-            let probe = left.solve(0.0, 1e-4)?.steer - left.solve(0.0, 0.0)?.steer;
-            let dir = probe.signum();
-            let x = dir * rack_of(sw);
+            let x = dir * sw * per_rad;
             let h = 1e-5;
             let (sl, sr) = (left.solve(0.0, x)?, right.solve(0.0, x)?);
             let (sl2, sr2) = (left.solve(0.0, x + h)?, right.solve(0.0, x + h)?);
             let (dl, dr) = ((sl2.steer - sl.steer) / h, (sr2.steer - sr.steer) / h);
-            let (sl, sr) = (left.solve(0.0, x)?, right.solve(0.0, x)?);
             let delta = 0.5 * (sl.steer + sr.steer);
             // steady-state bicycle model: unknowns beta, r
             // a_f = delta - beta - lf r/u, a_r = -beta + lr r/u
@@ -241,12 +265,7 @@ pub fn eps_map(v: &Vehicle, tyre: &LinearTyre, speeds: &[f64], angles: &[f64], e
                         p: 0.0,
                     })
                     .map_err(|e| KinematicsError::Geometry(e.to_string()))?;
-                let f = wheel_to_vehicle(st.steer, Vec3::new(o.fx, o.fy, o.fz));
-                let mw = wheel_to_vehicle(st.steer, Vec3::new(o.mx, o.my, o.mz));
-                let k = Vec3::new(st.kingpin.axis[0], st.kingpin.axis[1], st.kingpin.axis[2]);
-                let g = Vec3::new(st.kingpin.ground_point[0], st.kingpin.ground_point[1], st.kingpin.ground_point[2]);
-                let p = Vec3::new(st.contact[0], st.contact[1], st.contact[2]);
-                let km = kingpin_moment(k, g, p, f, mw);
+                let km = crate::loads::wheel_moment(st, Vec3::new(o.fx, o.fy, o.fz), Vec3::new(o.mx, o.my, o.mz));
                 Ok((
                     km,
                     [km.fx * steer_rate, (km.fy + km.mz + km.mx + km.my) * steer_rate, km.fz * steer_rate],

@@ -96,6 +96,8 @@ pub struct State {
     pub wheel_centre: [f64; 3],
     /// Contact point [m].
     pub contact: [f64; 3],
+    /// Tie-rod outer point (on the steering arm) and inner point (on the rack) [m].
+    pub tie_rod: ([f64; 3], [f64; 3]),
     /// Lower and upper wishbone angles from static, upright rotation about the axis [rad].
     pub angles: [f64; 3],
 }
@@ -285,6 +287,7 @@ impl Solver {
         let up = self.upright(l, u, self.psi);
         let wc = up(v(self.c.wheel_centre));
         let sp = up(v(self.c.spindle));
+        let (to, ti) = (up(v(self.c.tie_outer)), self.tie_inner(rack));
         // spin axis towards +y whichever the side
         let mut s = (wc - sp).normalize() * self.side;
         if s.y < 0.0 {
@@ -316,8 +319,18 @@ impl Solver {
             kingpin,
             wheel_centre: [wc.x, wc.y, wc.z],
             contact: [contact.x, contact.y, contact.z],
+            tie_rod: ([to.x, to.y, to.z], [ti.x, ti.y, ti.z]),
             angles: [self.theta_l, self.theta_u, self.psi],
         }
+    }
+
+    /// The sign of the rack travel that steers this corner to the left (positive yaw), probed
+    /// with 1 mm from the static position (the solver is left at the static position).
+    pub fn left_turn_rack_sign(&mut self) -> Result<f64, KinematicsError> {
+        let s0 = self.solve(0.0, 0.0)?.steer;
+        let s1 = self.solve(0.0, 1e-3)?.steer;
+        self.solve(0.0, 0.0)?;
+        Ok(if s1 > s0 { 1.0 } else { -1.0 })
     }
 
     /// A sweep: solve each (heave, rack) in order, each from the previous position.
@@ -418,6 +431,12 @@ mod tests {
             rs.last().expect("r").steer.abs() > 5f64.to_radians(),
             "30 mm of rack steers the wheel"
         );
+        // the tie rod keeps its length at every position
+        let c = s1_corner();
+        let len = (v(c.tie_outer) - v(c.tie_inner)).norm();
+        for st in &rs {
+            assert!(((v(st.tie_rod.0) - v(st.tie_rod.1)).norm() - len).abs() < 1e-9);
+        }
         for (a, b) in rs.iter().zip(&ls) {
             assert!((a.steer + b.steer).abs() < 1e-9, "mirror steer {} {}", a.steer, b.steer);
             assert!((a.toe - b.toe).abs() < 1e-9 && (a.camber - b.camber).abs() < 1e-9);

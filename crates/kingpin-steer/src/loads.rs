@@ -72,6 +72,20 @@ pub fn wheel_to_vehicle(steer: f64, w: Vec3) -> Vec3 {
     Vec3::new(c * w.x - s * w.y, s * w.x + c * w.y, w.z)
 }
 
+/// The kingpin moment of a tyre wrench given in the wheel's W axes (`f_w`, `m_w`, e.g. a
+/// `TireOutput`'s Fx, Fy, Fz and Mx, My, Mz) at a solved corner position: the wrench yawed by the
+/// road-wheel steer, then the vector form about that position's axis, ground point and contact.
+pub fn wheel_moment(st: &crate::kinematics::State, f_w: Vec3, m_w: Vec3) -> KingpinMoment {
+    let v = |a: [f64; 3]| Vec3::new(a[0], a[1], a[2]);
+    kingpin_moment(
+        v(st.kingpin.axis),
+        v(st.kingpin.ground_point),
+        v(st.contact),
+        wheel_to_vehicle(st.steer, f_w),
+        wheel_to_vehicle(st.steer, m_w),
+    )
+}
+
 /// Seed 001 / Gillespie: caster moment Fy r tan(caster).
 pub fn caster_moment(fy: f64, radius: f64, caster: f64) -> f64 {
     fy * radius * caster.tan()

@@ -481,9 +481,7 @@ pub fn analyse(v: &Vehicle, tyre: &dyn TireModel) -> Result<SteerReport, Kinemat
     // Ackermann over the rack travel: a left turn moves the rack so that both wheels steer left
     let l = v.chassis.wheelbase;
     let t = v.chassis.track_front;
-    let probe = left.solve(0.0, 1e-3)?.steer - static_left.steer;
-    let dir = if probe > 0.0 { 1.0 } else { -1.0 };
-    let _ = left.solve(0.0, 0.0)?;
+    let dir = left.left_turn_rack_sign()?;
     let mut ackermann = Vec::new();
     let steps = 101;
     for i in 1..=steps {
