@@ -356,7 +356,7 @@ pub fn fit(a: FitArgs) -> Result<i32> {
             ),
         }
     }
-    const STAGES: [&str; 7] = ["fy0", "mz0", "mx", "fx0", "my", "fx", "fy"];
+    const STAGES: [&str; 8] = ["fy0", "mz0", "mx", "fx0", "my", "fx", "fy", "mz"];
     if let Some(bad) = a.stages.iter().find(|s| !STAGES.iter().any(|k| k.eq_ignore_ascii_case(s))) {
         bail!("unknown or not yet supported stage {bad:?}; supported: {}", STAGES.join(", "));
     }
@@ -376,12 +376,13 @@ pub fn fit(a: FitArgs) -> Result<i32> {
         (PureForce::My, Swept::SlipRatio, "my"),
         (PureForce::Fx, Swept::SlipRatio, "fx"),
         (PureForce::Fy, Swept::SlipRatio, "fy"),
+        (PureForce::Mz, Swept::SlipRatio, "mz"),
     ] {
         if !want(name) {
             continue;
         }
         let moment = match which {
-            PureForce::Mz0 => Some((Signal::Mz, "aligning")),
+            PureForce::Mz0 | PureForce::Mz => Some((Signal::Mz, "aligning")),
             PureForce::Mx => Some((Signal::Mx, "overturning")),
             PureForce::My => Some((Signal::My, "rolling-resistance")),
             _ => None,
@@ -405,7 +406,7 @@ pub fn fit(a: FitArgs) -> Result<i32> {
         else {
             continue;
         };
-        let combined = matches!(which, PureForce::Fx | PureForce::Fy);
+        let combined = matches!(which, PureForce::Fx | PureForce::Fy | PureForce::Mz);
         // combined slip needs slip-ratio sweeps at a slip angle
         let usable = |s: &kingpin_data::segment::Segment| s.swept == swept && (!combined || s.fixed_slip.abs() > 0.5f64.to_radians());
         if !seg.segments.iter().any(usable) {
@@ -427,7 +428,10 @@ pub fn fit(a: FitArgs) -> Result<i32> {
         let sweeps = &sweep_cache[&key];
         eprintln!("fitting {name} on {} ...", f.display());
         let t0 = std::time::Instant::now();
-        if matches!(which, PureForce::Mz0 | PureForce::Mx | PureForce::Fy) && !fitted.contains(&"fy0") && a.template.is_none() {
+        if matches!(which, PureForce::Mz0 | PureForce::Mx | PureForce::Fy | PureForce::Mz)
+            && !fitted.contains(&"fy0")
+            && a.template.is_none()
+        {
             eprintln!("warning: stage {name} rests on Fy0, which is not fitted here (no slip-angle sweeps, no template): MF defaults");
         }
         if matches!(which, PureForce::My | PureForce::Fx) && !fitted.contains(&"fx0") && a.template.is_none() {
@@ -507,7 +511,7 @@ pub fn fit(a: FitArgs) -> Result<i32> {
                 s.solver.termination,
                 s.solver.iterations,
                 s.quality.rmse,
-                if matches!(which, PureForce::Mz0 | PureForce::Mx | PureForce::My) {
+                if matches!(which, PureForce::Mz0 | PureForce::Mx | PureForce::My | PureForce::Mz) {
                     "N m"
                 } else {
                     "N"
@@ -531,7 +535,7 @@ pub fn fit(a: FitArgs) -> Result<i32> {
                     "",
                     s.holdout_samples,
                     h.rmse,
-                    if matches!(which, PureForce::Mz0 | PureForce::Mx | PureForce::My) {
+                    if matches!(which, PureForce::Mz0 | PureForce::Mx | PureForce::My | PureForce::Mz) {
                         "N m"
                     } else {
                         "N"

@@ -39,6 +39,7 @@ fn quantity(which: PureForce) -> (&'static str, &'static str) {
         PureForce::My => ("rolling-resistance moment My", "N m"),
         PureForce::Fx => ("longitudinal force Fx (combined slip)", "N"),
         PureForce::Fy => ("lateral force Fy (combined slip)", "N"),
+        PureForce::Mz => ("aligning moment Mz (combined slip)", "N m"),
     }
 }
 
@@ -216,6 +217,12 @@ pub fn report(
         };
         let mut rows = cond_rows(&fam.conditions, "fit");
         rows.extend(cond_rows(&fam.holdout_conditions, "held out"));
+        let coefficients = stages
+            .iter()
+            .rev()
+            .map(|(_, st)| st)
+            .find(|st| st.name.split(' ').next() == Some(fam.name))
+            .map(coefficient_table);
         sections.push(Section {
             title: format!("{} ({what})", fam.name),
             text: vec![format!(
@@ -240,7 +247,10 @@ pub fn report(
                 .map(|s| s.to_string())
                 .collect(),
                 rows,
-            }],
+            }]
+            .into_iter()
+            .chain(coefficients)
+            .collect(),
             charts: vec![chart, resid],
         });
     }
@@ -258,5 +268,59 @@ pub fn report(
             })
             .collect(),
         sections,
+    }
+}
+
+/// The coefficients of a family's last stage: value, standard error, and the coefficient each
+/// is most correlated with (|r| >= 0.95 is marked: the data hardly tells the two apart).
+fn coefficient_table(st: &StageReport) -> Table {
+    let n = st.params.len();
+    let rows = st
+        .params
+        .iter()
+        .enumerate()
+        .map(|(i, (key, value, se))| {
+            let partner = (0..n)
+                .filter(|j| *j != i)
+                .filter_map(|j| st.solver.correlation.get(i * n + j).filter(|r| r.is_finite()).map(|r| (j, *r)))
+                .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
+            let unidentifiable = st.unidentifiable.iter().any(|u| u == key);
+            vec![
+                key.clone(),
+                fmt_num(*value),
+                if se.is_finite() { fmt_num(*se) } else { "-".into() },
+                if se.is_finite() && *value != 0.0 {
+                    format!("{:.1}", 100.0 * se / value.abs())
+                } else {
+                    "-".into()
+                },
+                partner.map_or("-".into(), |(j, r)| {
+                    format!("{} {r:+.3}{}", st.params[j].0, if r.abs() >= 0.95 { " (strong)" } else { "" })
+                }),
+                if unidentifiable {
+                    "not identifiable: kept at its start value".into()
+                } else {
+                    String::new()
+                },
+            ]
+        })
+        .collect();
+    Table {
+        caption: format!(
+            "Coefficients after stage {} (standard errors and correlations from the final Jacobian)",
+            st.name
+        ),
+        header: [
+            "coefficient",
+            "value",
+            "standard error",
+            "standard error / |value| [%]",
+            "most correlated with (r)",
+            "note",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect(),
+        rows,
     }
 }

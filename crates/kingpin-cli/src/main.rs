@@ -55,7 +55,8 @@ fitted Fy0) where the data has Mz, mx (overturning moment, on the fitted Fy0) wh
 fx0 on the slip-ratio sweeps at zero slip angle, my (rolling resistance, on the fitted Fx0)\n\
 where the data has My, then the\n\
 combined-slip weightings fx (Gxa) and fy (Gyk, SVyk) on the slip-ratio sweeps at all slip\n\
-angles; each in sub-stages nominal, load, camber, pressure (where the family has them). Warm-up sweeps are left out unless --include-warmup."
+angles, and mz (the arm s of Fx in the combined aligning moment, SSZ1..4) where they have Mz;\n\
+each in sub-stages nominal, load, camber, pressure (where the family has them). Warm-up sweeps are left out unless --include-warmup."
     )]
     Fit(FitArgs),
     /// Write a virtual test run (TTC-like protocol) made from a .tir tyre.
@@ -201,7 +202,7 @@ pub(crate) struct FitArgs {
     /// Template .tir for dimensions and the coefficients not fitted (default: MF 6.1 defaults).
     #[arg(long)]
     template: Option<PathBuf>,
-    /// Stages, comma-separated: fy0, mz0, mx, fx0, my, fx, fy (default: those the data supports).
+    /// Stages, comma-separated: fy0, mz0, mx, fx0, my, fx, fy, mz (default: those the data supports).
     #[arg(long, value_delimiter = ',')]
     stages: Vec<String>,
     /// Unloaded radius R0 [m] (default: the template's; without a template, the loaded radius of

@@ -312,6 +312,8 @@ fn fit_writes_a_usable_tir_from_virtual_data() {
         "Stage by stage",
         "Quality per test condition",
         "fy0 camber",
+        "Coefficients after stage fy0 camber",
+        "most correlated with",
     ] {
         assert!(page.contains(needle), "{needle}");
     }

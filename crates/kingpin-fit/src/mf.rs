@@ -4,7 +4,9 @@
 //! (Gyk and SVyk, 4.E58 - 4.E67) on the slip-ratio sweeps at all slip angles, with the pure-slip
 //! coefficients held (nominal, load, camber; MF 6.x has no pressure terms there), and the
 //! overturning moment Mx (Draft (49) as MFeval, QSX1..QSX14, PPMX1) on the fitted Fy0 and the
-//! rolling resistance moment My (Paper (A48), QSY1..QSY8) on the fitted Fx0. A
+//! rolling resistance moment My (Paper (A48), QSY1..QSY8) on the fitted Fx0, and the combined
+//! aligning moment Mz (4.E71 - 4.E78): the arm s of Fx (Paper (A56), SSZ1..SSZ4) on the
+//! slip-ratio sweeps, with the fitted trail, residual torque and combined forces held. A
 //! family's stages use every 2nd sample, thinned to at most [`MAX_SAMPLES`].
 //!
 //! Each stage fits a few coefficients on the data that excites them (segments from the data
@@ -284,7 +286,7 @@ fn shape_grid(data: &[Sample], which: PureForce) -> Vec<OperatingPoint> {
     let vx = data.first().map_or(10.0, |s| s.op.vx);
     let mut out = Vec::new();
     // (Mx and My have no curvature factor: no constraint points, no wasted evaluations)
-    if !fz0.is_finite() || matches!(which, PureForce::Mx | PureForce::My) {
+    if !fz0.is_finite() || matches!(which, PureForce::Mx | PureForce::My | PureForce::Mz) {
         return out;
     }
     // loads 20 % beyond the sampled range: raw data (and so FZMIN/FZMAX) reaches further
@@ -295,7 +297,7 @@ fn shape_grid(data: &[Sample], which: PureForce) -> Vec<OperatingPoint> {
                     let (kappa, alpha) = match which {
                         PureForce::Fy0 | PureForce::Mz0 | PureForce::Mx => (0.0, 0.05 * sgn),
                         PureForce::Fx0 | PureForce::My => (0.05 * sgn, 0.0),
-                        PureForce::Fx | PureForce::Fy => (0.05 * sgn, 0.05 * sgn),
+                        PureForce::Fx | PureForce::Fy | PureForce::Mz => (0.05 * sgn, 0.05 * sgn),
                     };
                     out.push(OperatingPoint {
                         fz,
@@ -325,6 +327,7 @@ pub fn pure_samples(run: &Run, seg: &Segmentation, which: PureForce, step: usize
         PureForce::Fy => (Swept::SlipRatio, Signal::Fy),
         PureForce::Mx => (Swept::SlipAngle, Signal::Mx),
         PureForce::My => (Swept::SlipRatio, Signal::My),
+        PureForce::Mz => (Swept::SlipRatio, Signal::Mz),
     };
     let Some(y) = run.signal(signal) else {
         return Vec::new();
@@ -342,7 +345,7 @@ pub fn pure_samples(run: &Run, seg: &Segmentation, which: PureForce, step: usize
             match which {
                 PureForce::Fy0 | PureForce::Mz0 | PureForce::Mx => op.kappa = 0.0,
                 PureForce::Fx0 | PureForce::My => op.alpha = 0.0,
-                PureForce::Fx | PureForce::Fy => {}
+                PureForce::Fx | PureForce::Fy | PureForce::Mz => {}
             }
             if op.is_finite() && y[i].is_finite() {
                 out.push((k, Sample { op, y: y[i] }));
@@ -535,6 +538,8 @@ fn stage_sets_6x(which: PureForce) -> [Vec<ParamId>; 4] {
             vec![P::QSY5, P::QSY6],
             vec![P::QSY8],
         ],
+        // Combined Mz: the arm of Fx (Paper (A56)); its Fy term varies within every sweep.
+        PureForce::Mz => [vec![P::SSZ1, P::SSZ2], vec![], vec![P::SSZ3, P::SSZ4], vec![]],
     }
 }
 
@@ -684,7 +689,7 @@ pub fn fit_pure_observed(
     let (fnom, pnom) = (mf.params.FNOMIN, mf.params.NOMPRES);
     let swept = match which {
         PureForce::Fy0 | PureForce::Mz0 | PureForce::Mx => Swept::SlipAngle,
-        PureForce::Fx0 | PureForce::Fx | PureForce::Fy | PureForce::My => Swept::SlipRatio,
+        PureForce::Fx0 | PureForce::Fx | PureForce::Fy | PureForce::My | PureForce::Mz => Swept::SlipRatio,
     };
     let nominal = sweeps
         .iter()
@@ -804,6 +809,12 @@ pub fn fit_pure_observed(
             m.QSY1 = if den > 0.0 { num / den / r0 } else { 0.01 };
             m.QSY7 = 1.0;
         }
+        // No arm: the trail and residual torque of Mz0 explain the moment until s is fitted.
+        PureForce::Mz => {
+            for id in [P::SSZ1, P::SSZ2, P::SSZ3, P::SSZ4] {
+                m.set_by_id(id, 0.0);
+            }
+        }
         PureForce::Fy => {
             m.RBY1 = 10.0;
             m.RBY2 = 8.0;
@@ -826,6 +837,7 @@ pub fn fit_pure_observed(
         PureForce::Fy => "fy",
         PureForce::Mx => "mx",
         PureForce::My => "my",
+        PureForce::Mz => "mz",
     };
     let near = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol;
     let pick_from = |from: &[(usize, Sample)], load: Option<f64>, camber0: bool, p_nom: bool| -> Vec<Sample> {

@@ -83,3 +83,56 @@ fn my_stages_after_fx0_follow_the_truth() {
     );
     assert!(rms <= 0.03 * peak, "{rms} vs {peak}");
 }
+
+/// The combined aligning moment: Fy0 and Mz0 on the cornering sweeps, Fx0, Gxa and Gyk on the
+/// drive/brake sweeps at three slip angles and two cambers, then the arm of Fx (SSZ1 .. SSZ4) on
+/// the same sweeps. The whole combined Mz of the fit must follow the truth's to 3 % of its peak
+/// (RMS) with R^2 >= 0.98, and the arm's nominal coefficient SSZ1 within 10 % of the truth's.
+#[test]
+fn combined_mz_stage_recovers_the_arm_of_fx() {
+    let truth = common::mf61_sample();
+    let loads = vec![2500.0, 6752.0, 9000.0];
+    let (corner, sc, wc) = common::virtual_run(&truth, &Protocol::cornering(loads.clone(), vec![260e3], vec![0.0, 0.05]));
+    let (brake, sb, wb) = common::virtual_run(
+        &truth,
+        &Protocol::drive_brake(
+            loads,
+            vec![260e3],
+            vec![0.0, 0.05],
+            vec![0.0, -3f64.to_radians(), -6f64.to_radians()],
+        ),
+    );
+    let template = common::template(0.3936);
+    let fy0 = fit_pure(PureForce::Fy0, &corner, &sc, &wc, &template, true).expect("fy0");
+    let mz0 = fit_pure(PureForce::Mz0, &corner, &sc, &wc, &fy0.model, false).expect("mz0");
+    let fx0 = fit_pure(PureForce::Fx0, &brake, &sb, &wb, &mz0.model, false).expect("fx0");
+    let fx = fit_pure(PureForce::Fx, &brake, &sb, &wb, &fx0.model, false).expect("fx");
+    let fy = fit_pure(PureForce::Fy, &brake, &sb, &wb, &fx.model, false).expect("fy");
+    let mz = fit_pure(PureForce::Mz, &brake, &sb, &wb, &fy.model, false).expect("mz");
+    common::print_stages(&mz.stages, "N m");
+    // only the arm is fitted: the trail and the forces are held
+    assert_eq!(mz.model.params.QDZ1, mz0.model.params.QDZ1);
+    assert_eq!(mz.model.params.RBY1, fy.model.params.RBY1);
+    let samples = pure_samples(&brake, &sb, PureForce::Mz, 5);
+    let o = MfOptions::default();
+    let (rms, peak) = common::rms_to_truth(&mz.model, &truth, PureForce::Mz, &o, &samples);
+    let (rms0, _) = common::rms_to_truth(&fy.model, &truth, PureForce::Mz, &o, &samples);
+    eprintln!(
+        "combined Mz: RMS to the truth {rms:.3} N m = {:.3} % of peak {peak:.1} N m (without the arm {rms0:.3} N m); SSZ1 {} (truth {})",
+        100.0 * rms / peak,
+        mz.model.params.SSZ1,
+        truth.params.SSZ1
+    );
+    assert!(rms <= 0.03 * peak, "{rms} vs {peak}");
+    // the stage must explain something the held model does not
+    assert!(rms < 0.8 * rms0, "{rms} vs {rms0} without the arm");
+    let last = mz.stages.last().expect("stages");
+    assert_eq!(last.name, "mz camber");
+    assert!(last.quality.r2 >= 0.98, "R^2 {}", last.quality.r2);
+    assert!(
+        (mz.model.params.SSZ1 - truth.params.SSZ1).abs() <= 0.1 * truth.params.SSZ1.abs(),
+        "SSZ1 {} vs {}",
+        mz.model.params.SSZ1,
+        truth.params.SSZ1
+    );
+}

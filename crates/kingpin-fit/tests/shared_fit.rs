@@ -151,6 +151,48 @@ fn synthetic_combined_fx_and_fy_fits_are_within_one_percent_of_the_truth() {
     assert!(shape.is_empty(), "{shape:?}");
 }
 
+/// The combined aligning moment of the whole chain (Fy0, Mz0 on the cornering run; Fx0, Gxa,
+/// Gyk and the arm of Fx on the drive/brake run) against the truth on the drive/brake sweeps.
+#[test]
+fn synthetic_combined_mz_fit_is_within_three_percent_of_the_truth() {
+    use kingpin_fit::mf::{fit_pure, pure_samples};
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/ttc-synthetic");
+    let truth = MagicFormula::from_file(dir.join("truth_fsae_10in.tir")).expect("truth");
+    let corner = ttc::read_mat(dir.join("synthetic_cornering.mat"), Convention::Sae).expect("mat");
+    let brake = ttc::read_mat(dir.join("synthetic_drivebrake.mat"), Convention::Sae).expect("mat");
+    let (sc, sb) = (
+        segment(&corner, &SegmentOptions::default()),
+        segment(&brake, &SegmentOptions::default()),
+    );
+    let (wc, wb) = (fit_sweeps(&corner, &sc, None, false), fit_sweeps(&brake, &sb, None, false));
+    let mut model = common::template(0.2032);
+    let mut first = true;
+    for (which, run, seg, sweeps) in [
+        (PureForce::Fy0, &corner, &sc, &wc),
+        (PureForce::Mz0, &corner, &sc, &wc),
+        (PureForce::Fx0, &brake, &sb, &wb),
+        (PureForce::Fx, &brake, &sb, &wb),
+        (PureForce::Fy, &brake, &sb, &wb),
+    ] {
+        model = fit_pure(which, run, seg, sweeps, &model, first).expect("stage").model;
+        first = false;
+    }
+    let samples = pure_samples(&brake, &sb, PureForce::Mz, 5);
+    let o = MfOptions::default();
+    let (rms0, _) = common::rms_to_truth(&model, &truth, PureForce::Mz, &o, &samples);
+    let mz = fit_pure(PureForce::Mz, &brake, &sb, &wb, &model, false).expect("mz");
+    let (rms, peak) = common::rms_to_truth(&mz.model, &truth, PureForce::Mz, &o, &samples);
+    let last = mz.stages.last().expect("stages");
+    eprintln!(
+        "combined Mz: RMS to the truth {rms:.3} N m = {:.3} % of peak {peak:.1} N m (before the stage {rms0:.3}); R^2 {:.5}",
+        100.0 * rms / peak,
+        last.quality.r2
+    );
+    assert!(rms <= 0.03 * peak, "{rms} vs {peak}");
+    assert!(rms < rms0);
+    assert!(last.quality.r2 >= 0.98);
+}
+
 #[test]
 fn synthetic_cornering_mx_fit_is_within_three_percent_of_the_truth() {
     use kingpin_fit::mf::{fit_pure, pure_samples};

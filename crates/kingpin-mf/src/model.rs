@@ -74,6 +74,10 @@ pub enum PureForce {
     /// Rolling resistance moment My (Paper (A48); MF 5.2 manual) in pure longitudinal slip, Fx0
     /// held.
     My,
+    /// Combined-slip aligning moment Mz (4.E71 - 4.E78): the arm s of the longitudinal force
+    /// (Paper (A56), SSZ1 .. SSZ4), with the pure-slip trail and residual torque and the
+    /// combined forces held.
+    Mz,
 }
 
 /// What [`MagicFormula::pure_force`] holds constant at a point.
@@ -83,6 +87,12 @@ enum Held {
     Fx0(f64),
     Fy0(solver::Fy0<kingpin_tire::scalar::Dual>),
     Fy(f64),
+    /// Combined Mz without its s Fx term, and the combined Fx and Fy.
+    MzCombined {
+        rest: f64,
+        fx: f64,
+        fy: f64,
+    },
 }
 
 /// Evaluation options (instead of MFeval's magic `useMode` digits).
@@ -532,9 +542,19 @@ impl MagicFormula {
 
     /// What stays constant at one point while a fitted quantity is differentiated with respect
     /// to its own coefficients.
-    fn held(&self, which: PureForce, o: &MfOptions, pre: &solver::Pre, g_star: f64) -> Held {
+    fn held(&self, which: PureForce, o: &MfOptions, op: &OperatingPoint, pre: &solver::Pre, g_star: f64) -> Held {
         use kingpin_tire::scalar::Dual;
         match which {
+            PureForce::Mz => {
+                let oc = MfOptions { combined: true, ..*o };
+                let out = solver::evaluate(&self.params, self.version, &oc, op);
+                let sfx = solver::mz_fx_moment::<f64>(&self.params, pre, out.fx, out.fy, None);
+                Held::MzCombined {
+                    rest: out.mz - sfx,
+                    fx: out.fx,
+                    fy: out.fy,
+                }
+            }
             PureForce::Fy0 | PureForce::Fx0 => Held::Nothing,
             PureForce::Mz0 => Held::Mz(solver::mz0_inputs(&self.params, o, self.version, pre)),
             PureForce::Fx | PureForce::My => Held::Fx0(solver::fx0::<f64>(&self.params, o, pre, 0.0, false, None).fx0),
@@ -579,6 +599,7 @@ impl MagicFormula {
             }
             (PureForce::Mx, Held::Fy(fy)) => solver::mx::<Dual>(m, pre, *fy, seed),
             (PureForce::My, Held::Fx0(fx0)) => solver::my::<Dual>(m, self.version, pre, *fx0, seed),
+            (PureForce::Mz, Held::MzCombined { rest, fx, fy }) => solver::mz_fx_moment::<Dual>(m, pre, *fx, *fy, seed) + *rest,
             _ => nan,
         }
     }
@@ -586,13 +607,14 @@ impl MagicFormula {
     /// A fitted quantity at `op` and its exact derivative with respect to the coefficient `wrt`
     /// (0 when `None`): the same equations as [`Self::evaluate`], for fitting. Pure-slip
     /// quantities (Fy0, Fx0, Mz0) leave out the combined weighting; the combined-slip ones (Fx,
-    /// Fy) are the weighted forces with the pure-slip coefficients held. No turn slip. Inputs
-    /// must be finite.
+    /// Fy) are the weighted forces with the pure-slip coefficients held, and the combined Mz
+    /// (always with the combined weighting, whatever `opts` says) with everything but SSZ1 ..
+    /// SSZ4 held. No turn slip. Inputs must be finite.
     pub fn pure_force(&self, which: PureForce, op: &OperatingPoint, opts: &MfOptions, wrt: Option<params::ParamId>) -> (f64, f64) {
         let o = MfOptions { turn_slip: false, ..*opts };
         let pre = solver::parse_inputs(&self.params, &o, op);
         let g_star = if o.alpha_star { pre.gamma.sin() } else { pre.gamma };
-        let held = self.held(which, &o, &pre, g_star);
+        let held = self.held(which, &o, op, &pre, g_star);
         let d = self.quantity(which, &o, &pre, g_star, &held, wrt);
         (d.v, d.d)
     }
@@ -610,7 +632,7 @@ impl MagicFormula {
         let o = MfOptions { turn_slip: false, ..*opts };
         let pre = solver::parse_inputs(&self.params, &o, op);
         let g_star = if o.alpha_star { pre.gamma.sin() } else { pre.gamma };
-        let held = self.held(which, &o, &pre, g_star);
+        let held = self.held(which, &o, op, &pre, g_star);
         let mut value = f64::NAN;
         for (g, id) in grad.iter_mut().zip(wrt) {
             let d = self.quantity(which, &o, &pre, g_star, &held, Some(*id));
@@ -645,8 +667,8 @@ impl MagicFormula {
             }
             PureForce::Fx => solver::combined_x_factors::<Dual>(m, &o, &pre, pre.gamma, wrt).2,
             PureForce::Fy => solver::combined_y_factors::<Dual>(m, &o, &pre, Dual { v: pre.alpha, d: 0.0 }, pre.gamma, wrt).2,
-            // no curvature factor in Mx, My: 0 (the constraint never binds)
-            PureForce::Mx | PureForce::My => Dual { v: 0.0, d: 0.0 },
+            // no curvature factor in Mx, My, the s Fx term of Mz: 0 (the constraint never binds)
+            PureForce::Mx | PureForce::My | PureForce::Mz => Dual { v: 0.0, d: 0.0 },
         };
         (e.v, e.d)
     }

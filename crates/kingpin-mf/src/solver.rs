@@ -689,6 +689,16 @@ pub(crate) fn mz0<S: Scalar>(m: &MfParams, o: &MfOptions, pre: &Pre, inp: &Mz0In
     (-(t * inp.fy) + mzr, et)
 }
 
+/// The moment of the longitudinal force about the contact centre in combined slip, s Fx, with
+/// the arm s = R0 (SSZ1 + SSZ2 Fy / Fz0 + (SSZ3 + SSZ4 dfz) gamma) LS of Paper (A56) (Book
+/// 4.E76 with gamma, not gamma*, as MFeval). `seed` names SSZ1 .. SSZ4.
+pub(crate) fn mz_fx_moment<S: Scalar>(m: &MfParams, pre: &Pre, fx: f64, fy: f64, seed: Option<ParamId>) -> S {
+    use ParamId as P;
+    let q = |id: ParamId| -> S { par(m, seed, id) };
+    let arm = (q(P::SSZ1) + q(P::SSZ2) * (fy / m.FNOMIN) + (q(P::SSZ3) + q(P::SSZ4) * pre.dfz) * pre.gamma) * (m.UNLOADED_RADIUS * m.LS);
+    arm * fx
+}
+
 /// Overturning moment, Draft (49).
 /// `seed` names an overturning-moment coefficient (QSX1 .. QSX14, PPMX1).
 pub(crate) fn mx<S: Scalar>(m: &MfParams, pre: &Pre, fy: f64, seed: Option<ParamId>) -> S {
@@ -998,7 +1008,6 @@ pub(crate) fn evaluate(m: &MfParams, ver: MfVersion, o: &MfOptions, op: &Operati
     let kk = (kxk / kya_p).powi(2) * kappa * kappa;
     let alphar_eq = (alphar.tan().powi(2) + kk).sqrt().atan() * sign(alphar); // (A54)
     let alphat_eq = (alphat.tan().powi(2) + kk).sqrt().atan() * sign(alphat); // (A55)
-    let s = r0 * (m.SSZ1 + m.SSZ2 * (fy_c / m.FNOMIN) + (m.SSZ3 + m.SSZ4 * dfz) * gamma) * m.LS; // (A56)
     let mut mzr = dr * (cr * (br * alphar_eq).atan()).cos(); // (4.E75)
                                                              // Fy0 and Gyk at gamma = 0 (turn slip as the mode says), MFeval's choice of gamma* in Gyk
     let lat0 = if g_star == 0.0 {
@@ -1015,7 +1024,11 @@ pub(crate) fn evaluate(m: &MfParams, ver: MfVersion, o: &MfOptions, op: &Operati
         t *= pre.rs;
         mzr *= pre.rs;
     }
-    let sfx = if o.combined { s * fx_c } else { 0.0 };
+    let sfx = if o.combined {
+        mz_fx_moment::<f64>(m, &pre, fx_c, fy_c, None)
+    } else {
+        0.0
+    };
     let mz = if ver == MfVersion::Mf52 {
         -t * (fy_c - svyk_main) + mzr + sfx
     } else {

@@ -467,3 +467,28 @@ fn my_is_evaluate_in_pure_mode_with_exact_derivatives() {
         }
     }
 }
+
+#[test]
+fn combined_mz_is_evaluate_with_exact_derivatives_of_the_arm_coefficients() {
+    use kingpin_mf::PureForce;
+    let keys = ["SSZ1", "SSZ2", "SSZ3", "SSZ4"];
+    // the combined Mz is combined whatever the options say
+    let pure = MfOptions {
+        combined: false,
+        ..MfOptions::default()
+    };
+    for file in [
+        "simscape__MagicFormula61_Paramerters.tir",
+        "simscape__MagicFormula62_Paramerters.tir",
+        "simscape__MagicFormula52_Paramerters.tir",
+    ] {
+        let mf = fixture(file);
+        for (kappa, alpha, gamma) in [(0.05, -0.06, 0.03), (-0.12, 0.1, 0.0), (0.2, 0.02, -0.02)] {
+            let p = op(4800.0, kappa, alpha, gamma, 240e3);
+            check_against_evaluate(&mf, PureForce::Mz, &p, &MfOptions::default(), &keys, |r| r.mz);
+            let (v, _) = mf.pure_force(PureForce::Mz, &p, &pure, None);
+            let full = mf.evaluate(&p, &MfOptions::default()).expect("ok").mz;
+            assert!((v - full).abs() <= 1e-9 * full.abs().max(1.0), "{file}: {v} vs {full}");
+        }
+    }
+}
