@@ -391,6 +391,30 @@ fn fit_writes_a_usable_tir_from_virtual_data() {
         .expect("tir")
         .lines()
         .any(|l| l.starts_with("FNOMIN") && l.contains("6000")));
+    // deterministic: the same inputs and seed give the same file, byte for byte
+    let out3 = dir.join("fit3.tir").display().to_string();
+    kingpin()
+        .args([
+            "fit",
+            &corner,
+            "-o",
+            &out3,
+            "--stages",
+            "fy0",
+            "--holdout",
+            "3",
+            "--seed",
+            "5",
+            "--nominal-load",
+            "6000",
+        ])
+        .assert()
+        .success();
+    assert_eq!(
+        std::fs::read(&out2).expect("fit2"),
+        std::fs::read(&out3).expect("fit3"),
+        "two fits with the same seed differ"
+    );
     for (bad, flag) in [
         ("--holdout=1", "--holdout"),
         ("--nominal-load=-3", "--nominal-load"),
