@@ -24,11 +24,68 @@ pub struct SteerArgs {
     /// With --report: each chart as PNG too.
     #[arg(long, requires = "report")]
     pub png: bool,
+    /// Transfer form behind the loads of the toe need (overrides [analysis] transfer; both
+    /// forms' peaks are always reported).
+    #[arg(long, value_enum)]
+    pub transfer: Option<Transfer>,
+    /// Toe need at this lateral acceleration [g] instead of the peak (overrides [analysis]
+    /// lateral_acceleration_g).
+    #[arg(long)]
+    pub ay_g: Option<f64>,
+    /// Also move this hardpoint fore/aft to meet the toe need (overrides [analysis] optimise).
+    #[arg(long, value_enum)]
+    pub optimise: Option<Optimise>,
+    /// Largest shift tried each way [mm] (overrides [analysis] shift_range_mm).
+    #[arg(long)]
+    pub shift_range_mm: Option<f64>,
+}
+
+/// `--transfer`.
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum Transfer {
+    /// Seed 001 equations (1)-(5).
+    Seed,
+    /// Milliken (RCVD ch. 16): roll centres, elastic split, unsprung masses.
+    Milliken,
+}
+
+/// `--optimise`.
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum Optimise {
+    /// The outer tie-rod point (steering arm).
+    SteeringArm,
+    /// The rack with the inner tie-rod points.
+    Rack,
 }
 
 pub fn run(a: SteerArgs) -> Result<i32> {
     let text = std::fs::read_to_string(&a.vehicle).with_context(|| format!("cannot read {}", a.vehicle.display()))?;
-    let v = Vehicle::parse(&text, &a.vehicle.display().to_string())?;
+    let mut v = Vehicle::parse(&text, &a.vehicle.display().to_string())?;
+    use kingpin_steer::vehicle::{ShiftPoint, TransferForm};
+    if let Some(t) = a.transfer {
+        v.analysis.transfer = match t {
+            Transfer::Seed => TransferForm::Seed,
+            Transfer::Milliken => TransferForm::Milliken,
+        };
+    }
+    if let Some(g) = a.ay_g {
+        if !(g.is_finite() && g > 0.0) {
+            anyhow::bail!("--ay-g {g}: must be positive");
+        }
+        v.analysis.lateral_acceleration_g = Some(g);
+    }
+    if let Some(o) = a.optimise {
+        v.analysis.optimise = Some(match o {
+            Optimise::SteeringArm => ShiftPoint::SteeringArm,
+            Optimise::Rack => ShiftPoint::Rack,
+        });
+    }
+    if let Some(mm) = a.shift_range_mm {
+        if !(mm.is_finite() && mm > 0.0) {
+            anyhow::bail!("--shift-range-mm {mm}: must be positive");
+        }
+        v.analysis.shift_range_mm = mm;
+    }
     let base = a.vehicle.parent().unwrap_or(Path::new("."));
     let (tyre, tyre_path) = vehicle_tyre(&v, base)?;
     let r = analyse(&v, tyre.as_ref()).with_context(|| format!("{}: analysis", a.vehicle.display()))?;
@@ -147,7 +204,14 @@ fn print_summary(v: &Vehicle, r: &SteerReport) {
         "  peak lateral acceleration (Milliken, both axles): {:.3} m/s^2, limited by the {} axle (capacities {:.3} / {:.3} m/s^2)",
         m.ay, m.limiting_axle, m.capacity.0, m.capacity.1
     );
-    println!("  toe the tyres ask for at that acceleration (outer minus inner steer) against the linkage:");
+    let b = &r.toe_basis;
+    println!(
+        "  toe the tyres ask for at {} {:.3} m/s^2 = {:.2} g, loads by {} (outer minus inner steer) against the linkage:",
+        if b.given { "the given" } else { "the peak" },
+        b.ay,
+        b.ay / kingpin_steer::transfer::G,
+        b.transfer_name
+    );
     println!("    {:>6} {:>10} {:>10} {:>10}", "R m", "Ack. deg", "need deg", "link deg");
     for t in &r.toe {
         println!(
@@ -163,6 +227,24 @@ fn print_summary(v: &Vehicle, r: &SteerReport) {
         r.best_toe_change.0 * DEG,
         r.best_toe_change.1 * DEG
     );
+    if let Some(s) = &r.shift {
+        println!("  {}", shift_sentence(s));
+    }
+}
+
+fn shift_sentence(s: &kingpin_steer::vehicle::ShiftResult) -> String {
+    format!(
+        "with the {} moved {:+.2} mm along X (forward positive) and a static toe-in change of {:.3} deg per wheel: RMS mismatch {:.3} deg (static toe alone: {:.3} deg); Ackermann A at full rack {:.1} %",
+        match s.point {
+            kingpin_steer::vehicle::ShiftPoint::SteeringArm => "outer tie-rod point (steering arm)",
+            kingpin_steer::vehicle::ShiftPoint::Rack => "rack (inner tie-rod points)",
+        },
+        s.shift * 1e3,
+        s.toe_change * DEG,
+        s.rms * DEG,
+        s.rms_without * DEG,
+        100.0 * s.percent_a
+    )
 }
 
 fn report(file: &Path, tyre: &Path, v: &Vehicle, r: &SteerReport) -> Report {
@@ -296,11 +378,17 @@ fn report(file: &Path, tyre: &Path, v: &Vehicle, r: &SteerReport) -> Report {
                         fmt_num(r.transfer_1g.1)
                     ),
                     format!(
-                        "Seed 001's equations (6)-(10) with the slip angle of peak lateral force at each wheel's load; a static toe-in change of {} deg per wheel meets the need best (RMS mismatch left {} deg).",
+                        "Seed 001's equations (6)-(10) with the slip angle of peak lateral force at each wheel's load, at {} {} m/s^2 with the loads by {}; a static toe-in change of {} deg per wheel meets the need best (RMS mismatch left {} deg).",
+                        if r.toe_basis.given { "the given" } else { "the peak" },
+                        fmt_num(r.toe_basis.ay),
+                        r.toe_basis.transfer_name,
                         fmt_num(r.best_toe_change.0 * DEG),
                         fmt_num(r.best_toe_change.1 * DEG)
                     ),
-                ],
+                ]
+                .into_iter()
+                .chain(r.shift.as_ref().map(|s| format!("Hardpoint shift: {}.", shift_sentence(s))))
+                .collect(),
                 charts: vec![toe],
                 ..Section::default()
             },

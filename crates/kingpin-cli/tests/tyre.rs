@@ -386,6 +386,35 @@ fn steer_reports_geometry_ackermann_transfer_and_toe_need() {
     assert_eq!(deg(&k["castor"]), 2.87);
     assert_eq!(deg(&k["kingpin_inclination"]), 8.75);
     assert!((mm(&k["mechanical_trail"]) - 9.8).abs() < 0.05);
+    assert_eq!(f["toe_basis"]["transfer"], "seed");
+    assert!(f["shift"].is_null());
+    // the transfer form, a given acceleration and a steering-arm shift from the command line
+    let fsae = root().join("examples/vehicles/fsae.toml").display().to_string();
+    let o = json_of(&[
+        "steer",
+        &fsae,
+        "--transfer",
+        "milliken",
+        "--ay-g",
+        "1.5",
+        "--optimise",
+        "steering-arm",
+        "--shift-range-mm",
+        "15",
+        "--json",
+    ]);
+    assert_eq!(o["toe_basis"]["transfer"], "milliken");
+    assert_eq!(o["toe_basis"]["given"], true);
+    assert!((o["toe_basis"]["ay"].as_f64().expect("ay") - 1.5 * 9.80665).abs() < 1e-9);
+    let sh = &o["shift"];
+    assert_eq!(sh["point"], "steering_arm");
+    assert!(sh["shift"].as_f64().expect("shift").abs() <= 0.015);
+    assert!(sh["rms"].as_f64().expect("rms") <= sh["rms_without"].as_f64().expect("without"));
+    assert_eq!(sh["rms_without"], o["best_toe_change"][1]);
+    for (bad, flag) in [("--ay-g=-1", "--ay-g"), ("--shift-range-mm=0", "--shift-range-mm")] {
+        let out = kingpin().args(["steer", &fsae, bad]).assert().code(2);
+        assert!(String::from_utf8_lossy(&out.get_output().stderr).contains(flag), "{bad}");
+    }
     // a report, and bad vehicles
     let dir = tmp("steer");
     kingpin()

@@ -21,8 +21,23 @@
 //!                              # ([x, y, z] in hardpoint_axes / hardpoint_unit),
 //!                              # loaded_radius_m, rack_axis (optional, ISO unit vector)
 //! [steering]                   # rack_travel_mm (each way), rack_gain_mm_per_rev (c-factor)
-//! [analysis]                   # radius_min_m, radius_max_m, radius_steps, bump_mm, roll_deg
+//! [analysis]                   # radius_min_m, radius_max_m, radius_steps, bump_mm, roll_deg,
+//!                              # transfer = "seed" | "milliken" (loads of the toe need),
+//!                              # lateral_acceleration_g (the need at this Ay, not the peak),
+//!                              # optimise = "steering_arm" | "rack", shift_range_mm
 //! ```
+//!
+//! ## The toe the tyres ask for
+//! At each radius of the range: the front wheel loads at the peak lateral acceleration (or the
+//! given one) by the chosen transfer form (seed 001 (1)-(5), or Milliken's with roll centres and
+//! unsprung masses), the slip angle of peak Fy at each load, and seed 001's (6)-(10) toe need
+//! ([`toe_need`]); against it the linkage's toe difference where its mean steer equals the
+//! need's. A static toe-in change s adds 2 s to the difference: its least-squares value is the
+//! mean gap / 2. With `optimise`, the steering arm's outer tie-rod point (or the rack with its
+//! inner tie-rod points) is moved fore/aft (ISO X) as well, the tie rod keeping its static
+//! length so the static toe stays: a grid over +-`shift_range_mm` and a golden-section
+//! refinement find the shift of least remaining RMS mismatch (each shift with its own best
+//! static toe).
 
 use crate::ackermann::{percent, toe_need, AckermannDefinition, ToeNeed};
 use crate::geometry::{Axes, Vec3};
@@ -187,6 +202,49 @@ pub struct AnalysisSpec {
     /// Roll angle each way [deg].
     #[serde(default = "d2")]
     pub roll_deg: f64,
+    /// The transfer form behind the loads of the toe need.
+    #[serde(default)]
+    pub transfer: TransferForm,
+    /// The lateral acceleration of the toe need [g] (default: the peak of the chosen form).
+    #[serde(default)]
+    pub lateral_acceleration_g: Option<f64>,
+    /// Which hardpoint to move fore/aft to meet the need (default: none, static toe only).
+    #[serde(default)]
+    pub optimise: Option<ShiftPoint>,
+    /// Largest shift tried each way [mm].
+    #[serde(default = "d20")]
+    pub shift_range_mm: f64,
+}
+
+/// The load-transfer form of the toe need (both are always computed and reported).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TransferForm {
+    /// Seed 001 (1)-(5): the front axle, CG height above the roll axis, elastic only.
+    #[default]
+    Seed,
+    /// Milliken (RCVD ch. 16): roll centres, elastic split, unsprung masses, both axles.
+    Milliken,
+}
+
+impl TransferForm {
+    /// Name in reports.
+    pub fn describe(self) -> &'static str {
+        match self {
+            TransferForm::Seed => "seed 001 equations (1)-(5)",
+            TransferForm::Milliken => "Milliken, RCVD ch. 16 (roll centres, elastic split, unsprung masses)",
+        }
+    }
+}
+
+/// A hardpoint moved fore/aft (ISO X, both corners alike) to meet the tyres' toe need.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ShiftPoint {
+    /// The outer tie-rod point (the steering arm's length and angle).
+    SteeringArm,
+    /// The rack with the inner tie-rod points.
+    Rack,
 }
 
 fn d8() -> f64 {
@@ -204,6 +262,9 @@ fn d25() -> f64 {
 fn d2() -> f64 {
     2.0
 }
+fn d20() -> f64 {
+    20.0
+}
 
 impl Default for AnalysisSpec {
     fn default() -> Self {
@@ -213,6 +274,10 @@ impl Default for AnalysisSpec {
             radius_steps: 13,
             bump_mm: 25.0,
             roll_deg: 2.0,
+            transfer: TransferForm::Seed,
+            lateral_acceleration_g: None,
+            optimise: None,
+            shift_range_mm: 20.0,
         }
     }
 }
@@ -313,6 +378,14 @@ impl Vehicle {
                 a.radius_min_m,
                 "needs track/2 < radius_min <= radius_max and radius_steps >= 1",
             ));
+        }
+        if let Some(g) = a.lateral_acceleration_g {
+            if !(g.is_finite() && g > 0.0) {
+                return Err(bad("analysis.lateral_acceleration_g", g, "must be positive"));
+            }
+        }
+        if !(a.shift_range_mm.is_finite() && a.shift_range_mm > 0.0) {
+            return Err(bad("analysis.shift_range_mm", a.shift_range_mm, "must be positive"));
         }
         if f.tyre.file.is_some() == f.tyre.linear.is_some() {
             return Err(VehicleError::File {
@@ -435,6 +508,40 @@ pub struct SteerReport {
     /// Static toe-in change that best meets the need (least squares over the radii) [rad], and
     /// the remaining RMS mismatch of the toe difference [rad].
     pub best_toe_change: (f64, f64),
+    /// What the toe need rests on.
+    pub toe_basis: ToeBasis,
+    /// The hardpoint shift of `[analysis] optimise`, when asked for.
+    pub shift: Option<ShiftResult>,
+}
+
+/// The loads behind the toe need.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ToeBasis {
+    /// The transfer form used.
+    pub transfer: TransferForm,
+    /// Its name.
+    pub transfer_name: &'static str,
+    /// The lateral acceleration [m/s^2].
+    pub ay: f64,
+    /// True when the acceleration was given, false when it is the form's peak.
+    pub given: bool,
+}
+
+/// The best fore/aft shift of a hardpoint (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ShiftResult {
+    /// The point moved.
+    pub point: ShiftPoint,
+    /// Its shift along ISO X (forward positive) [m].
+    pub shift: f64,
+    /// The static toe-in change that goes with it [rad].
+    pub toe_change: f64,
+    /// The remaining RMS mismatch of the toe difference [rad].
+    pub rms: f64,
+    /// The same with the static toe change alone (no shift) [rad].
+    pub rms_without: f64,
+    /// Percent Ackermann by definition A at full rack with the shift (fraction).
+    pub percent_a: f64,
 }
 
 /// The tyres' need at one radius and the linkage's answer.
@@ -478,9 +585,80 @@ pub fn analyse(v: &Vehicle, tyre: &dyn TireModel) -> Result<SteerReport, Kinemat
         let (a, c) = (rl.solve(h, 0.0)?, rr.solve(-h, 0.0)?);
         roll.push((phi, a.toe, c.toe));
     }
-    // Ackermann over the rack travel: a left turn moves the rack so that both wheels steer left
     let l = v.chassis.wheelbase;
     let t = v.chassis.track_front;
+    let ackermann = ackermann_curve(v, &mut left, &mut right, static_toe)?;
+    let steering_ratio = ackermann
+        .first()
+        .map_or(f64::NAN, |p| p.pinion / (0.5 * (p.inner + p.outer) - 0.0).max(1e-12));
+    let (f1, r1, grad) = milliken(&v.chassis, G);
+    let h = roll_arm(&v.chassis);
+    let speed = tyre.nominal_speed().unwrap_or(16.7);
+    let tyre_err = |e: kingpin_tire::ModelError| KinematicsError::Geometry(format!("tyre: {e}"));
+    let (ay, loads, fys) = peak_ay_seed(&v.chassis, h, tyre, v.inclination, speed).map_err(tyre_err)?;
+    let peak_m = peak_ay_milliken(&v.chassis, tyre, v.inclination, speed).map_err(tyre_err)?;
+    // the tyres' need at each radius, at the chosen form's loads and acceleration
+    let a = &v.analysis;
+    let (need_ay, given) = match (a.lateral_acceleration_g, a.transfer) {
+        (Some(g), _) => (g * G, true),
+        (None, TransferForm::Seed) => (ay, false),
+        (None, TransferForm::Milliken) => (peak_m.ay, false),
+    };
+    let need_loads = match a.transfer {
+        TransferForm::Seed => crate::transfer::seed(&v.chassis, h, need_ay),
+        TransferForm::Milliken => milliken(&v.chassis, need_ay).0,
+    };
+    let slip_of_peak = |fz: f64| crate::transfer::peak_lateral(tyre, fz, v.inclination, speed).map_or(f64::NAN, |p| p.0);
+    let (so, si) = (slip_of_peak(need_loads.outer), slip_of_peak(need_loads.inner.max(1.0)));
+    let mut toe = Vec::new();
+    for k in 0..a.radius_steps {
+        let r = if a.radius_steps == 1 {
+            a.radius_min_m
+        } else {
+            a.radius_min_m + (a.radius_max_m - a.radius_min_m) * k as f64 / (a.radius_steps - 1) as f64
+        };
+        let need = toe_need(l, t, r, 0.0, so, si);
+        toe.push(ToeRow {
+            need,
+            loads: (need_loads.outer, need_loads.inner),
+            ideal_slip: (so, si),
+            linkage_difference: linkage_difference(&ackermann, &need),
+        });
+    }
+    let diffs: Vec<f64> = toe.iter().map(|r| r.linkage_difference).collect();
+    let needs: Vec<ToeNeed> = toe.iter().map(|r| r.need).collect();
+    let best = best_static_toe(&needs, &diffs);
+    let shift = match a.optimise {
+        Some(point) => Some(optimise_shift(v, point, &needs, &diffs, best.1)?),
+        None => None,
+    };
+    Ok(SteerReport {
+        static_left,
+        static_toe,
+        bump,
+        roll,
+        ackermann,
+        steering_ratio,
+        transfer_1g: (f1.transfer, r1.transfer, grad),
+        peak_ay: (ay, (loads.outer, loads.inner), fys),
+        peak_ay_milliken: peak_m,
+        toe,
+        best_toe_change: best,
+        toe_basis: ToeBasis {
+            transfer: a.transfer,
+            transfer_name: a.transfer.describe(),
+            ay: need_ay,
+            given,
+        },
+        shift,
+    })
+}
+
+/// The Ackermann curve of a left turn over the rack travel (101 steps; positions where either
+/// wheel does not yet steer left are left out), with central-difference steering ratios.
+fn ackermann_curve(v: &Vehicle, left: &mut Solver, right: &mut Solver, static_toe: f64) -> Result<Vec<AckermannPoint>, KinematicsError> {
+    let (l, t) = (v.chassis.wheelbase, v.chassis.track_front);
+    // a left turn moves the rack so that both wheels steer left
     let dir = left.left_turn_rack_sign()?;
     let mut ackermann = Vec::new();
     let steps = 101;
@@ -515,73 +693,250 @@ pub fn analyse(v: &Vehicle, tyre: &dyn TireModel) -> Result<SteerReport, Kinemat
             );
         }
     }
-    let steering_ratio = ackermann
-        .first()
-        .map_or(f64::NAN, |p| p.pinion / (0.5 * (p.inner + p.outer) - 0.0).max(1e-12));
-    let (f1, r1, grad) = milliken(&v.chassis, G);
-    let h = roll_arm(&v.chassis);
-    let (ay, loads, fys) = peak_ay_seed(&v.chassis, h, tyre, v.inclination, tyre.nominal_speed().unwrap_or(16.7))
-        .map_err(|e| KinematicsError::Geometry(format!("tyre: {e}")))?;
-    let peak_m = peak_ay_milliken(&v.chassis, tyre, v.inclination, tyre.nominal_speed().unwrap_or(16.7))
-        .map_err(|e| KinematicsError::Geometry(format!("tyre: {e}")))?;
-    // the tyres' need at each radius, at the peak lateral acceleration's loads
-    let speed = tyre.nominal_speed().unwrap_or(16.7);
-    let slip_of_peak = |fz: f64| crate::transfer::peak_lateral(tyre, fz, v.inclination, speed).map_or(f64::NAN, |p| p.0);
-    let (so, si) = (slip_of_peak(loads.outer), slip_of_peak(loads.inner.max(1.0)));
-    let mut toe = Vec::new();
-    let a = &v.analysis;
-    for k in 0..a.radius_steps {
-        let r = if a.radius_steps == 1 {
-            a.radius_min_m
-        } else {
-            a.radius_min_m + (a.radius_max_m - a.radius_min_m) * k as f64 / (a.radius_steps - 1) as f64
-        };
-        let need = toe_need(l, t, r, 0.0, so, si);
-        let mean = 0.5 * (need.toe_outer + need.toe_inner);
-        // the linkage's difference where its mean steer equals the need's mean
-        let diff = ackermann
-            .windows(2)
-            .find_map(|w| {
-                let (m0, m1) = (0.5 * (w[0].inner + w[0].outer), 0.5 * (w[1].inner + w[1].outer));
-                ((m0 - mean) * (m1 - mean) <= 0.0 && m1 != m0).then(|| {
-                    let s = (mean - m0) / (m1 - m0);
-                    let d0 = w[0].outer - w[0].inner;
-                    let d1 = w[1].outer - w[1].inner;
-                    d0 + s * (d1 - d0)
-                })
+    Ok(ackermann)
+}
+
+/// The linkage's toe difference (outer minus inner steer) where its mean steer equals the
+/// need's mean, interpolated along the curve; NaN when the rack travel does not reach it.
+fn linkage_difference(ackermann: &[AckermannPoint], need: &ToeNeed) -> f64 {
+    let mean = 0.5 * (need.toe_outer + need.toe_inner);
+    ackermann
+        .windows(2)
+        .find_map(|w| {
+            let (m0, m1) = (0.5 * (w[0].inner + w[0].outer), 0.5 * (w[1].inner + w[1].outer));
+            ((m0 - mean) * (m1 - mean) <= 0.0 && m1 != m0).then(|| {
+                let s = (mean - m0) / (m1 - m0);
+                let d0 = w[0].outer - w[0].inner;
+                let d1 = w[1].outer - w[1].inner;
+                d0 + s * (d1 - d0)
             })
-            .unwrap_or(f64::NAN);
-        toe.push(ToeRow {
-            need,
-            loads: (loads.outer, loads.inner),
-            ideal_slip: (so, si),
-            linkage_difference: diff,
-        });
-    }
-    // a static toe-in change s adds 2 s to outer-minus-inner steer: the least-squares s
-    let gaps: Vec<f64> = toe
+        })
+        .unwrap_or(f64::NAN)
+}
+
+/// The static toe-in change s that best meets the need (a change s adds 2 s to outer-minus-inner
+/// steer: the least-squares s is the mean gap / 2) and the RMS mismatch left, over the radii the
+/// linkage reaches; NaN for both when it reaches none.
+fn best_static_toe(needs: &[ToeNeed], diffs: &[f64]) -> (f64, f64) {
+    let gaps: Vec<f64> = needs
         .iter()
-        .filter(|r| r.linkage_difference.is_finite())
-        .map(|r| r.need.difference - r.linkage_difference)
+        .zip(diffs)
+        .filter(|(_, d)| d.is_finite())
+        .map(|(n, d)| n.difference - d)
         .collect();
-    let best = if gaps.is_empty() {
-        (f64::NAN, f64::NAN)
-    } else {
-        let s = gaps.iter().sum::<f64>() / gaps.len() as f64 / 2.0;
-        let rms = (gaps.iter().map(|g| (g - 2.0 * s).powi(2)).sum::<f64>() / gaps.len() as f64).sqrt();
-        (s, rms)
+    if gaps.is_empty() {
+        return (f64::NAN, f64::NAN);
+    }
+    let s = gaps.iter().sum::<f64>() / gaps.len() as f64 / 2.0;
+    let rms = (gaps.iter().map(|g| (g - 2.0 * s).powi(2)).sum::<f64>() / gaps.len() as f64).sqrt();
+    (s, rms)
+}
+
+/// The vehicle with `point` moved by `dx` along ISO X (the right corner follows as the mirror).
+pub fn shifted(v: &Vehicle, point: ShiftPoint, dx: f64) -> Vehicle {
+    let mut w = v.clone();
+    match point {
+        ShiftPoint::SteeringArm => w.left.tie_outer[0] += dx,
+        ShiftPoint::Rack => w.left.tie_inner[0] += dx,
+    }
+    w
+}
+
+/// The fore/aft shift of `point` within +-`shift_range_mm` that leaves the least RMS mismatch
+/// with the toe need (each shift with its best static toe): a 41-point grid, then golden
+/// section around the best grid point. A shift at which the linkage does not assemble, or
+/// reaches fewer radii than the original, is not a candidate.
+fn optimise_shift(
+    v: &Vehicle,
+    point: ShiftPoint,
+    needs: &[ToeNeed],
+    diffs: &[f64],
+    rms_without: f64,
+) -> Result<ShiftResult, KinematicsError> {
+    let reached = diffs.iter().filter(|d| d.is_finite()).count();
+    let eval = |dx: f64| -> Option<((f64, f64), f64)> {
+        let w = shifted(v, point, dx);
+        let mut left = Solver::new(w.left).ok()?;
+        let mut right = Solver::new(w.left.mirrored()).ok()?;
+        let st = left.solve(0.0, 0.0).ok()?;
+        let curve = ackermann_curve(&w, &mut left, &mut right, st.toe).ok()?;
+        let d: Vec<f64> = needs.iter().map(|n| linkage_difference(&curve, n)).collect();
+        if d.iter().filter(|x| x.is_finite()).count() < reached {
+            return None;
+        }
+        let pa = curve.last().map_or(f64::NAN, |p| p.percent[0]);
+        Some((best_static_toe(needs, &d), pa))
     };
-    Ok(SteerReport {
-        static_left,
-        static_toe,
-        bump,
-        roll,
-        ackermann,
-        steering_ratio,
-        transfer_1g: (f1.transfer, r1.transfer, grad),
-        peak_ay: (ay, (loads.outer, loads.inner), fys),
-        peak_ay_milliken: peak_m,
-        toe,
-        best_toe_change: best,
+    let cost = |dx: f64| eval(dx).map_or(f64::INFINITY, |((_, rms), _)| rms);
+    let range = v.analysis.shift_range_mm * 1e-3;
+    let n = 41;
+    let grid: Vec<f64> = (0..n).map(|i| -range + 2.0 * range * i as f64 / (n - 1) as f64).collect();
+    let costs: Vec<f64> = grid.iter().map(|x| cost(*x)).collect();
+    let (k, c0) = costs
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))
+        .map(|(k, c)| (k, *c))
+        .unwrap_or((n / 2, f64::INFINITY));
+    if !c0.is_finite() {
+        return Err(KinematicsError::Geometry(format!(
+            "no {point:?} shift within +-{} mm assembles and reaches the radii of the toe need",
+            v.analysis.shift_range_mm
+        )));
+    }
+    // golden section on the bracket around the best grid point
+    let (mut lo, mut hi) = (grid[k.saturating_sub(1)], grid[(k + 1).min(n - 1)]);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut x1, mut x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+    let (mut f1, mut f2) = (cost(x1), cost(x2));
+    for _ in 0..40 {
+        if f1 <= f2 {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - g * (hi - lo);
+            f1 = cost(x1);
+        } else {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + g * (hi - lo);
+            f2 = cost(x2);
+        }
+        if hi - lo < 1e-7 {
+            break;
+        }
+    }
+    let (x, fx) = if f1.min(f2) < c0 {
+        if f1 <= f2 {
+            (x1, f1)
+        } else {
+            (x2, f2)
+        }
+    } else {
+        (grid[k], c0)
+    };
+    let ((toe_change, _), percent_a) = eval(x).ok_or_else(|| KinematicsError::Geometry("shift: the best shift did not re-solve".into()))?;
+    Ok(ShiftResult {
+        point,
+        shift: x,
+        toe_change,
+        rms: fx,
+        rms_without,
+        percent_a,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kingpin_tire::{ModelError, OperatingPoint, TireOutput};
+
+    fn fsae() -> Vehicle {
+        Vehicle::parse(include_str!("../../../examples/vehicles/fsae.toml"), "fsae.toml").expect("vehicle")
+    }
+
+    /// A saturating tyre whose slip of peak force grows with load (B falls with Fz).
+    struct Saturating;
+    impl TireModel for Saturating {
+        fn evaluate(&self, op: &OperatingPoint) -> Result<TireOutput, ModelError> {
+            let fz = op.fz.max(0.0);
+            let b = 12.0 * (1.0 - 0.2 * fz / 1000.0);
+            let mu = 2.4 - 0.3 * fz / 1000.0;
+            Ok(TireOutput {
+                fy: -mu * fz * (1.6 * (b * op.alpha).atan()).sin(),
+                fz,
+                ..Default::default()
+            })
+        }
+        fn nominal_load(&self) -> f64 {
+            700.0
+        }
+        fn unloaded_radius(&self) -> f64 {
+            0.2
+        }
+    }
+
+    /// A need made from the linkage of the vehicle with its hardpoint moved by `dx` and a static
+    /// toe change `s0`: the optimiser must find both, with no mismatch left.
+    fn recovers(point: ShiftPoint, dx: f64, s0: f64) {
+        let v = fsae();
+        let (l, t) = (v.chassis.wheelbase, v.chassis.track_front);
+        let curve_of = |w: &Vehicle| {
+            let mut left = Solver::new(w.left).expect("left");
+            let mut right = Solver::new(w.left.mirrored()).expect("right");
+            let toe = left.solve(0.0, 0.0).expect("static").toe;
+            ackermann_curve(w, &mut left, &mut right, toe).expect("curve")
+        };
+        let target = curve_of(&shifted(&v, point, dx));
+        let base = curve_of(&v);
+        let needs: Vec<ToeNeed> = (0..7)
+            .map(|k| {
+                let mut n = toe_need(l, t, 8.0 + k as f64, 0.0, 0.08, 0.1);
+                n.difference = linkage_difference(&target, &n) + 2.0 * s0;
+                n
+            })
+            .collect();
+        let diffs: Vec<f64> = needs.iter().map(|n| linkage_difference(&base, n)).collect();
+        let (_, rms0) = best_static_toe(&needs, &diffs);
+        let r = optimise_shift(&v, point, &needs, &diffs, rms0).expect("shift");
+        assert!((r.shift - dx).abs() < 2e-5, "{point:?}: shift {} vs {dx}", r.shift);
+        assert!((r.toe_change - s0).abs() < 1e-5, "{point:?}: toe {} vs {s0}", r.toe_change);
+        assert!(r.rms < 1e-5 && rms0 > 10.0 * r.rms, "{point:?}: rms {} (without {rms0})", r.rms);
+    }
+
+    #[test]
+    fn the_steering_arm_shift_of_a_known_need_is_recovered() {
+        recovers(ShiftPoint::SteeringArm, 0.006, 0.3f64.to_radians());
+    }
+
+    #[test]
+    fn the_rack_shift_of_a_known_need_is_recovered() {
+        recovers(ShiftPoint::Rack, -0.009, -0.2f64.to_radians());
+    }
+
+    #[test]
+    fn the_transfer_form_and_a_given_acceleration_set_the_loads_of_the_toe_need() {
+        let mut v = fsae();
+        let seed_r = analyse(&v, &Saturating).expect("seed");
+        assert_eq!(seed_r.toe_basis.transfer, TransferForm::Seed);
+        assert!(!seed_r.toe_basis.given);
+        assert_eq!(seed_r.toe_basis.ay, seed_r.peak_ay.0);
+        assert_eq!(seed_r.toe[0].loads, seed_r.peak_ay.1);
+        v.analysis.transfer = TransferForm::Milliken;
+        let m = analyse(&v, &Saturating).expect("milliken");
+        assert_eq!(m.toe_basis.ay, m.peak_ay_milliken.ay);
+        let f = m.peak_ay_milliken.front;
+        assert!((m.toe[0].loads.0 - f.outer).abs() < 1e-9 && (m.toe[0].loads.1 - f.inner).abs() < 1e-9);
+        // the forms differ here (roll centres), so the needs do
+        assert!((m.toe[0].loads.0 - seed_r.toe[0].loads.0).abs() > 1.0);
+        v.analysis.lateral_acceleration_g = Some(1.2);
+        v.analysis.transfer = TransferForm::Seed;
+        let g = analyse(&v, &Saturating).expect("given");
+        assert!(g.toe_basis.given);
+        assert!((g.toe_basis.ay - 1.2 * G).abs() < 1e-12);
+        let want = crate::transfer::seed(&v.chassis, roll_arm(&v.chassis), 1.2 * G);
+        assert_eq!(g.toe[0].loads, (want.outer, want.inner));
+        // less acceleration, less transfer: the inner wheel keeps more load
+        assert!(g.toe[0].loads.1 > seed_r.toe[0].loads.1);
+    }
+
+    #[test]
+    fn the_analysis_keys_are_checked() {
+        let text = include_str!("../../../examples/vehicles/fsae.toml");
+        for (line, key) in [
+            ("lateral_acceleration_g = -1.0", "analysis.lateral_acceleration_g"),
+            ("shift_range_mm = 0.0", "analysis.shift_range_mm"),
+        ] {
+            let t = text.replace("[analysis]\n", &format!("[analysis]\n{line}\n"));
+            let e = Vehicle::parse(&t, "x.toml").expect_err(line).to_string();
+            assert!(e.contains(key), "{e}");
+        }
+        let t = text.replace("[analysis]\n", "[analysis]\noptimise = \"wheel\"\n");
+        assert!(Vehicle::parse(&t, "x.toml").is_err());
+        let t = text.replace("[analysis]\n", "[analysis]\noptimise = \"steering_arm\"\ntransfer = \"milliken\"\n");
+        let v = Vehicle::parse(&t, "x.toml").expect("keys");
+        assert_eq!(v.analysis.optimise, Some(ShiftPoint::SteeringArm));
+        assert_eq!(v.analysis.transfer, TransferForm::Milliken);
+    }
 }
