@@ -7,7 +7,6 @@ use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
 use kingpin_steer::eps::{eps_map, LinearTyre};
 use kingpin_steer::vehicle::Vehicle;
-use kingpin_tire::OperatingPoint;
 use std::path::{Path, PathBuf};
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
@@ -38,9 +37,20 @@ pub struct EpsArgs {
     /// Friction coefficient capping the forces (seed 003: 0.35 to 0.4).
     #[arg(long, default_value_t = 0.375)]
     pub friction: f64,
-    /// Forward efficiency of the column (pinion to steering wheel).
-    #[arg(long, default_value_t = 0.9)]
-    pub efficiency: f64,
+    /// Tyre forces from: linear (seed 003's linear tyre, C_alpha from the vehicle's tyre or
+    /// --cornering-coefficient) or tyre (the vehicle's tyre model itself).
+    #[arg(long, value_enum, default_value_t = ForceModel::Linear)]
+    pub model: ForceModel,
+    /// Forward efficiency of the column, pinion to steering wheel (default: the vehicle file's
+    /// [steering] column_forward_efficiency, 0.9 unless given).
+    #[arg(long)]
+    pub efficiency: Option<f64>,
+    /// Backward efficiency of the column (default: the vehicle file's, 0.8 unless given).
+    #[arg(long)]
+    pub backward_efficiency: Option<f64>,
+    /// Coulomb friction of the column at the steering wheel [N m] (default: the vehicle file's).
+    #[arg(long)]
+    pub column_friction: Option<f64>,
     /// Boost curve: driver torque below which there is no assist [N m].
     #[arg(long, default_value_t = 1.0)]
     pub assist_threshold: f64,
@@ -50,9 +60,13 @@ pub struct EpsArgs {
     /// Boost curve: speed at which the gain has halved [km/h].
     #[arg(long, default_value_t = 60.0)]
     pub assist_fade_kph: f64,
-    /// Motor-to-column gear ratio.
+    /// Motor-to-column gear ratio (column assist).
     #[arg(long, default_value_t = 16.0)]
     pub motor_ratio: f64,
+    /// Rack assist instead of column assist: rack travel per motor revolution [mm] (ball-screw
+    /// lead over belt ratio).
+    #[arg(long)]
+    pub screw_lead_mm: Option<f64>,
     /// Steering-wheel rate for the motor power [deg/s].
     #[arg(long, default_value_t = 360.0)]
     pub wheel_rate_deg_s: f64,
@@ -70,9 +84,33 @@ pub struct EpsArgs {
     pub png: bool,
 }
 
+/// `--model`.
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ForceModel {
+    /// Seed 003's linear tyre.
+    Linear,
+    /// The vehicle's tyre model.
+    Tyre,
+}
+
 pub fn run(a: EpsArgs) -> Result<i32> {
     let text = std::fs::read_to_string(&a.vehicle).with_context(|| format!("cannot read {}", a.vehicle.display()))?;
-    let v = Vehicle::parse(&text, &a.vehicle.display().to_string())?;
+    let mut v = Vehicle::parse(&text, &a.vehicle.display().to_string())?;
+    for (name, val) in [("--efficiency", a.efficiency), ("--backward-efficiency", a.backward_efficiency)] {
+        if let Some(e) = val {
+            if !(e > 0.0 && e <= 1.0) {
+                bail!("{name} = {e} is out of range (0, 1]");
+            }
+        }
+    }
+    if let Some(f) = a.column_friction {
+        if !(f.is_finite() && f >= 0.0) {
+            bail!("--column-friction = {f} must be >= 0");
+        }
+    }
+    v.column.forward_efficiency = a.efficiency.unwrap_or(v.column.forward_efficiency);
+    v.column.backward_efficiency = a.backward_efficiency.unwrap_or(v.column.backward_efficiency);
+    v.column.friction_torque = a.column_friction.unwrap_or(v.column.friction_torque);
     let base = a.vehicle.parent().unwrap_or(Path::new("."));
     let (mf, tir) = crate::steer::vehicle_tyre(&v, base)?;
     let seed = kingpin_steer::eps::LinearTyre::seed_003(mf.as_ref())?;
@@ -83,7 +121,6 @@ pub fn run(a: EpsArgs) -> Result<i32> {
         ("--trail-zero-slip-deg", a.trail_zero_slip_deg, a.trail_zero_slip_deg > 0.0),
         ("--rolling-resistance", a.rolling_resistance, a.rolling_resistance >= 0.0),
         ("--friction", a.friction, a.friction > 0.0),
-        ("--efficiency", a.efficiency, a.efficiency > 0.0 && a.efficiency <= 1.0),
         (
             "--steer-max-deg",
             a.steer_max_deg,
@@ -110,11 +147,16 @@ pub fn run(a: EpsArgs) -> Result<i32> {
         .map(|k| (k as f64 * 5.0).clamp(-a.steer_max_deg, a.steer_max_deg) / DEG)
         .collect();
     let speeds: Vec<f64> = a.speeds_kph.iter().map(|s| s / 3.6).collect();
-    let map = eps_map(&v, &tyre, &speeds, &angles, a.efficiency).with_context(|| format!("{}: EPS map", a.vehicle.display()))?;
+    let forces: &dyn kingpin_tire::TireModel = match a.model {
+        ForceModel::Linear => &tyre,
+        ForceModel::Tyre => mf.as_ref(),
+    };
+    let map = eps_map(&v, forces, &speeds, &angles).with_context(|| format!("{}: EPS map", a.vehicle.display()))?;
     for (name, val) in [
         ("--assist-gain", a.assist_gain),
         ("--assist-fade-kph", a.assist_fade_kph),
         ("--motor-ratio", a.motor_ratio),
+        ("--screw-lead-mm", a.screw_lead_mm.unwrap_or(1.0)),
     ] {
         if !(val.is_finite() && val > 0.0) {
             bail!("{name} = {val} must be positive");
@@ -125,38 +167,46 @@ pub fn run(a: EpsArgs) -> Result<i32> {
         gain: a.assist_gain,
         fade_speed: a.assist_fade_kph / 3.6,
         gear_ratio: a.motor_ratio,
+        placement: match a.screw_lead_mm {
+            Some(l) => kingpin_steer::eps::Placement::Rack { lead: l * 1e-3 },
+            None => kingpin_steer::eps::Placement::Column,
+        },
     };
     let rate = a.wheel_rate_deg_s / DEG;
     let assist: Vec<serde_json::Value> = map
         .iter()
         .map(|p| {
             let (d, t) = boost.split(p.wheel_torque, p.speed);
-            let (tm, pw) = boost.motor(t, rate);
+            let (tm, pw) = boost.motor(t, rate, v.rack_gain);
             serde_json::json!({"speed": p.speed, "steering_wheel": p.steering_wheel, "driver_torque": d, "assist_torque": t, "motor_torque": tm, "motor_power_w": pw})
         })
         .collect();
-    // parking: the scrub friction torque of both front contact patches about their kingpin
-    // ground points (static loads, patch from the tyre's contact length and width), through the
-    // rack at the straight-ahead ratio
-    let fz_static = 0.25 * v.chassis.mass * kingpin_steer::transfer::G * 2.0 * v.chassis.front_fraction;
-    let o = mf.evaluate(&OperatingPoint {
-        fz: fz_static,
-        kappa: 0.0,
-        alpha: 0.0,
-        gamma: 0.0,
-        phit: 0.0,
-        vx: 0.0,
-        p: 0.0,
-    })?;
-    let st = kingpin_steer::kinematics::Solver::new(v.left)?.solve(0.0, 0.0)?;
-    let (half_l, half_w) = (0.5 * o.contact_length, 0.5 * o.contact_width.max(0.5 * o.contact_length));
-    let m_park = kingpin_steer::loads::scrub_friction_torque(a.parking_friction, fz_static, half_l, half_w, st.kingpin.scrub_radius);
-    let ratio = map
-        .iter()
-        .find(|p| p.steering_wheel > 0.0)
-        .map_or(f64::NAN, |p| 0.5 * (p.road_wheel.0 + p.road_wheel.1) / p.steering_wheel);
-    let park_wheel = 2.0 * m_park * ratio / a.efficiency;
-    let (park_d, park_a) = boost.split(park_wheel, 0.0);
+    // parking: scrub friction and jacking about the kingpin axes at standstill, static loads,
+    // from straight ahead to full lock, with the contact patch of the vehicle's tyre
+    let per_rad = v.rack_gain / (2.0 * std::f64::consts::PI);
+    let lock = v.rack_travel / per_rad;
+    let park_angles: Vec<f64> = (0..=10).map(|k| lock * k as f64 / 10.0).collect();
+    let parking = kingpin_steer::manoeuvre::parking(&v, mf.as_ref(), &park_angles, a.parking_friction);
+    let parking_json = match &parking {
+        Ok(points) => {
+            let worst = points
+                .iter()
+                .max_by(|x, y| x.wheel_torque.0.abs().total_cmp(&y.wheel_torque.0.abs()))
+                .context("parking: no points")?;
+            let park_wheel = worst.wheel_torque.0;
+            let (park_d, park_a) = boost.split(park_wheel, 0.0);
+            serde_json::json!({
+                "friction": a.parking_friction,
+                "scrub_torque_per_wheel_nm": points[0].wheels.0.kingpin.mz.abs(),
+                "wheel_torque_nm": park_wheel,
+                "at_steering_wheel_deg": worst.steering_wheel * DEG,
+                "driver_torque_nm": park_d,
+                "assist_torque_nm": park_a,
+                "points": points,
+            })
+        }
+        Err(e) => serde_json::json!({"error": e.to_string()}),
+    };
     if a.json {
         println!(
             "{}",
@@ -165,22 +215,38 @@ pub fn run(a: EpsArgs) -> Result<i32> {
                 "map": map,
                 "assist": assist,
                 "boost": boost,
-                "parking": {"scrub_torque_per_wheel_nm": m_park, "wheel_torque_nm": park_wheel, "driver_torque_nm": park_d, "assist_torque_nm": park_a},
+                "parking": parking_json,
+                "column": v.column,
             }))?
         );
     } else {
+        match a.model {
+            ForceModel::Linear => println!(
+                "{}: linear tyre C_alpha/Fz {:.2} 1/rad, t_p0 {} m, f_r {}, mu {}",
+                v.name, coef, a.trail_zero, a.rolling_resistance, a.friction
+            ),
+            ForceModel::Tyre => println!("{}: forces from {}", v.name, mf.name()),
+        }
         println!(
-            "{}: linear tyre C_alpha/Fz {:.2} 1/rad, t_p0 {} m, f_r {}, mu {}; column efficiency {}",
-            v.name, coef, a.trail_zero, a.rolling_resistance, a.friction, a.efficiency
+            "  column efficiency {} forward, {} backward, friction {} N m",
+            v.column.forward_efficiency, v.column.backward_efficiency, v.column.friction_torque
         );
         println!(
             "  {:>8} {:>8} {:>8} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10}",
             "V km/h", "SW deg", "RW deg", "Ay m/s2", "rack N", "from Fx", "from Fy+Mz", "from Fz", "wheel Nm"
         );
-        println!(
-            "  parking (standstill, friction {}): scrub torque {:.1} N m per wheel, {:.2} N m at the wheel; driver {:.2} N m with {:.2} N m of assist",
-            a.parking_friction, m_park, park_wheel, park_d, park_a
-        );
+        match &parking {
+            Ok(_) => println!(
+                "  parking (standstill, friction {}): scrub torque {:.1} N m per wheel; with the jacking moments at most {:.2} N m at the wheel ({:.0} deg); driver {:.2} N m with {:.2} N m of assist",
+                a.parking_friction,
+                parking_json["scrub_torque_per_wheel_nm"].as_f64().unwrap_or(f64::NAN),
+                parking_json["wheel_torque_nm"].as_f64().unwrap_or(f64::NAN),
+                parking_json["at_steering_wheel_deg"].as_f64().unwrap_or(f64::NAN),
+                parking_json["driver_torque_nm"].as_f64().unwrap_or(f64::NAN),
+                parking_json["assist_torque_nm"].as_f64().unwrap_or(f64::NAN)
+            ),
+            Err(e) => println!("  parking: not computed ({e})"),
+        }
         for p in map
             .iter()
             .filter(|p| p.steering_wheel >= 0.0 && (p.steering_wheel * DEG).round() as i64 % 15 == 0)
@@ -249,7 +315,15 @@ pub fn run(a: EpsArgs) -> Result<i32> {
                 vec!["slip of zero trail [deg]".into(), fmt_num(a.trail_zero_slip_deg)],
                 vec!["rolling resistance [-]".into(), fmt_num(a.rolling_resistance)],
                 vec!["friction [-]".into(), fmt_num(a.friction)],
-                vec!["column efficiency [-]".into(), fmt_num(a.efficiency)],
+                vec![
+                    "column forward / backward efficiency [-]".into(),
+                    format!(
+                        "{} / {}",
+                        fmt_num(v.column.forward_efficiency),
+                        fmt_num(v.column.backward_efficiency)
+                    ),
+                ],
+                vec!["column friction [N m]".into(), fmt_num(v.column.friction_torque)],
             ],
         };
         let r = Report {

@@ -92,14 +92,16 @@ target (with target = value). A quadratic response surface is fitted to every re
     Doe(doe::DoeArgs),
     /// Steering geometry of a vehicle: kinematics from hardpoints, Ackermann, load transfer, the toe the tyres ask for.
     #[command(
-        after_help = "Example:\n  kingpin steer examples/vehicles/fsae.toml --report steer/\n  kingpin steer examples/vehicles/passenger.toml --json\n  kingpin steer examples/vehicles/fsae.toml --transfer milliken --optimise steering-arm\n\n\
+        after_help = "Example:\n  kingpin steer examples/vehicles/fsae.toml --report steer/\n  kingpin steer examples/vehicles/passenger.toml --json\n  kingpin steer examples/vehicles/fsae.toml --transfer milliken --optimise steering-arm\n  kingpin steer examples/vehicles/passenger.toml --loads --speed-kph 40 --report loads/\n\n\
 Static kingpin geometry (castor, kingpin inclination, trails, offsets, scrub radius), bump and\n\
 roll steer, the Ackermann curve over the rack travel with percent Ackermann by definitions A,\n\
 B and C (named in the output), load transfer (Milliken) and the peak lateral acceleration by\n\
 seed 001's iteration and by Milliken's with the tyre, and the toe difference the tyres ask for\n\
 over the radius range (loads by --transfer, at the peak or --ay-g) against the linkage, with\n\
 the static toe that meets it best and, with --optimise, the fore/aft shift of the steering\n\
-arm's or the rack's tie-rod points that meets it better."
+arm's or the rack's tie-rod points that meets it better. With --loads: the torque chain in\n\
+steady left turns over the radius range (kingpin moments by source, tie rods, rack, pinion,\n\
+steering wheel both ways through the column, shaft stress) and parking to full lock."
     )]
     Steer(steer::SteerArgs),
     /// EPS resistant torque against steering-wheel angle and speed (seed 003), by source.

@@ -38,6 +38,18 @@ pub struct SteerArgs {
     /// Largest shift tried each way [mm] (overrides [analysis] shift_range_mm).
     #[arg(long)]
     pub shift_range_mm: Option<f64>,
+    /// Also the steering loads: the torque chain in steady left turns over the radius range
+    /// (kingpin moments by source, tie-rod and rack force, pinion and wheel torque, shaft
+    /// stress), at --speed-kph, or at --ay-g, or at 90 % of the peak lateral acceleration; and
+    /// parking from straight ahead to full lock.
+    #[arg(long)]
+    pub loads: bool,
+    /// With --loads: the same speed at every radius [km/h].
+    #[arg(long, requires = "loads", conflicts_with = "ay_g")]
+    pub speed_kph: Option<f64>,
+    /// With --loads: friction of the parking scrub torque.
+    #[arg(long, requires = "loads", default_value_t = 0.8)]
+    pub parking_friction: f64,
 }
 
 /// `--transfer`.
@@ -89,13 +101,28 @@ pub fn run(a: SteerArgs) -> Result<i32> {
     let base = a.vehicle.parent().unwrap_or(Path::new("."));
     let (tyre, tyre_path) = vehicle_tyre(&v, base)?;
     let r = analyse(&v, tyre.as_ref()).with_context(|| format!("{}: analysis", a.vehicle.display()))?;
+    let loads = if a.loads {
+        Some(steering_loads(&a, &v, tyre.as_ref(), &r).with_context(|| format!("{}: steering loads", a.vehicle.display()))?)
+    } else {
+        None
+    };
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&r)?);
+        let mut j = serde_json::to_value(&r)?;
+        if let (Some(l), Some(obj)) = (&loads, j.as_object_mut()) {
+            obj.insert("loads".into(), serde_json::to_value(l)?);
+        }
+        println!("{}", serde_json::to_string_pretty(&j)?);
     } else {
         print_summary(&v, &r);
+        if let Some(l) = &loads {
+            print_loads(l);
+        }
     }
     if let Some(dir) = &a.report {
-        let rep = report(&a.vehicle, &tyre_path, &v, &r);
+        let mut rep = report(&a.vehicle, &tyre_path, &v, &r);
+        if let Some(l) = &loads {
+            rep.sections.push(loads_section(l));
+        }
         let p = rep.write_with(dir, a.png)?;
         eprintln!("report written to {}", p.display());
     }
@@ -393,5 +420,237 @@ fn report(file: &Path, tyre: &Path, v: &Vehicle, r: &SteerReport) -> Report {
                 ..Section::default()
             },
         ],
+    }
+}
+
+/// The torque chain of `--loads`.
+#[derive(serde::Serialize)]
+pub(crate) struct Loads {
+    /// How the turns are paced.
+    pace: kingpin_steer::manoeuvre::Pace,
+    /// Steady left turns over the radius range.
+    turns: Vec<kingpin_steer::manoeuvre::ChainPoint>,
+    /// Radii of the range that cannot be driven so (radius, why).
+    skipped: Vec<(f64, String)>,
+    /// Parking friction.
+    parking_friction: f64,
+    /// Parking from straight ahead to full lock.
+    parking: Option<Vec<kingpin_steer::manoeuvre::ChainPoint>>,
+    /// Why parking could not be computed (a tyre without a contact patch).
+    parking_error: Option<String>,
+}
+
+fn steering_loads(a: &SteerArgs, v: &Vehicle, tyre: &dyn kingpin_tire::TireModel, r: &SteerReport) -> Result<Loads> {
+    use kingpin_steer::manoeuvre::{parking, turn_chain, Pace};
+    let pace = match (a.speed_kph, v.analysis.lateral_acceleration_g) {
+        (Some(kph), _) => {
+            if !(kph.is_finite() && kph > 0.5) {
+                anyhow::bail!("--speed-kph {kph}: must be above 0.5 km/h (standstill is the parking case)");
+            }
+            Pace::Speed(kph / 3.6)
+        }
+        (None, Some(g)) => Pace::LateralAcceleration(g * kingpin_steer::transfer::G),
+        (None, None) => Pace::LateralAcceleration(0.9 * r.peak_ay.0.min(r.peak_ay_milliken.ay)),
+    };
+    if !(a.parking_friction.is_finite() && a.parking_friction >= 0.0) {
+        anyhow::bail!("--parking-friction {}: must be >= 0", a.parking_friction);
+    }
+    let (mut turns, mut skipped) = (Vec::new(), Vec::new());
+    for radius in r.toe.iter().map(|t| t.need.radius) {
+        match turn_chain(v, tyre, &[radius], pace) {
+            Ok(p) => turns.extend(p),
+            Err(e) => skipped.push((radius, e.to_string())),
+        }
+    }
+    if turns.is_empty() {
+        anyhow::bail!(
+            "no radius of the range can be driven so: {}",
+            skipped.first().map_or(String::new(), |s| s.1.clone())
+        );
+    }
+    let per_rad = v.rack_gain / (2.0 * std::f64::consts::PI);
+    let lock = v.rack_travel / per_rad;
+    let angles: Vec<f64> = (0..=20).map(|k| lock * k as f64 / 20.0).collect();
+    let (parking, parking_error) = match parking(v, tyre, &angles, a.parking_friction) {
+        Ok(p) => (Some(p), None),
+        Err(e) => (None, Some(e.to_string())),
+    };
+    Ok(Loads {
+        pace,
+        turns,
+        skipped,
+        parking_friction: a.parking_friction,
+        parking,
+        parking_error,
+    })
+}
+
+fn print_loads(l: &Loads) {
+    use kingpin_steer::manoeuvre::Pace;
+    println!(
+        "steering loads in steady left turns ({}; inner = left wheel; moments positive to the left; pinion torque positive: the driver holds against it):",
+        match l.pace {
+            Pace::Speed(u) => format!("at {:.1} km/h", u * 3.6),
+            Pace::LateralAcceleration(ay) => format!("at {ay:.3} m/s^2"),
+        }
+    );
+    println!(
+        "  {:>6} {:>7} {:>7} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>8} {:>7}",
+        "R m", "V km/h", "Ay", "SW deg", "Mkp in", "Mkp out", "tie in N", "tie out", "rack N", "pinion", "wheel", "return", "FoS"
+    );
+    for p in &l.turns {
+        let (i, o) = p.wheels;
+        println!(
+            "  {:>6.2} {:>7.1} {:>7.3} {:>7.1} {:>9.2} {:>9.2} {:>9.1} {:>9.1} {:>9.1} {:>8.3} {:>8.3} {:>8.3} {:>7}",
+            p.radius,
+            p.speed * 3.6,
+            p.ay,
+            p.steering_wheel * DEG,
+            i.kingpin.total,
+            o.kingpin.total,
+            i.tie_rod,
+            o.tie_rod,
+            p.rack_force,
+            p.pinion_torque,
+            p.wheel_torque.0,
+            p.wheel_torque.1,
+            p.stress.map_or("-".to_string(), |s| format!("{:.1}", s.safety_von_mises))
+        );
+    }
+    for (radius, why) in &l.skipped {
+        println!("  {radius:>6.2} skipped: {why}");
+    }
+    if let Some(p) = l.turns.first() {
+        let (i, o) = p.wheels;
+        println!("  kingpin moment by source at {:.2} m (inner / outer, N m):", p.radius);
+        for (name, a, b) in [
+            ("Fx (scrub radius)", i.kingpin.fx, o.kingpin.fx),
+            ("Fy (trail)", i.kingpin.fy, o.kingpin.fy),
+            ("Fz (inclination, castor)", i.kingpin.fz, o.kingpin.fz),
+            ("Mx", i.kingpin.mx, o.kingpin.mx),
+            ("My", i.kingpin.my, o.kingpin.my),
+            ("Mz", i.kingpin.mz, o.kingpin.mz),
+        ] {
+            println!("    {name:<26} {a:>9.3} {b:>9.3}");
+        }
+        println!(
+            "    scalar forms (seed 001 Table 5): caster moment Fy r tan(castor) {:.3} / {:.3}, aligning moment about the axis {:.3} / {:.3}",
+            i.scalar.0, o.scalar.0, i.scalar.1, o.scalar.1
+        );
+    }
+    match &l.parking {
+        Some(pts) => {
+            if let Some(w) = pts.iter().max_by(|a, b| a.wheel_torque.0.abs().total_cmp(&b.wheel_torque.0.abs())) {
+                println!(
+                    "  parking (friction {}): at most {:.2} N m at the steering wheel ({:.0} deg), rack force {:.0} N, pinion {:.2} N m",
+                    l.parking_friction,
+                    w.wheel_torque.0,
+                    w.steering_wheel * DEG,
+                    w.rack_force,
+                    w.pinion_torque
+                );
+            }
+        }
+        None => println!("  parking: not computed ({})", l.parking_error.as_deref().unwrap_or("")),
+    }
+}
+
+fn loads_section(l: &Loads) -> Section {
+    let x: Vec<f64> = l.turns.iter().map(|p| p.radius).collect();
+    let torque = Chart::new("Steering torque in steady turns", "turn radius [m]", "torque [N m]")
+        .with(Series::line("pinion", x.clone(), l.turns.iter().map(|p| p.pinion_torque).collect()))
+        .with(Series::line(
+            "steering wheel, steering further",
+            x.clone(),
+            l.turns.iter().map(|p| p.wheel_torque.0).collect(),
+        ))
+        .with(
+            Series::line(
+                "steering wheel, returning",
+                x.clone(),
+                l.turns.iter().map(|p| p.wheel_torque.1).collect(),
+            )
+            .dashed(),
+        );
+    let mut parts = Chart::new("Kingpin moment of the outer wheel by source", "turn radius [m]", "moment [N m]");
+    type Part = fn(&kingpin_steer::loads::KingpinMoment) -> f64;
+    let sources: [(&str, Part); 4] = [
+        ("Fx (scrub radius)", |k| k.fx),
+        ("Fy (trail)", |k| k.fy),
+        ("Fz (inclination, castor)", |k| k.fz),
+        ("Mx + My + Mz", |k| k.mx + k.my + k.mz),
+    ];
+    for (name, f) in sources {
+        parts.series.push(Series::line(
+            name,
+            x.clone(),
+            l.turns.iter().map(|p| f(&p.wheels.1.kingpin)).collect(),
+        ));
+    }
+    parts
+        .series
+        .push(Series::line("total", x.clone(), l.turns.iter().map(|p| p.wheels.1.kingpin.total).collect()).dashed());
+    let mut charts = vec![torque, parts];
+    if let Some(pts) = &l.parking {
+        charts.push(
+            Chart::new("Parking torque at the steering wheel", "steering-wheel angle [deg]", "torque [N m]").with(Series::line(
+                format!("friction {}", l.parking_friction),
+                pts.iter().map(|p| p.steering_wheel * DEG).collect(),
+                pts.iter().map(|p| p.wheel_torque.0).collect(),
+            )),
+        );
+    }
+    let rows = l
+        .turns
+        .iter()
+        .map(|p| {
+            vec![
+                fmt_num(p.radius),
+                fmt_num(p.speed * 3.6),
+                fmt_num(p.ay),
+                fmt_num(p.steering_wheel * DEG),
+                fmt_num(p.wheels.0.kingpin.total),
+                fmt_num(p.wheels.1.kingpin.total),
+                fmt_num(p.wheels.0.tie_rod),
+                fmt_num(p.wheels.1.tie_rod),
+                fmt_num(p.rack_force),
+                fmt_num(p.pinion_torque),
+                fmt_num(p.wheel_torque.0),
+                p.stress.map_or("-".into(), |s| fmt_num(s.safety_von_mises)),
+            ]
+        })
+        .collect();
+    Section {
+        title: "Steering loads".into(),
+        text: vec![
+            "Steady left turns: wheel loads by Milliken's transfer, slip angles from the rear axle's share and the front wheels' paths, each wheel's tyre wrench about its kingpin axis (vector form), tie rods by moment balance, the rack by virtual work, the column both ways. Parking: scrub friction of the contact patch and the jacking moments at standstill.".into(),
+            l.parking_error.as_ref().map_or(String::new(), |e| format!("Parking not computed: {e}.")),
+        ]
+        .into_iter()
+        .chain(l.skipped.iter().map(|(r, why)| format!("Radius {} m skipped: {why}.", fmt_num(*r))))
+        .filter(|t| !t.is_empty())
+        .collect(),
+        tables: vec![Table {
+            caption: "Torque chain by radius (inner = left wheel)".into(),
+            header: [
+                "R [m]",
+                "V [km/h]",
+                "Ay [m/s^2]",
+                "steering wheel [deg]",
+                "Mkp inner [N m]",
+                "Mkp outer [N m]",
+                "tie rod inner [N]",
+                "tie rod outer [N]",
+                "rack [N]",
+                "pinion [N m]",
+                "wheel [N m]",
+                "shaft FoS (von Mises)",
+            ]
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
+            rows,
+        }],
+        charts,
     }
 }

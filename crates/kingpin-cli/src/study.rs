@@ -32,11 +32,11 @@ use clap::Args;
 use kingpin_report::html::fmt_num;
 use kingpin_report::tyre::{rank, ranking_section, sections, Criterion};
 use kingpin_report::{Chart, Report, Section, Series, Table};
-use kingpin_steer::geometry::Vec3;
-use kingpin_steer::loads::{shaft_stress, tie_rod_force, Shaft};
+use kingpin_steer::loads::Shaft;
+use kingpin_steer::manoeuvre::{turn_chain, Pace};
 use kingpin_steer::vehicle::{analyse, Vehicle};
 use kingpin_tire::characteristics::{characteristics, Spec};
-use kingpin_tire::{OperatingPoint, TireModel};
+use kingpin_tire::TireModel;
 use serde::Deserialize;
 use serde_json::json;
 use std::collections::BTreeMap;
@@ -225,7 +225,7 @@ pub fn run(a: StudyArgs) -> Result<i32> {
     // 5-6: vehicle with the chosen tyre: transfer, peak Ay, Ackermann, static toe
     let vpath = rel(&s.vehicle);
     let vtext = std::fs::read_to_string(&vpath).with_context(|| format!("cannot read {}", vpath.display()))?;
-    let v = Vehicle::parse(&vtext, &vpath.display().to_string())?;
+    let mut v = Vehicle::parse(&vtext, &vpath.display().to_string())?;
     let tyre = models[chosen].as_ref();
     let sr = step(
         5,
@@ -234,63 +234,23 @@ pub fn run(a: StudyArgs) -> Result<i32> {
         || analyse(&v, tyre).map_err(anyhow::Error::from),
     )?;
     eprintln!("[6/9] toe need over {} radii", sr.toe.len());
-    // 7: steering loads at the peak: the outer and inner front wheels in a left turn at the
-    // road-wheel angle of the smallest radius, forces from the chosen tyre at their loads
-    let (kl, kr, column, stress, tie_left) = step(7, "steering loads and column torque with stress", &a.study, || {
-        let r_min = sr.toe.first().map_or(8.0, |t| t.need.radius);
-        let target = v.chassis.wheelbase / r_min;
-        let p = sr
-            .ackermann
-            .iter()
-            .min_by(|x, y| {
-                (0.5 * (x.inner + x.outer) - target)
-                    .abs()
-                    .total_cmp(&(0.5 * (y.inner + y.outer) - target).abs())
-            })
-            .context("no Ackermann point")?;
-        let mut left = kingpin_steer::kinematics::Solver::new(v.left)?;
-        let mut right = kingpin_steer::kinematics::Solver::new(v.left.mirrored())?;
-        let (sl, srr) = (left.solve(0.0, p.rack)?, right.solve(0.0, p.rack)?);
-        let (outer_fz, inner_fz) = sr.peak_ay.1;
-        let (ao, ai) = sr.toe.first().map_or((0.1, 0.1), |t| t.ideal_slip);
-        let wheel = |st: &kingpin_steer::kinematics::State, fz: f64, alpha_iso: f64| -> Result<f64> {
-            let o = tyre.evaluate(&OperatingPoint {
-                fz,
-                kappa: 0.0,
-                alpha: alpha_iso,
-                gamma: 0.0,
-                phit: 0.0,
-                vx: tyre.nominal_speed().unwrap_or(16.7),
-                p: 0.0,
-            })?;
-            let mz = if o.mz.is_finite() { o.mz } else { 0.0 };
-            Ok(kingpin_steer::loads::wheel_moment(st, Vec3::new(o.fx, o.fy, o.fz), Vec3::new(0.0, 0.0, mz)).total)
-        };
-        // a left turn: forces to the left, so ISO-W slip angles negative
-        let (ml, mr) = (wheel(&sl, inner_fz, -ai)?, wheel(&srr, outer_fz, -ao)?);
-        let (dl, dr) = p.d_steer_d_rack;
-        let rack = kingpin_steer::loads::rack_force(&[(ml, dl), (mr, dr)]);
-        let pinion = rack * v.rack_gain / (2.0 * std::f64::consts::PI);
-        let v3 = |p: [f64; 3]| Vec3::new(p[0], p[1], p[2]);
-        let tie_left = tie_rod_force(
-            ml,
-            v3(sl.kingpin.axis),
-            v3(sl.kingpin.ground_point),
-            v3(sl.tie_rod.0),
-            v3(sl.tie_rod.1),
-        );
-        let stress = s.column.as_ref().map(|c| {
-            shaft_stress(
-                &Shaft {
-                    outer_diameter: c.outer_diameter_mm * 1e-3,
-                    inner_diameter: c.inner_diameter_mm * 1e-3,
-                    yield_stress: c.yield_mpa * 1e6,
-                },
-                pinion,
-            )
+    // 7: steering loads: the steady-state turn at the smallest radius of the range at 90 % of
+    // the peak lateral acceleration (the smaller of the two forms'), through the torque chain
+    if let Some(c) = &s.column {
+        v.shaft = Some(Shaft {
+            outer_diameter: c.outer_diameter_mm * 1e-3,
+            inner_diameter: c.inner_diameter_mm * 1e-3,
+            yield_stress: c.yield_mpa * 1e6,
         });
-        Ok((ml, mr, pinion, stress, tie_left))
+    }
+    let chain = step(7, "steering loads and column torque with stress", &a.study, || {
+        let r_min = sr.toe.first().map_or(8.0, |t| t.need.radius);
+        let ay = 0.9 * sr.peak_ay.0.min(sr.peak_ay_milliken.ay);
+        let pts = turn_chain(&v, tyre, &[r_min], Pace::LateralAcceleration(ay))?;
+        pts.into_iter().next().context("no point")
     })?;
+    let (kl, kr) = (chain.wheels.0.kingpin.total, chain.wheels.1.kingpin.total);
+    let (column, stress, tie_left) = (chain.pinion_torque, chain.stress, chain.wheels.0.tie_rod);
     // 8: EPS resistant torque with the linear model of the chosen tyre
     let eps = step(8, "EPS resistant torque", &a.study, || {
         let e = s.eps.as_ref();
@@ -303,7 +263,7 @@ pub fn run(a: StudyArgs) -> Result<i32> {
         let lin = kingpin_steer::eps::LinearTyre::seed_003(tyre)?;
         let n = (steer_max / 10.0).ceil() as i64;
         let angles: Vec<f64> = (0..=n).map(|k| (k as f64 * 10.0).min(steer_max) / DEG).collect();
-        kingpin_steer::eps::eps_map(&v, &lin, &speeds, &angles, 0.9).map_err(anyhow::Error::from)
+        kingpin_steer::eps::eps_map(&v, &lin, &speeds, &angles).map_err(anyhow::Error::from)
     })?;
     // 9: the report
     let best_eps = eps.iter().fold(0.0f64, |m, p| m.max(p.wheel_torque.abs()));
@@ -345,19 +305,30 @@ pub fn run(a: StudyArgs) -> Result<i32> {
         ],
         vec![
             "kingpin moments at the tightest radius (inner / outer; negative: restoring)".into(),
-            format!("{} / {} N m", fmt_num(kl), fmt_num(kr)),
+            format!(
+                "{} / {} N m at {} m, {} m/s^2 (90 % of the peak)",
+                fmt_num(kl),
+                fmt_num(kr),
+                fmt_num(chain.radius),
+                fmt_num(chain.ay)
+            ),
         ],
         vec![
             "inner tie-rod force there (tension positive)".into(),
             format!("{} N", fmt_num(tie_left)),
         ],
         vec![
-            "pinion (column) torque there (negative: the driver holds against it)".into(),
-            format!("{} N m", fmt_num(column)),
+            "pinion (column) torque there (positive: the driver holds against it)".into(),
+            format!(
+                "{} N m; at the wheel {} N m steering further, {} N m letting it return",
+                fmt_num(column),
+                fmt_num(chain.wheel_torque.0),
+                fmt_num(chain.wheel_torque.1)
+            ),
         ],
         vec![
             "column stress, factor of safety".into(),
-            stress.map_or("no [column] given".into(), |st| {
+            stress.map_or("no [column] or vehicle shaft given".into(), |st| {
                 format!(
                     "shear {} MPa, von Mises {} MPa, FoS {} (von Mises) / {} (Tresca shear)",
                     fmt_num(st.shear / 1e6),
@@ -466,6 +437,7 @@ pub fn run(a: StudyArgs) -> Result<i32> {
             "best_toe_change_rad": sr.best_toe_change.0,
             "kingpin_moments_nm": [kl, kr],
             "column_torque_nm": column,
+            "steering_loads": chain,
             "column_stress": stress,
             "eps_max_wheel_torque_nm": best_eps,
             "doe": doe.as_ref().map(|e| { let (o, at, v, r2) = e.decision(); json!({"objective": o, "optimum": at, "value": v, "r2": r2}) }),

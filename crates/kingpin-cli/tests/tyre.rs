@@ -415,10 +415,33 @@ fn steer_reports_geometry_ackermann_transfer_and_toe_need() {
         let out = kingpin().args(["steer", &fsae, bad]).assert().code(2);
         assert!(String::from_utf8_lossy(&out.get_output().stderr).contains(flag), "{bad}");
     }
+    // the steering loads along steady turns and parking
+    let l = json_of(&["steer", &fsae, "--loads", "--json"]);
+    let turns = l["loads"]["turns"].as_array().expect("turns");
+    assert_eq!(turns.len(), 13);
+    for p in turns {
+        assert!(
+            p["pinion_torque"].as_f64().expect("pinion") > 0.0,
+            "the driver holds against the aligning moments"
+        );
+        assert!(p["wheels"][1]["kingpin"]["total"].as_f64().expect("outer") < 0.0, "restoring");
+    }
+    assert!(l["loads"]["parking"].as_array().expect("parking").len() == 21);
+    // the example's 3/4 in mild-steel column: far from yield at these torques
+    let fos = turns[0]["stress"]["safety_von_mises"].as_f64().expect("fos");
+    assert!(fos > 10.0 && fos < 1000.0, "{fos}");
+    assert!(l["loads"]["parking_error"].is_null());
+    let s40 = json_of(&["steer", &pass, "--loads", "--speed-kph", "40", "--json"]);
+    assert!(
+        !s40["loads"]["skipped"].as_array().expect("skipped").is_empty(),
+        "tight radii are too fast at 40 km/h"
+    );
+    let out = kingpin().args(["steer", &fsae, "--speed-kph", "40"]).assert().code(2);
+    assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("--loads"));
     // a report, and bad vehicles
     let dir = tmp("steer");
     kingpin()
-        .args(["steer", &pass, "--report", dir.to_str().expect("dir")])
+        .args(["steer", &pass, "--loads", "--report", dir.to_str().expect("dir")])
         .assert()
         .success();
     let html = std::fs::read_to_string(dir.join("index.html")).expect("html");
@@ -428,6 +451,8 @@ fn steer_reports_geometry_ackermann_transfer_and_toe_need() {
         "Ackermann curve",
         "Percent Ackermann by definition",
         "Toe difference the tyres ask for",
+        "Steering loads",
+        "Parking torque at the steering wheel",
     ] {
         assert!(html.contains(needle), "{needle}");
     }
@@ -494,6 +519,61 @@ fn eps_maps_the_resistant_torque_by_source() {
     assert!(pw > 5.0 && pw < 100.0, "{pw}");
     assert!((park["driver_torque_nm"].as_f64().expect("d") + park["assist_torque_nm"].as_f64().expect("a") - pw).abs() < 1e-9);
     assert!(park["driver_torque_nm"].as_f64().expect("d") < pw);
+    // parking over the lock: scrub friction and jacking, at least the friction straight ahead
+    let pts = park["points"].as_array().expect("points");
+    assert_eq!(pts.len(), 11);
+    assert!(pts[0]["pinion_torque"].as_f64().expect("t") > 0.0);
+    assert!(pw >= pts[0]["wheel_torque"][0].as_f64().expect("w"));
+    // the vehicle's own tyre instead of the linear one; the column from the command line
+    let t = json_of(&[
+        "eps",
+        &pass,
+        "--speeds-kph",
+        "30",
+        "--steer-max-deg",
+        "30",
+        "--model",
+        "tyre",
+        "--column-friction",
+        "0.5",
+        "--json",
+    ]);
+    let p30 = t["map"]
+        .as_array()
+        .expect("map")
+        .iter()
+        .find(|p| (p["steering_wheel"].as_f64().expect("sw").to_degrees() - 30.0).abs() < 1e-9)
+        .expect("30 deg");
+    let (pin, wf, wb) = (
+        p30["pinion_torque"].as_f64().expect("p"),
+        p30["wheel_torque"].as_f64().expect("w"),
+        p30["wheel_torque_return"].as_f64().expect("r"),
+    );
+    assert!(
+        pin > 0.0 && (wf - (pin / 0.9 + 0.5)).abs() < 1e-9 && (wb - (pin * 0.8 - 0.5)).abs() < 1e-9,
+        "{pin} {wf} {wb}"
+    );
+    assert!(
+        (pin - at(30.0, 30.0)["pinion_torque"].as_f64().expect("lin")).abs() > 1e-3,
+        "a different tyre, a different torque"
+    );
+    // rack assist: a 5 mm lead on the 50 mm/rev rack, the motor torque a tenth of the assist
+    let r = json_of(&[
+        "eps",
+        &pass,
+        "--speeds-kph",
+        "30",
+        "--steer-max-deg",
+        "30",
+        "--screw-lead-mm",
+        "5",
+        "--json",
+    ]);
+    for x in r["assist"].as_array().expect("assist") {
+        let (ta, tm) = (x["assist_torque"].as_f64().expect("a"), x["motor_torque"].as_f64().expect("m"));
+        assert!((tm - 0.1 * ta).abs() < 1e-12, "{ta} {tm}");
+    }
+    assert_eq!(r["boost"]["placement"]["rack"]["lead"], 0.005);
     // the default C_alpha comes from the vehicle's .tir; bad inputs are refused
     assert!(v["tyre"]["cornering_coefficient"].as_f64().expect("c") > 5.0);
     for (arg, name) in [

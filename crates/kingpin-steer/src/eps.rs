@@ -133,9 +133,11 @@ impl TireModel for LinearTyre {
     }
 }
 
-/// A column-assist boost curve: no assist up to a driver torque `threshold`, then assist in
-/// proportion to the driver torque above it, the gain fading with speed:
-/// T_assist = k(v) max(0, |T_d| - T_0) sign(T_d), k(v) = k_0 / (1 + v / v_f).
+/// A boost curve: no assist up to a driver torque `threshold`, then assist in proportion to the
+/// driver torque above it, the gain fading with speed:
+/// T_assist = k(v) max(0, |T_d| - T_0) sign(T_d), k(v) = k_0 / (1 + v / v_f). The assist is
+/// expressed as a steering-wheel torque whether the motor acts on the column or on the rack
+/// (`placement`); a rack motor's share of the column efficiency is not modelled apart.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Boost {
     /// Driver torque below which there is no assist, T_0 [N m].
@@ -144,8 +146,26 @@ pub struct Boost {
     pub gain: f64,
     /// Speed at which the gain has halved, v_f [m/s].
     pub fade_speed: f64,
-    /// Motor-to-column gear ratio [-].
+    /// Motor-to-column gear ratio [-] (column assist).
     pub gear_ratio: f64,
+    /// Where the motor acts.
+    #[serde(default)]
+    pub placement: Placement,
+}
+
+/// Where an EPS motor acts.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Placement {
+    /// On the column, through the worm gear of [`Boost::gear_ratio`].
+    #[default]
+    Column,
+    /// On the rack, through a ball screw (and belt): `lead` is the rack travel per motor
+    /// revolution [m].
+    Rack {
+        /// Rack travel per motor revolution [m].
+        lead: f64,
+    },
 }
 
 impl Boost {
@@ -167,11 +187,16 @@ impl Boost {
         (d * t.signum(), (a - d) * t.signum())
     }
 
-    /// Motor torque [N m] and mechanical power [W] for an assist torque at the column and a
-    /// steering-wheel rate [rad/s].
-    pub fn motor(&self, assist: f64, wheel_rate: f64) -> (f64, f64) {
-        let tm = assist / self.gear_ratio;
-        (tm, (tm * wheel_rate * self.gear_ratio).abs())
+    /// Motor torque [N m] and mechanical power [W] for an assist torque (at the steering wheel)
+    /// and a steering-wheel rate [rad/s]; `rack_gain` is the rack travel per pinion revolution
+    /// [m]. Column: T_m = T_a / i. Rack: the assist as a rack force F = 2 pi T_a / c, then
+    /// T_m = F lead / (2 pi) = T_a lead / c. The power is T_a omega either way (no losses).
+    pub fn motor(&self, assist: f64, wheel_rate: f64, rack_gain: f64) -> (f64, f64) {
+        let tm = match self.placement {
+            Placement::Column => assist / self.gear_ratio,
+            Placement::Rack { lead } => assist * lead / rack_gain,
+        };
+        (tm, (assist * wheel_rate).abs())
     }
 }
 
@@ -196,32 +221,73 @@ pub struct EpsPoint {
     pub rack_parts: (f64, f64, f64),
     /// Resistant torque at the pinion [N m].
     pub pinion_torque: f64,
-    /// At the steering wheel (pinion torque / column efficiency) [N m].
+    /// At the steering wheel, steering further (the column's forward efficiency and friction:
+    /// what the driver and the assist supply) [N m].
     pub wheel_torque: f64,
+    /// At the steering wheel, letting the wheel return (backward efficiency, friction
+    /// against the return: what must still be held) [N m].
+    pub wheel_torque_return: f64,
 }
 
-/// The resistant torque over steering-wheel angles at each speed. `tyre` gives the forces;
-/// `efficiency` is the column's forward efficiency.
-pub fn eps_map(v: &Vehicle, tyre: &LinearTyre, speeds: &[f64], angles: &[f64], efficiency: f64) -> Result<Vec<EpsPoint>, KinematicsError> {
+/// What the steady-state bicycle model takes from a tyre: the axles' cornering stiffnesses
+/// (twice |dFy/dalpha| at zero slip and the static wheel load) and the friction that caps the
+/// lateral acceleration (peak |Fy| / Fz at the front static wheel load).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Bicycle {
+    /// Front axle cornering stiffness [N/rad].
+    pub front: f64,
+    /// Rear axle cornering stiffness [N/rad].
+    pub rear: f64,
+    /// Friction coefficient of the cap [-].
+    pub friction: f64,
+}
+
+impl Bicycle {
+    /// From any tyre model at the vehicle's static loads and speed `u`.
+    pub fn of(v: &Vehicle, tyre: &dyn TireModel, u: f64) -> Result<Bicycle, ModelError> {
+        let c = &v.chassis;
+        let (wf, wr) = (c.mass * G * c.front_fraction, c.mass * G * (1.0 - c.front_fraction));
+        let op = |fz: f64| OperatingPoint {
+            fz,
+            kappa: 0.0,
+            alpha: 0.0,
+            gamma: 0.0,
+            phit: 0.0,
+            vx: u,
+            p: 0.0,
+        };
+        let k = |fz: f64| -> Result<f64, ModelError> { Ok(2.0 * tyre.derivative(&op(fz), kingpin_tire::Input::Alpha)?.fy.abs()) };
+        let (_, peak) = crate::transfer::peak_lateral(tyre, 0.5 * wf, 0.0, u)?;
+        Ok(Bicycle {
+            front: k(0.5 * wf)?,
+            rear: k(0.5 * wr)?,
+            friction: peak / (0.5 * wf),
+        })
+    }
+}
+
+/// The resistant torque over steering-wheel angles at each speed, for any tyre model (seed 003
+/// uses [`LinearTyre`]): the slip angles from the steady-state bicycle model with the tyre's
+/// [`Bicycle`] stiffnesses, the wheel torques through the vehicle's [`crate::loads::Column`].
+pub fn eps_map(v: &Vehicle, tyre: &dyn TireModel, speeds: &[f64], angles: &[f64]) -> Result<Vec<EpsPoint>, KinematicsError> {
     let c = &v.chassis;
     let l = c.wheelbase;
     let (lf, lr) = (l * (1.0 - c.front_fraction), l * c.front_fraction);
     let m = c.mass;
-    let (wf, wr) = (m * G * c.front_fraction, m * G * (1.0 - c.front_fraction));
-    let (cf, cr) = (tyre.cornering_coefficient * wf, tyre.cornering_coefficient * wr);
     let per_rad = v.rack_gain / (2.0 * std::f64::consts::PI);
     let mut out = Vec::new();
     for &u in speeds {
+        let bike = Bicycle::of(v, tyre, u).map_err(|e| KinematicsError::Geometry(format!("tyre: {e}")))?;
+        let (cf, cr) = (bike.front, bike.rear);
         let mut left = Solver::new(v.left)?;
         let mut right = Solver::new(v.left.mirrored())?;
         // the rack direction that turns the car left
         let dir = left.left_turn_rack_sign()?;
         for &sw in angles {
             let x = dir * sw * per_rad;
-            let h = 1e-5;
             let (sl, sr) = (left.solve(0.0, x)?, right.solve(0.0, x)?);
-            let (sl2, sr2) = (left.solve(0.0, x + h)?, right.solve(0.0, x + h)?);
-            let (dl, dr) = ((sl2.steer - sl.steer) / h, (sr2.steer - sr.steer) / h);
+            // virtual work needs the rotation about each kingpin axis per rack travel
+            let (dl, dr) = (left.axis_rate(&sl), right.axis_rate(&sr));
             let delta = 0.5 * (sl.steer + sr.steer);
             // steady-state bicycle model: unknowns beta, r
             // a_f = delta - beta - lf r/u, a_r = -beta + lr r/u
@@ -235,7 +301,7 @@ pub fn eps_map(v: &Vehicle, tyre: &LinearTyre, speeds: &[f64], angles: &[f64], e
             let mut beta = (b[0] * a[1][1] - a[0][1] * b[1]) / det;
             let mut r = (a[0][0] * b[1] - b[0] * a[1][0]) / det;
             // the linear model knows no limit: beyond mu g the car is held at it
-            let limit = tyre.friction * G;
+            let limit = bike.friction * G;
             if (u * r).abs() > limit {
                 let k = limit / (u * r).abs();
                 beta *= k;
@@ -287,7 +353,8 @@ pub fn eps_map(v: &Vehicle, tyre: &LinearTyre, speeds: &[f64], angles: &[f64], e
                 rack_force,
                 rack_parts: parts,
                 pinion_torque,
-                wheel_torque: pinion_torque / efficiency,
+                wheel_torque: v.column.wheel_torque(pinion_torque, true),
+                wheel_torque_return: v.column.wheel_torque(pinion_torque, false),
             });
         }
     }
@@ -322,11 +389,12 @@ mod tests {
     /// motor power = assist x wheel rate.
     #[test]
     fn boost_curve_splits_driver_and_assist() {
-        let b = Boost {
+        let mut b = Boost {
             threshold: 1.0,
             gain: 4.0,
             fade_speed: 20.0,
             gear_ratio: 16.0,
+            placement: Placement::Column,
         };
         assert_eq!(b.split(0.8, 0.0), (0.8, 0.0));
         let (d, a) = b.split(21.0, 0.0);
@@ -334,8 +402,13 @@ mod tests {
         let (d_fast, a_fast) = b.split(21.0, 30.0);
         assert!(d_fast > d && a_fast < a, "the gain fades with speed");
         assert_eq!(b.split(-21.0, 0.0), (-d, -a));
-        let (tm, pw) = b.motor(a, 2.0);
+        let (tm, pw) = b.motor(a, 2.0, 0.05);
         assert!((tm - a / 16.0).abs() < 1e-12 && (pw - a * 2.0).abs() < 1e-9);
+        // rack assist: a 5 mm lead on a 50 mm/rev rack takes a tenth of the assist torque; the
+        // motor turns 10x the steering wheel's rate, so the power is the same
+        b.placement = Placement::Rack { lead: 0.005 };
+        let (tr, pr) = b.motor(a, 2.0, 0.05);
+        assert!((tr - 0.1 * a).abs() < 1e-12 && (pr - pw).abs() < 1e-12);
     }
 
     #[test]
@@ -367,7 +440,7 @@ mod tests {
         let v = passenger();
         let t = tyre();
         let angles: Vec<f64> = [-30.0f64, -10.0, 0.0, 10.0, 30.0, 60.0].iter().map(|d| d.to_radians()).collect();
-        let map = eps_map(&v, &t, &[5.0, 20.0], &angles, 0.9).expect("map");
+        let map = eps_map(&v, &t, &[5.0, 20.0], &angles).expect("map");
         let at = |u: f64, a: f64| {
             map.iter()
                 .find(|p| p.speed == u && (p.steering_wheel - a.to_radians()).abs() < 1e-12)
@@ -390,8 +463,25 @@ mod tests {
             (at(20.0, 30.0).pinion_torque + at(20.0, -30.0).pinion_torque).abs() < 0.05 * t30,
             "odd"
         );
-        // the lateral part dominates at speed and resists
+        // the lateral part dominates at speed and resists; through the column (0.9 forward, 0.8
+        // backward, no friction in the example) the driver supplies more than the pinion needs
+        // steering further and holds less letting it return
         let p = at(20.0, 30.0);
         assert!(p.rack_parts.1.abs() > p.rack_parts.0.abs() && p.wheel_torque > p.pinion_torque);
+        assert!((p.wheel_torque - p.pinion_torque / 0.9).abs() < 1e-12);
+        assert!((p.wheel_torque_return - p.pinion_torque * 0.8).abs() < 1e-12);
+    }
+
+    /// The bicycle model's stiffnesses from any tyre: for the linear tyre C = c W per axle and
+    /// its friction cap.
+    #[test]
+    fn bicycle_stiffnesses_of_the_linear_tyre() {
+        let v = passenger();
+        let b = Bicycle::of(&v, &tyre(), 20.0).expect("bicycle");
+        let w = v.chassis.mass * G;
+        let (wf, wr) = (w * v.chassis.front_fraction, w * (1.0 - v.chassis.front_fraction));
+        assert!((b.front - 12.0 * wf).abs() < 1e-6 * b.front, "{} vs {}", b.front, 12.0 * wf);
+        assert!((b.rear - 12.0 * wr).abs() < 1e-6 * b.rear);
+        assert!((b.friction - 1.0).abs() < 1e-9);
     }
 }

@@ -324,6 +324,19 @@ impl Solver {
         }
     }
 
+    /// The upright's rotation about its kingpin axis per rack travel at the position `st`, with
+    /// the ball joints held (the wishbones carried by the springs): the tie rod keeps its
+    /// length, so u . (k x (T - G)) dpsi = u . a dx, u along the tie rod, a the rack axis, T the
+    /// outer tie-rod point, G a point on the axis [rad/m]. The virtual-work ratio of the rack
+    /// force; with it, virtual work and moment balance on the tie rods agree exactly.
+    pub fn axis_rate(&self, st: &State) -> f64 {
+        let (t, i) = (v(st.tie_rod.0), v(st.tie_rod.1));
+        let u = (i - t).normalize();
+        let k = v(st.kingpin.axis).normalize();
+        let g = v(st.kingpin.ground_point);
+        u.dot(&v(self.c.rack_axis).normalize()) / u.dot(&k.cross(&(t - g)))
+    }
+
     /// The sign of the rack travel that steers this corner to the left (positive yaw), probed
     /// with 1 mm from the static position (the solver is left at the static position).
     pub fn left_turn_rack_sign(&mut self) -> Result<f64, KinematicsError> {

@@ -19,5 +19,6 @@ pub mod eps;
 pub mod geometry;
 pub mod kinematics;
 pub mod loads;
+pub mod manoeuvre;
 pub mod transfer;
 pub mod vehicle;

@@ -15,7 +15,11 @@
 //! * Tie-rod force by moment balance about the axis: the force along the tie rod whose moment
 //!   about k cancels M_kp: F = -M_kp / (k . ((T - G) x u)), T the outer tie-rod point, u the unit
 //!   vector from the outer to the inner point. Rack force by virtual work:
-//!   F_rack = -sum_i M_kp,i d(delta_i)/d(rack).
+//!   F_rack = -sum_i M_kp,i d(psi_i)/d(rack), psi_i the upright's rotation about its kingpin axis
+//!   with the ball joints held ([`crate::kinematics::Solver::axis_rate`]). Deviation: the issue
+//!   writes d(delta)/d(rack) with delta the road-wheel steer; that ratio (at constant wheel
+//!   travel) differs from the rotation about the axis by several per cent (the steer changes by
+//!   about k_z dpsi) and would break the agreement with the tie-rod moment balance.
 //!
 //! Signs: ISO vehicle axes; a moment about k is positive when it would turn the wheel to the
 //! left (k points up).
@@ -75,15 +79,34 @@ pub fn wheel_to_vehicle(steer: f64, w: Vec3) -> Vec3 {
 /// The kingpin moment of a tyre wrench given in the wheel's W axes (`f_w`, `m_w`, e.g. a
 /// `TireOutput`'s Fx, Fy, Fz and Mx, My, Mz) at a solved corner position: the wrench yawed by the
 /// road-wheel steer, then the vector form about that position's axis, ground point and contact.
+/// The parts are by the tyre's own components (W axes: Fx along the wheel heading, Fy across
+/// it), each yawed into vehicle axes, so that a steered wheel's lateral force stays in the Fy
+/// part; at zero steer this is [`kingpin_moment`]'s decomposition.
 pub fn wheel_moment(st: &crate::kinematics::State, f_w: Vec3, m_w: Vec3) -> KingpinMoment {
     let v = |a: [f64; 3]| Vec3::new(a[0], a[1], a[2]);
-    kingpin_moment(
-        v(st.kingpin.axis),
-        v(st.kingpin.ground_point),
-        v(st.contact),
-        wheel_to_vehicle(st.steer, f_w),
-        wheel_to_vehicle(st.steer, m_w),
-    )
+    let k = v(st.kingpin.axis).normalize();
+    let r = v(st.contact) - v(st.kingpin.ground_point);
+    let force = |e: Vec3| k.dot(&r.cross(&wheel_to_vehicle(st.steer, e)));
+    let moment = |e: Vec3| k.dot(&wheel_to_vehicle(st.steer, e));
+    let (fx, fy, fz) = (
+        force(Vec3::new(f_w.x, 0.0, 0.0)),
+        force(Vec3::new(0.0, f_w.y, 0.0)),
+        force(Vec3::new(0.0, 0.0, f_w.z)),
+    );
+    let (mx, my, mz) = (
+        moment(Vec3::new(m_w.x, 0.0, 0.0)),
+        moment(Vec3::new(0.0, m_w.y, 0.0)),
+        moment(Vec3::new(0.0, 0.0, m_w.z)),
+    );
+    KingpinMoment {
+        total: fx + fy + fz + mx + my + mz,
+        fx,
+        fy,
+        fz,
+        mx,
+        my,
+        mz,
+    }
 }
 
 /// Seed 001 / Gillespie: caster moment Fy r tan(caster).
@@ -104,7 +127,8 @@ pub fn tie_rod_force(m_kp: f64, k: Vec3, g: Vec3, outer: Vec3, inner: Vec3) -> f
     -m_kp / arm
 }
 
-/// Rack force by virtual work from each wheel's kingpin moment and d(steer)/d(rack).
+/// Rack force by virtual work from each wheel's kingpin moment and its rotation about the axis
+/// per rack travel, d(psi)/d(rack).
 pub fn rack_force(moments_and_ratios: &[(f64, f64)]) -> f64 {
     -moments_and_ratios.iter().map(|(m, r)| m * r).sum::<f64>()
 }

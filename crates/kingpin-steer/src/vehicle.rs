@@ -20,7 +20,10 @@
 //!                              # upper_ball, tie_inner, tie_outer, wheel_centre, spindle
 //!                              # ([x, y, z] in hardpoint_axes / hardpoint_unit),
 //!                              # loaded_radius_m, rack_axis (optional, ISO unit vector)
-//! [steering]                   # rack_travel_mm (each way), rack_gain_mm_per_rev (c-factor)
+//! [steering]                   # rack_travel_mm (each way), rack_gain_mm_per_rev (c-factor),
+//!                              # column_forward_efficiency (0.9), column_backward_efficiency
+//!                              # (0.8), column_friction_nm (0), shaft = { outer_diameter_mm,
+//!                              # inner_diameter_mm (0: solid), yield_mpa (245) } (optional)
 //! [analysis]                   # radius_min_m, radius_max_m, radius_steps, bump_mm, roll_deg,
 //!                              # transfer = "seed" | "milliken" (loads of the toe need),
 //!                              # lateral_acceleration_g (the need at this Ay, not the peak),
@@ -42,6 +45,7 @@
 use crate::ackermann::{percent, toe_need, AckermannDefinition, ToeNeed};
 use crate::geometry::{Axes, Vec3};
 use crate::kinematics::{Corner, KinematicsError, Solver, State};
+use crate::loads::{Column, Shaft};
 use crate::transfer::{milliken, peak_ay_milliken, peak_ay_seed, roll_arm, Chassis, PeakAy, G};
 use kingpin_tire::TireModel;
 use serde::{Deserialize, Serialize};
@@ -181,6 +185,53 @@ pub struct SteeringSpec {
     pub rack_travel_mm: f64,
     /// Rack travel per pinion revolution [mm].
     pub rack_gain_mm_per_rev: f64,
+    /// Column efficiency with the driver's power flowing to the road wheels [-] (default 0.9).
+    #[serde(default = "eta_f")]
+    pub column_forward_efficiency: f64,
+    /// Column efficiency with the road wheels driving the steering wheel back [-] (default 0.8).
+    #[serde(default = "eta_b")]
+    pub column_backward_efficiency: f64,
+    /// Coulomb friction torque of the column at the steering wheel [N m] (default 0).
+    #[serde(default)]
+    pub column_friction_nm: f64,
+    /// The column (or universal-joint) shaft, for its torsional stress.
+    #[serde(default)]
+    pub shaft: Option<ShaftSpec>,
+}
+
+/// `[steering] shaft = { ... }`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShaftSpec {
+    /// Outer diameter [mm].
+    pub outer_diameter_mm: f64,
+    /// Inner diameter [mm] (0: solid).
+    #[serde(default)]
+    pub inner_diameter_mm: f64,
+    /// Yield stress [MPa] (default 245, mild steel as seed 001).
+    #[serde(default = "yield_mpa")]
+    pub yield_mpa: f64,
+}
+
+impl ShaftSpec {
+    /// In SI.
+    pub fn shaft(&self) -> Shaft {
+        Shaft {
+            outer_diameter: self.outer_diameter_mm * 1e-3,
+            inner_diameter: self.inner_diameter_mm * 1e-3,
+            yield_stress: self.yield_mpa * 1e6,
+        }
+    }
+}
+
+fn eta_f() -> f64 {
+    0.9
+}
+fn eta_b() -> f64 {
+    0.8
+}
+fn yield_mpa() -> f64 {
+    245.0
 }
 
 /// `[analysis]`.
@@ -328,6 +379,10 @@ pub struct Vehicle {
     pub rack_travel: f64,
     /// Rack travel per pinion revolution [m].
     pub rack_gain: f64,
+    /// The column between pinion and steering wheel.
+    pub column: Column,
+    /// The column shaft, when the file gives one.
+    pub shaft: Option<Shaft>,
     /// The tyre's file (as written, relative to the vehicle file), if the tyre is a file.
     pub tyre_file: Option<String>,
     /// The inline linear tyre, if the tyre is one.
@@ -378,6 +433,31 @@ impl Vehicle {
                 a.radius_min_m,
                 "needs track/2 < radius_min <= radius_max and radius_steps >= 1",
             ));
+        }
+        let st = &f.steering;
+        for (key, v) in [
+            ("steering.column_forward_efficiency", st.column_forward_efficiency),
+            ("steering.column_backward_efficiency", st.column_backward_efficiency),
+        ] {
+            if !(v > 0.0 && v <= 1.0) {
+                return Err(bad(key, v, "must be in (0, 1]"));
+            }
+        }
+        if !(st.column_friction_nm.is_finite() && st.column_friction_nm >= 0.0) {
+            return Err(bad("steering.column_friction_nm", st.column_friction_nm, "must be >= 0"));
+        }
+        if let Some(sh) = &st.shaft {
+            if !(sh.outer_diameter_mm > 0.0
+                && sh.inner_diameter_mm >= 0.0
+                && sh.inner_diameter_mm < sh.outer_diameter_mm
+                && sh.yield_mpa > 0.0)
+            {
+                return Err(bad(
+                    "steering.shaft.outer_diameter_mm",
+                    sh.outer_diameter_mm,
+                    "needs 0 <= inner < outer diameter and a positive yield stress",
+                ));
+            }
         }
         if let Some(g) = a.lateral_acceleration_g {
             if !(g.is_finite() && g > 0.0) {
@@ -449,6 +529,12 @@ impl Vehicle {
             left,
             rack_travel: f.steering.rack_travel_mm * 1e-3,
             rack_gain: f.steering.rack_gain_mm_per_rev * 1e-3,
+            column: Column {
+                forward_efficiency: f.steering.column_forward_efficiency,
+                backward_efficiency: f.steering.column_backward_efficiency,
+                friction_torque: f.steering.column_friction_nm,
+            },
+            shaft: f.steering.shaft.map(|sh| sh.shaft()),
             tyre_file: f.tyre.file,
             linear_tyre: f.tyre.linear,
             inclination: f.tyre.inclination_deg.to_radians(),

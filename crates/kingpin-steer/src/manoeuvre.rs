@@ -1,0 +1,571 @@
+//! The steering torque chain along a manoeuvre, for any tyre model: steady-state turns over a
+//! range of radii at a given speed or lateral acceleration, and parking (standstill steering).
+//!
+//! ## Steady-state turn (`turn_chain`)
+//! At radius R (to the rear-axle centre) and speed u: yaw rate r = u / R, lateral acceleration
+//! Ay = u^2 / R; wheel loads by Milliken's transfer on both axles ([`crate::transfer::milliken`]);
+//! the rear slip angle (common to both rear wheels) that makes the rear axle carry its share
+//! (1 - rho) m Ay, found by bisection; the rear-axle velocity then points along alpha_r (ISO: a
+//! wheel's slip angle is its path angle minus its heading). Each front wheel's path angle comes
+//! from the planar rigid-body velocity at its contact point (x = L, y = +-t/2):
+//! v = (u cos alpha_r - r y, u sin alpha_r + r L); its slip angle is that minus its road-wheel
+//! steer from the kinematics. The rack travel is found by bisection so that the front wheels'
+//! lateral forces, resolved on the body y axis, carry rho m Ay. At that position: each wheel's
+//! full wrench (Fx, Fy, Fz, Mx, My, Mz from the tyre, yawed by its steer) about its kingpin axis
+//! by the vector form ([`crate::loads::wheel_moment`]), the small-angle scalar forms beside it
+//! ([`crate::loads::caster_moment`], [`crate::loads::aligning_about_axis`]), tie-rod forces by
+//! moment balance, the rack force by virtual work with each upright's rotation about its axis
+//! per rack travel with the ball joints held ([`Solver::axis_rate`]; not d(steer)/d(rack) at
+//! constant wheel travel, which differs by several per cent),
+//! the pinion torque from the rack gain, the steering-wheel torque through the column both ways,
+//! and the shaft's torsional stress.
+//!
+//! ## Parking (`parking`)
+//! At standstill, each front wheel carries its static load; turning it about its kingpin axis
+//! scrubs the contact patch (an elliptic patch of the tyre's contact length and width, uniform
+//! pressure, friction mu, turning about the kingpin's ground point: [`crate::loads::scrub_friction_torque`])
+//! and lifts the front of the car (the load's moment about the inclined, castored axis at the
+//! steered position: the Fz part of the vector form, the jacking moment). Friction opposes the
+//! steering motion; the jacking moment has the sign the geometry gives it. Rack force by virtual
+//! work, then pinion and wheel torque as above.
+//!
+//! Deviations: the front wheels' slip angles ignore the small lateral offset of the contact
+//! point from x = L; the rear axle is unsteered, with no compliance steer.
+
+use crate::geometry::Vec3;
+use crate::kinematics::{KinematicsError, Solver, State};
+use crate::loads::{aligning_about_axis, caster_moment, rack_force, scrub_friction_torque, shaft_stress, tie_rod_force, wheel_moment};
+use crate::loads::{KingpinMoment, ShaftStress};
+use crate::transfer::{milliken, G};
+use crate::vehicle::Vehicle;
+use kingpin_tire::{OperatingPoint, TireModel, TireOutput};
+use serde::Serialize;
+
+/// One wheel at one point of a manoeuvre.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WheelLoads {
+    /// Road-wheel steer [rad] (ISO, left positive).
+    pub steer: f64,
+    /// Vertical load [N].
+    pub fz: f64,
+    /// Slip angle (ISO-W) [rad].
+    pub alpha: f64,
+    /// Tyre forces in the wheel's W axes [N].
+    pub force: [f64; 3],
+    /// Tyre moments in the wheel's W axes [N m].
+    pub moment: [f64; 3],
+    /// Moment about the kingpin axis by source (vector form) [N m].
+    pub kingpin: KingpinMoment,
+    /// Seed 001 / Gillespie scalar forms with the vector form's signs: the caster moment
+    /// -Fy r tan(caster) (a lateral force behind the axis turns the wheel away from it) and the
+    /// aligning moment about the axis Mz cos(sqrt(kpi^2 + caster^2)) [N m].
+    pub scalar: (f64, f64),
+    /// Tie-rod force, tension positive [N].
+    pub tie_rod: f64,
+    /// The upright's rotation about the kingpin axis per rack travel with the ball joints held,
+    /// d(psi)/d(rack) [rad/m] (the virtual-work ratio, [`Solver::axis_rate`]).
+    pub axis_rate: f64,
+}
+
+/// One point of a manoeuvre: both front wheels, the rack, the column.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ChainPoint {
+    /// Turn radius [m] (infinite when parking).
+    pub radius: f64,
+    /// Speed [m/s].
+    pub speed: f64,
+    /// Lateral acceleration [m/s^2].
+    pub ay: f64,
+    /// Rack travel [m].
+    pub rack: f64,
+    /// Steering-wheel angle [rad].
+    pub steering_wheel: f64,
+    /// Rear slip angle [rad].
+    pub rear_alpha: f64,
+    /// Left and right front wheel.
+    pub wheels: (WheelLoads, WheelLoads),
+    /// Rack force the steering must supply (towards +y positive) [N].
+    pub rack_force: f64,
+    /// Pinion torque [N m].
+    pub pinion_torque: f64,
+    /// Steering-wheel torque steering further and letting it return [N m].
+    pub wheel_torque: (f64, f64),
+    /// Torsion of the column shaft under the larger of the two, when the vehicle has a shaft.
+    pub stress: Option<ShaftStress>,
+}
+
+fn model_err(e: kingpin_tire::ModelError) -> KinematicsError {
+    KinematicsError::Geometry(format!("tyre: {e}"))
+}
+
+fn v3(a: [f64; 3]) -> Vec3 {
+    Vec3::new(a[0], a[1], a[2])
+}
+
+/// The first root of f on [a, b]: a scan of `n` steps from `a` finds the first sign change,
+/// bisection refines it; None when f keeps its sign.
+fn first_root(a: f64, b: f64, n: usize, f: &mut dyn FnMut(f64) -> Result<f64, KinematicsError>) -> Result<Option<f64>, KinematicsError> {
+    let mut x0 = a;
+    let mut f0 = f(a)?;
+    for i in 1..=n {
+        let x1 = a + (b - a) * i as f64 / n as f64;
+        let f1 = f(x1)?;
+        if f0 * f1 <= 0.0 {
+            return bisect(x0, x1, f0, f);
+        }
+        (x0, f0) = (x1, f1);
+    }
+    Ok(None)
+}
+
+/// Bisection for f(x) = 0 on [a, b], f(a) = `fa` and f(b) of opposite signs.
+fn bisect(
+    mut a: f64,
+    mut b: f64,
+    mut fa: f64,
+    f: &mut dyn FnMut(f64) -> Result<f64, KinematicsError>,
+) -> Result<Option<f64>, KinematicsError> {
+    for _ in 0..80 {
+        let m = 0.5 * (a + b);
+        let fm = f(m)?;
+        if fm * fa <= 0.0 {
+            b = m;
+        } else {
+            a = m;
+            fa = fm;
+        }
+        if (b - a).abs() < 1e-12 * (1.0 + a.abs()) {
+            break;
+        }
+    }
+    Ok(Some(0.5 * (a + b)))
+}
+
+struct Corners {
+    left: Solver,
+    right: Solver,
+    dir: f64,
+}
+
+impl Corners {
+    fn new(v: &Vehicle) -> Result<Corners, KinematicsError> {
+        let mut left = Solver::new(v.left)?;
+        let right = Solver::new(v.left.mirrored())?;
+        let dir = left.left_turn_rack_sign()?;
+        Ok(Corners { left, right, dir })
+    }
+    /// Both corners at rack travel `x` with their rotations about the kingpin axis per rack
+    /// travel ([`Solver::axis_rate`]).
+    fn at(&mut self, x: f64) -> Result<(State, State, f64, f64), KinematicsError> {
+        let (l, r) = (self.left.solve(0.0, x)?, self.right.solve(0.0, x)?);
+        let (dl, dr) = (self.left.axis_rate(&l), self.right.axis_rate(&r));
+        Ok((l, r, dl, dr))
+    }
+}
+
+fn tyre_at(tyre: &dyn TireModel, st: &State, fz: f64, alpha: f64, u: f64) -> Result<TireOutput, KinematicsError> {
+    tyre.evaluate(&OperatingPoint {
+        fz,
+        kappa: 0.0,
+        alpha,
+        // ISO inclination from the camber (top outboard positive on either side)
+        gamma: if st.wheel_centre[1] > 0.0 { -st.camber } else { st.camber },
+        phit: 0.0,
+        vx: u,
+        p: 0.0,
+    })
+    .map_err(model_err)
+}
+
+fn wheel_loads(st: &State, o: &TireOutput, fz: f64, alpha: f64, axis_rate: f64) -> WheelLoads {
+    let finite = |x: f64| if x.is_finite() { x } else { 0.0 };
+    let (f, m) = (
+        [finite(o.fx), finite(o.fy), finite(o.fz)],
+        [finite(o.mx), finite(o.my), finite(o.mz)],
+    );
+    let km = wheel_moment(st, v3(f), v3(m));
+    let k = &st.kingpin;
+    WheelLoads {
+        steer: st.steer,
+        fz,
+        alpha,
+        force: f,
+        moment: m,
+        kingpin: km,
+        scalar: (
+            -caster_moment(f[1], st.wheel_centre[2] - st.contact[2], k.castor),
+            aligning_about_axis(m[2], k.kingpin_inclination, k.castor),
+        ),
+        tie_rod: tie_rod_force(km.total, v3(k.axis), v3(k.ground_point), v3(st.tie_rod.0), v3(st.tie_rod.1)),
+        axis_rate,
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn close(
+    v: &Vehicle,
+    dir: f64,
+    radius: f64,
+    speed: f64,
+    ay: f64,
+    rack: f64,
+    rear_alpha: f64,
+    wl: WheelLoads,
+    wr: WheelLoads,
+) -> ChainPoint {
+    let rack_f = rack_force(&[(wl.kingpin.total, wl.axis_rate), (wr.kingpin.total, wr.axis_rate)]);
+    let per_rad = v.rack_gain / (2.0 * std::f64::consts::PI);
+    // the pinion torque a positive (left-turn) steering-wheel rotation must supply
+    let pinion = rack_f * per_rad * dir;
+    let wheel = (v.column.wheel_torque(pinion, true), v.column.wheel_torque(pinion, false));
+    ChainPoint {
+        radius,
+        speed,
+        ay,
+        rack,
+        steering_wheel: rack.abs() / per_rad,
+        rear_alpha,
+        wheels: (wl, wr),
+        rack_force: rack_f,
+        pinion_torque: pinion,
+        wheel_torque: wheel,
+        stress: v.shaft.map(|s| shaft_stress(&s, wheel.0.abs().max(wheel.1.abs()))),
+    }
+}
+
+/// The manoeuvre of [`turn_chain`]: at each radius, either one speed or one lateral acceleration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub enum Pace {
+    /// The same speed at every radius [m/s].
+    Speed(f64),
+    /// The same lateral acceleration at every radius [m/s^2].
+    LateralAcceleration(f64),
+}
+
+/// Steady-state left turns at `radii` (see the module docs). A radius whose acceleration the
+/// tyres cannot carry, or whose steer the rack cannot reach, is an error naming it.
+pub fn turn_chain(v: &Vehicle, tyre: &dyn TireModel, radii: &[f64], pace: Pace) -> Result<Vec<ChainPoint>, KinematicsError> {
+    let c = &v.chassis;
+    let (l, t) = (c.wheelbase, c.track_front);
+    let mut corners = Corners::new(v)?;
+    let mut out = Vec::with_capacity(radii.len());
+    for &radius in radii {
+        let (u, ay) = match pace {
+            Pace::Speed(u) => (u, u * u / radius),
+            Pace::LateralAcceleration(ay) => ((ay * radius).sqrt(), ay),
+        };
+        let r = u / radius;
+        let (front, rear, _) = milliken(c, ay);
+        let unreachable = |why: String| KinematicsError::Unreachable {
+            what: "turn radius",
+            value: radius,
+            why,
+        };
+        // rear slip: the rear axle carries (1 - rho) m Ay (ISO: negative slip, force to the left)
+        let need_r = (1.0 - c.front_fraction) * c.mass * ay;
+        let lat = |fz: f64, a: f64| -> Result<f64, KinematicsError> {
+            let o = tyre
+                .evaluate(&OperatingPoint {
+                    fz: fz.max(0.0),
+                    kappa: 0.0,
+                    alpha: a,
+                    gamma: 0.0,
+                    phit: 0.0,
+                    vx: u,
+                    p: 0.0,
+                })
+                .map_err(model_err)?;
+            Ok(o.fy)
+        };
+        let mut rear_gap = |a: f64| -> Result<f64, KinematicsError> { Ok(lat(rear.outer, a)? + lat(rear.inner, a)? - need_r) };
+        let a_peak = -crate::transfer::peak_lateral(tyre, rear.outer, 0.0, u).map_err(model_err)?.0;
+        let rear_alpha = first_root(0.0, a_peak.min(-1e-6), 20, &mut rear_gap)?
+            .ok_or_else(|| unreachable(format!("the rear tyres cannot carry {ay:.3} m/s^2")))?;
+        // front: the rack travel whose wheel forces carry rho m Ay on the body y axis
+        let need_f = c.front_fraction * c.mass * ay;
+        let path = |y: f64| ((u * rear_alpha.sin() + r * l) / (u * rear_alpha.cos() - r * y)).atan();
+        // a left turn: the left wheel is the inner one
+        let (fz_l, fz_r) = (front.inner, front.outer);
+        let dir = corners.dir;
+        let mut front_force = |x: f64| -> Result<f64, KinematicsError> {
+            let (sl, sr, _, _) = corners.at(x)?;
+            let (al, ar) = (path(0.5 * t) - sl.steer, path(-0.5 * t) - sr.steer);
+            let (ol, or) = (tyre_at(tyre, &sl, fz_l, al, u)?, tyre_at(tyre, &sr, fz_r, ar, u)?);
+            let body_y = |o: &TireOutput, d: f64| o.fx * d.sin() + o.fy * d.cos();
+            Ok(body_y(&ol, sl.steer) + body_y(&or, sr.steer) - need_f)
+        };
+        let x = first_root(0.0, dir * v.rack_travel, 60, &mut front_force)?.ok_or_else(|| {
+            unreachable(format!(
+                "the front tyres need more steer than the rack travel gives at {ay:.3} m/s^2"
+            ))
+        })?;
+        let (sl, sr, dl, dr) = corners.at(x)?;
+        let (al, ar) = (path(0.5 * t) - sl.steer, path(-0.5 * t) - sr.steer);
+        let (ol, or) = (tyre_at(tyre, &sl, fz_l, al, u)?, tyre_at(tyre, &sr, fz_r, ar, u)?);
+        out.push(close(
+            v,
+            dir,
+            radius,
+            u,
+            ay,
+            x,
+            rear_alpha,
+            wheel_loads(&sl, &ol, fz_l, al, dl),
+            wheel_loads(&sr, &or, fz_r, ar, dr),
+        ));
+    }
+    Ok(out)
+}
+
+/// Parking (see the module docs) at steering-wheel angles `angles` [rad, >= 0, a left turn],
+/// friction `mu`; the contact patch from the tyre at the static load (its contact length and
+/// width; a tyre that gives no contact length is an error).
+pub fn parking(v: &Vehicle, tyre: &dyn TireModel, angles: &[f64], mu: f64) -> Result<Vec<ChainPoint>, KinematicsError> {
+    let c = &v.chassis;
+    let fz = 0.5 * c.mass * G * c.front_fraction;
+    let patch = tyre
+        .evaluate(&OperatingPoint {
+            fz,
+            kappa: 0.0,
+            alpha: 0.0,
+            gamma: 0.0,
+            phit: 0.0,
+            vx: 0.0,
+            p: 0.0,
+        })
+        .map_err(model_err)?;
+    let a = 0.5 * patch.contact_length;
+    if !(a.is_finite() && a > 0.0) {
+        return Err(KinematicsError::Geometry(format!(
+            "parking: the tyre ({}) gives no contact length",
+            tyre.name()
+        )));
+    }
+    let b = if patch.contact_width.is_finite() && patch.contact_width > 0.0 {
+        0.5 * patch.contact_width
+    } else {
+        a
+    };
+    let per_rad = v.rack_gain / (2.0 * std::f64::consts::PI);
+    let mut corners = Corners::new(v)?;
+    let dir = corners.dir;
+    let mut out = Vec::with_capacity(angles.len());
+    for &sw in angles {
+        let x = dir * sw.abs() * per_rad;
+        let (sl, sr, dl, dr) = corners.at(x)?;
+        let wheel = |st: &State, rate: f64| {
+            let o = TireOutput {
+                fz,
+                ..TireOutput::default()
+            };
+            let mut w = wheel_loads(st, &o, fz, 0.0, rate);
+            // friction opposes the wheel's rotation about its axis (steering further to the
+            // left: a negative moment, turning right); it is a moment about the axis itself and
+            // is reported as the Mz part
+            let scrub = scrub_friction_torque(mu, fz, a, b, st.kingpin.scrub_radius);
+            let sign = if rate == 0.0 { 1.0 } else { (rate * dir).signum() };
+            w.kingpin.total += -sign * scrub - w.kingpin.mz;
+            w.kingpin.mz = -sign * scrub;
+            w.tie_rod = tie_rod_force(
+                w.kingpin.total,
+                v3(st.kingpin.axis),
+                v3(st.kingpin.ground_point),
+                v3(st.tie_rod.0),
+                v3(st.tie_rod.1),
+            );
+            w
+        };
+        let (wl, wr) = (wheel(&sl, dl), wheel(&sr, dr));
+        out.push(close(v, dir, f64::INFINITY, 0.0, 0.0, x, 0.0, wl, wr));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::eps::LinearTyre;
+
+    fn passenger() -> Vehicle {
+        Vehicle::parse(include_str!("../../../examples/vehicles/passenger.toml"), "passenger.toml").expect("vehicle")
+    }
+
+    fn linear() -> LinearTyre {
+        LinearTyre {
+            cornering_coefficient: 12.0,
+            camber_coefficient: 0.0,
+            trail_zero: 0.03,
+            trail_zero_slip: 10f64.to_radians(),
+            rolling_resistance: 0.011,
+            friction: 1.0,
+            nominal_load: 4000.0,
+            radius: 0.3,
+        }
+    }
+
+    /// The linear tyre with a contact patch (length 0.16 m, width 0.18 m), for parking.
+    struct Patch(LinearTyre);
+    impl TireModel for Patch {
+        fn evaluate(&self, op: &OperatingPoint) -> Result<TireOutput, kingpin_tire::ModelError> {
+            let mut o = self.0.evaluate(op)?;
+            o.contact_length = 0.16;
+            o.contact_width = 0.18;
+            Ok(o)
+        }
+        fn nominal_load(&self) -> f64 {
+            4000.0
+        }
+        fn unloaded_radius(&self) -> f64 {
+            0.3
+        }
+    }
+
+    /// Each point balances: the axles carry their shares of m Ay, the rack force by virtual work
+    /// equals the tie rods' pull on the rack (moment balance, an independent route), the Mz part
+    /// of the vector moment is the scalar form's to 1 %, and the neutral-steer linear tyre
+    /// (cornering stiffness proportional to load) asks for about the kinematic steer L / R.
+    #[test]
+    fn a_steady_turn_balances_forces_and_moments() {
+        let v = passenger();
+        let t = linear();
+        let radii = [30.0, 50.0, 100.0];
+        let chain = turn_chain(&v, &t, &radii, Pace::Speed(15.0)).expect("chain");
+        let c = &v.chassis;
+        for p in &chain {
+            assert!((p.ay - 225.0 / p.radius).abs() < 1e-12);
+            let (wl, wr) = p.wheels;
+            let body_y = |w: &WheelLoads| w.force[0] * w.steer.sin() + w.force[1] * w.steer.cos();
+            let front = body_y(&wl) + body_y(&wr);
+            assert!((front - c.front_fraction * c.mass * p.ay).abs() < 1e-6 * front, "{front}");
+            assert!(
+                p.rear_alpha < 0.0 && wl.alpha < 0.0 && wr.alpha < 0.0,
+                "left turn: ISO slip negative"
+            );
+            // the rack's equilibrium: F_rack plus the tie rods' pull along the rack axis is zero
+            let mut left = Solver::new(v.left).expect("l");
+            let mut right = Solver::new(v.left.mirrored()).expect("r");
+            let (sl, sr) = (left.solve(0.0, p.rack).expect("l"), right.solve(0.0, p.rack).expect("r"));
+            let pull = |st: &State, tension: f64| {
+                let (o, i) = (v3(st.tie_rod.0), v3(st.tie_rod.1));
+                tension * (o - i).normalize().y
+            };
+            let sum = p.rack_force + pull(&sl, wl.tie_rod) + pull(&sr, wr.tie_rod);
+            assert!(
+                sum.abs() < 1e-4 * p.rack_force.abs().max(1.0),
+                "rack {} vs tie rods: {sum}",
+                p.rack_force
+            );
+            for w in [&wl, &wr] {
+                assert!((w.kingpin.mz - w.scalar.1).abs() < 0.01 * w.scalar.1.abs(), "{:?}", w);
+            }
+            let mean = 0.5 * (wl.steer + wr.steer);
+            let kin = c.wheelbase / p.radius;
+            assert!((mean - kin).abs() < 0.05 * kin, "steer {mean} vs L/R {kin}");
+            // the steering must hold against the aligning moments: resisting torque, the return
+            // needs less holding than steering further
+            assert!(p.pinion_torque > 0.0 && p.wheel_torque.0 > p.pinion_torque && p.wheel_torque.1 < p.pinion_torque);
+        }
+        // small steer (1 km, 0.15 deg): the vector form's Fy part is -Fy k_z times the castor
+        // trail at the ground, and seed 001's caster moment (-Fy r tan(castor), the axis through
+        // the wheel centre, no k_z) is 11 % above it here (S1: r tan(castor) = 81.3 mm against
+        // k_z 76.3 = 72.3 mm). (The trail falls quickly with steer: 4 % by 1.4 deg here.)
+        let far = turn_chain(&v, &t, &[1000.0], Pace::Speed(15.0)).expect("far")[0];
+        let (wl, wr) = far.wheels;
+        let k = &Solver::new(v.left).expect("l").solve(0.0, far.rack).expect("s").kingpin;
+        let trail = -wl.force[1] * k.axis[2] * k.castor_trail_ground;
+        assert!((wl.kingpin.fy - trail).abs() < 0.03 * trail.abs(), "{} vs {trail}", wl.kingpin.fy);
+        for w in [&wl, &wr] {
+            let ratio = w.kingpin.fy / w.scalar.0;
+            assert!(ratio > 0.85 && ratio < 0.92, "{} vs {}", w.kingpin.fy, w.scalar.0);
+        }
+        // tighter at the same speed: more acceleration, more torque
+        assert!(chain[0].pinion_torque > chain[1].pinion_torque && chain[1].pinion_torque > chain[2].pinion_torque);
+        // the same acceleration at every radius
+        let g = turn_chain(&v, &t, &radii, Pace::LateralAcceleration(4.0)).expect("ay");
+        for p in &g {
+            assert!((p.ay - 4.0).abs() < 1e-12 && (p.speed - (4.0 * p.radius).sqrt()).abs() < 1e-12);
+        }
+        // beyond the tyres: an error naming the radius
+        let e = turn_chain(&v, &t, &[30.0], Pace::LateralAcceleration(12.0)).expect_err("too fast");
+        assert!(e.to_string().contains("turn radius = 30"), "{e}");
+    }
+
+    /// Parking: straight ahead the two jacking moments cancel through the rack and only the
+    /// scrub friction resists, and a larger friction resists more at every angle. With the
+    /// castor taken out (ball joints and wheel centre in one transverse plane), the jacking of
+    /// positive kingpin inclination alone is left: Gillespie's -(Fz_l + Fz_r) d sin(kpi) sin(delta)
+    /// at equal loads, restoring and growing with the angle.
+    #[test]
+    fn parking_is_scrub_friction_plus_jacking() {
+        let mut v = passenger();
+        let t = Patch(linear());
+        let angles: Vec<f64> = [0.0f64, 90.0, 180.0, 360.0].iter().map(|d| d.to_radians()).collect();
+        let with = parking(&v, &t, &angles, 0.8).expect("parking");
+        let more = parking(&v, &t, &angles, 1.0).expect("more friction");
+        let without = parking(&v, &t, &angles, 0.0).expect("no friction");
+        let fz = 0.5 * v.chassis.mass * G * v.chassis.front_fraction;
+        let st = Solver::new(v.left).expect("l").solve(0.0, 0.0).expect("static");
+        let scrub = scrub_friction_torque(0.8, fz, 0.08, 0.09, st.kingpin.scrub_radius);
+        let (wl, wr) = with[0].wheels;
+        assert!((wl.kingpin.mz + scrub).abs() < 1e-9 && (wr.kingpin.mz + scrub).abs() < 1e-9);
+        assert!(
+            without[0].rack_force.abs() < 1e-6 * with[0].rack_force.abs(),
+            "{}",
+            without[0].rack_force
+        );
+        assert!(with[0].pinion_torque > 0.0);
+        for (a, b) in more.iter().zip(&with) {
+            assert!(a.pinion_torque > b.pinion_torque);
+        }
+        // no castor: kingpin inclination alone
+        let x = v.left.wheel_centre[0];
+        v.left.lower_ball[0] = x;
+        v.left.upper_ball[0] = x;
+        let st = Solver::new(v.left).expect("l").solve(0.0, 0.0).expect("static");
+        assert!(st.kingpin.castor.abs() < 1e-9 && st.kingpin.kingpin_inclination > 0.1);
+        let jack = parking(&v, &t, &angles, 0.0).expect("kpi only");
+        let torque: Vec<f64> = jack.iter().map(|p| p.pinion_torque).collect();
+        assert!(
+            torque[0].abs() < 1e-9 && torque[1] > 0.0 && torque[2] > torque[1] && torque[3] > torque[2],
+            "{torque:?}"
+        );
+        // The jacking moment by energy, independently of the cross product: rotate the upright
+        // rigidly about its axis (ball joints and body held) and take the height of the wheel
+        // disk's lowest point; M = Fz dz_low/dpsi. Gillespie's small-angle form with the scrub
+        // radius, -Fz d sin(kpi) sin(delta), is about half of it here: the contact is the lowest
+        // point of the disk, which follows the wheel centre (98 mm from the axis), not a point
+        // 50 mm from it.
+        let mut left = Solver::new(v.left).expect("l");
+        let dir = left.left_turn_rack_sign().expect("dir");
+        let per_rad = v.rack_gain / (2.0 * std::f64::consts::PI);
+        let r0 = v.left.loaded_radius;
+        for (p, sw) in jack.iter().zip(&angles).skip(1) {
+            let st = left.solve(0.0, dir * sw * per_rad).expect("state");
+            let (k, g) = (v3(st.kingpin.axis).normalize(), v3(st.kingpin.ground_point));
+            let wc = v3(st.wheel_centre);
+            // the spin axis from the steer and camber of the state (left wheel)
+            let spin = Vec3::new(
+                -st.steer.sin() * st.camber.cos(),
+                st.steer.cos() * st.camber.cos(),
+                -st.camber.sin(),
+            );
+            let z_low = |psi: f64| {
+                let rot = nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(k), psi);
+                let (c, s) = (g + rot * (wc - g), rot * spin);
+                c.z - r0 * (1.0 - s.z * s.z).sqrt()
+            };
+            let h = 1e-6;
+            let energy = fz * (z_low(h) - z_low(-h)) / (2.0 * h);
+            let (wl, _) = p.wheels;
+            assert!(
+                (wl.kingpin.fz - energy).abs() < 0.01 * energy.abs(),
+                "{} vs {energy}",
+                wl.kingpin.fz
+            );
+            let gillespie = -fz * st.kingpin.scrub_radius * st.kingpin.kingpin_inclination.sin() * st.steer.sin();
+            assert!(wl.kingpin.fz / gillespie > 1.5, "{} vs Gillespie {gillespie}", wl.kingpin.fz);
+        }
+        // a tyre without a contact patch cannot park
+        assert!(parking(&v, &linear(), &angles, 0.8).is_err());
+    }
+}
