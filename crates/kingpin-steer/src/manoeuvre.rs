@@ -3,7 +3,8 @@
 //!
 //! ## Steady-state turn (`turn_chain`)
 //! At radius R (to the rear-axle centre) and speed u: yaw rate r = u / R, lateral acceleration
-//! Ay = u^2 / R; wheel loads by Milliken's transfer on both axles ([`crate::transfer::milliken`]);
+//! Ay = u^2 / R; wheel loads by Milliken's transfer on both axles ([`crate::transfer::milliken`])
+//! and the body roll by its roll gradient, the front corners solved at the rolled wheel travels;
 //! the rear slip angle (common to both rear wheels) that makes the rear axle carry its share
 //! (1 - rho) m Ay, found by bisection; the rear-axle velocity then points along alpha_r (ISO: a
 //! wheel's slip angle is its path angle minus its heading). Each front wheel's path angle comes
@@ -46,6 +47,8 @@ use serde::Serialize;
 pub struct WheelLoads {
     /// Road-wheel steer [rad] (ISO, left positive).
     pub steer: f64,
+    /// Wheel travel relative to the body [m] (up positive).
+    pub heave: f64,
     /// Vertical load [N].
     pub fz: f64,
     /// Slip angle (ISO-W) [rad].
@@ -82,6 +85,9 @@ pub struct ChainPoint {
     pub steering_wheel: f64,
     /// Rear slip angle [rad].
     pub rear_alpha: f64,
+    /// Body roll out of the turn (Milliken's roll gradient) [rad]; the front wheels sit at
+    /// wheel travels -+ (t/2) sin(roll) (inner, outer).
+    pub roll: f64,
     /// Left and right front wheel.
     pub wheels: (WheelLoads, WheelLoads),
     /// Rack force the steering must supply (towards +y positive) [N].
@@ -154,10 +160,10 @@ impl Corners {
         let dir = left.left_turn_rack_sign()?;
         Ok(Corners { left, right, dir })
     }
-    /// Both corners at rack travel `x` with their rotations about the kingpin axis per rack
-    /// travel ([`Solver::axis_rate`]).
-    fn at(&mut self, x: f64) -> Result<(State, State, f64, f64), KinematicsError> {
-        let (l, r) = (self.left.solve(0.0, x)?, self.right.solve(0.0, x)?);
+    /// Both corners at rack travel `x` and wheel travels `heave` (left, right) with their
+    /// rotations about the kingpin axis per rack travel ([`Solver::axis_rate`]).
+    fn at(&mut self, x: f64, heave: (f64, f64)) -> Result<(State, State, f64, f64), KinematicsError> {
+        let (l, r) = (self.left.solve(heave.0, x)?, self.right.solve(heave.1, x)?);
         let (dl, dr) = (self.left.axis_rate(&l), self.right.axis_rate(&r));
         Ok((l, r, dl, dr))
     }
@@ -187,6 +193,7 @@ fn wheel_loads(st: &State, o: &TireOutput, fz: f64, alpha: f64, axis_rate: f64) 
     let k = &st.kingpin;
     WheelLoads {
         steer: st.steer,
+        heave: st.heave,
         fz,
         alpha,
         force: f,
@@ -209,7 +216,7 @@ fn close(
     speed: f64,
     ay: f64,
     rack: f64,
-    rear_alpha: f64,
+    (rear_alpha, roll): (f64, f64),
     wl: WheelLoads,
     wr: WheelLoads,
 ) -> ChainPoint {
@@ -225,6 +232,7 @@ fn close(
         rack,
         steering_wheel: rack.abs() / per_rad,
         rear_alpha,
+        roll,
         wheels: (wl, wr),
         rack_force: rack_f,
         pinion_torque: pinion,
@@ -255,7 +263,11 @@ pub fn turn_chain(v: &Vehicle, tyre: &dyn TireModel, radii: &[f64], pace: Pace) 
             Pace::LateralAcceleration(ay) => ((ay * radius).sqrt(), ay),
         };
         let r = u / radius;
-        let (front, rear, _) = milliken(c, ay);
+        let (front, rear, roll_gradient) = milliken(c, ay);
+        // the body rolls out of the turn: the outer (right) wheel travels up relative to it
+        let roll = roll_gradient.abs() * ay / G;
+        let bump = 0.5 * t * roll.sin();
+        let heave = (-bump, bump);
         let unreachable = |why: String| KinematicsError::Unreachable {
             what: "turn radius",
             value: radius,
@@ -288,7 +300,7 @@ pub fn turn_chain(v: &Vehicle, tyre: &dyn TireModel, radii: &[f64], pace: Pace) 
         let (fz_l, fz_r) = (front.inner, front.outer);
         let dir = corners.dir;
         let mut front_force = |x: f64| -> Result<f64, KinematicsError> {
-            let (sl, sr, _, _) = corners.at(x)?;
+            let (sl, sr, _, _) = corners.at(x, heave)?;
             let (al, ar) = (path(0.5 * t) - sl.steer, path(-0.5 * t) - sr.steer);
             let (ol, or) = (tyre_at(tyre, &sl, fz_l, al, u)?, tyre_at(tyre, &sr, fz_r, ar, u)?);
             let body_y = |o: &TireOutput, d: f64| o.fx * d.sin() + o.fy * d.cos();
@@ -299,7 +311,7 @@ pub fn turn_chain(v: &Vehicle, tyre: &dyn TireModel, radii: &[f64], pace: Pace) 
                 "the front tyres need more steer than the rack travel gives at {ay:.3} m/s^2"
             ))
         })?;
-        let (sl, sr, dl, dr) = corners.at(x)?;
+        let (sl, sr, dl, dr) = corners.at(x, heave)?;
         let (al, ar) = (path(0.5 * t) - sl.steer, path(-0.5 * t) - sr.steer);
         let (ol, or) = (tyre_at(tyre, &sl, fz_l, al, u)?, tyre_at(tyre, &sr, fz_r, ar, u)?);
         out.push(close(
@@ -309,7 +321,7 @@ pub fn turn_chain(v: &Vehicle, tyre: &dyn TireModel, radii: &[f64], pace: Pace) 
             u,
             ay,
             x,
-            rear_alpha,
+            (rear_alpha, roll),
             wheel_loads(&sl, &ol, fz_l, al, dl),
             wheel_loads(&sr, &or, fz_r, ar, dr),
         ));
@@ -352,7 +364,7 @@ pub fn parking(v: &Vehicle, tyre: &dyn TireModel, angles: &[f64], mu: f64) -> Re
     let mut out = Vec::with_capacity(angles.len());
     for &sw in angles {
         let x = dir * sw.abs() * per_rad;
-        let (sl, sr, dl, dr) = corners.at(x)?;
+        let (sl, sr, dl, dr) = corners.at(x, (0.0, 0.0))?;
         let wheel = |st: &State, rate: f64| {
             let o = TireOutput {
                 fz,
@@ -376,7 +388,7 @@ pub fn parking(v: &Vehicle, tyre: &dyn TireModel, angles: &[f64], mu: f64) -> Re
             w
         };
         let (wl, wr) = (wheel(&sl, dl), wheel(&sr, dr));
-        out.push(close(v, dir, f64::INFINITY, 0.0, 0.0, x, 0.0, wl, wr));
+        out.push(close(v, dir, f64::INFINITY, 0.0, 0.0, x, (0.0, 0.0), wl, wr));
     }
     Ok(out)
 }
@@ -444,7 +456,9 @@ mod tests {
             // the rack's equilibrium: F_rack plus the tie rods' pull along the rack axis is zero
             let mut left = Solver::new(v.left).expect("l");
             let mut right = Solver::new(v.left.mirrored()).expect("r");
-            let (sl, sr) = (left.solve(0.0, p.rack).expect("l"), right.solve(0.0, p.rack).expect("r"));
+            let (sl, sr) = (left.solve(wl.heave, p.rack).expect("l"), right.solve(wr.heave, p.rack).expect("r"));
+            // rolled out of the turn: the outer wheel up, the inner down, by (t/2) sin(roll)
+            assert!(p.roll > 0.0 && (wr.heave - 0.5 * c.track_front * p.roll.sin()).abs() < 1e-12 && wl.heave == -wr.heave);
             let pull = |st: &State, tension: f64| {
                 let (o, i) = (v3(st.tie_rod.0), v3(st.tie_rod.1));
                 tension * (o - i).normalize().y
@@ -471,7 +485,7 @@ mod tests {
         // k_z 76.3 = 72.3 mm). (The trail falls quickly with steer: 4 % by 1.4 deg here.)
         let far = turn_chain(&v, &t, &[1000.0], Pace::Speed(15.0)).expect("far")[0];
         let (wl, wr) = far.wheels;
-        let k = &Solver::new(v.left).expect("l").solve(0.0, far.rack).expect("s").kingpin;
+        let k = &Solver::new(v.left).expect("l").solve(wl.heave, far.rack).expect("s").kingpin;
         let trail = -wl.force[1] * k.axis[2] * k.castor_trail_ground;
         assert!((wl.kingpin.fy - trail).abs() < 0.03 * trail.abs(), "{} vs {trail}", wl.kingpin.fy);
         for w in [&wl, &wr] {
