@@ -100,7 +100,7 @@ seed 001's iteration and by Milliken's with the tyre, and the toe difference the
 over the radius range (loads by --transfer, at the peak or --ay-g) against the linkage, with\n\
 the static toe that meets it best and, with --optimise, the fore/aft shift of the steering\n\
 arm's or the rack's tie-rod points that meets it better. With --loads: the torque chain in\n\
-steady left turns over the radius range (kingpin moments by source, tie rods, rack, pinion,\n\
+steady left turns over the radius range (or a steer sweep at one speed, --steer-sweep-deg) (kingpin moments by source, tie rods, rack, pinion,\n\
 steering wheel both ways through the column, shaft stress) and parking to full lock."
     )]
     Steer(steer::SteerArgs),

@@ -47,6 +47,10 @@ pub struct SteerArgs {
     /// With --loads: the same speed at every radius [km/h].
     #[arg(long, requires = "loads", conflicts_with = "ay_g")]
     pub speed_kph: Option<f64>,
+    /// With --loads and --speed-kph: a steer sweep instead of the radius range, steering-wheel
+    /// angles from 0 to this [deg] in 12 steps, each the steady turn it gives at that speed.
+    #[arg(long, requires = "speed_kph")]
+    pub steer_sweep_deg: Option<f64>,
     /// With --loads: friction of the parking scrub torque.
     #[arg(long, requires = "loads", default_value_t = 0.8)]
     pub parking_friction: f64,
@@ -428,9 +432,11 @@ fn report(file: &Path, tyre: &Path, v: &Vehicle, r: &SteerReport) -> Report {
 pub(crate) struct Loads {
     /// How the turns are paced.
     pace: kingpin_steer::manoeuvre::Pace,
-    /// Steady left turns over the radius range.
+    /// "radius" (the radius range) or "steer" (a steering-wheel angle sweep at one speed).
+    manoeuvre: &'static str,
+    /// Steady left turns over the radius range or the steer sweep.
     turns: Vec<kingpin_steer::manoeuvre::ChainPoint>,
-    /// Radii of the range that cannot be driven so (radius, why).
+    /// Radii [m] (or steering-wheel angles [deg]) that cannot be driven so, and why.
     skipped: Vec<(f64, String)>,
     /// Parking friction.
     parking_friction: f64,
@@ -456,12 +462,30 @@ fn steering_loads(a: &SteerArgs, v: &Vehicle, tyre: &dyn kingpin_tire::TireModel
         anyhow::bail!("--parking-friction {}: must be >= 0", a.parking_friction);
     }
     let (mut turns, mut skipped) = (Vec::new(), Vec::new());
-    for radius in r.toe.iter().map(|t| t.need.radius) {
-        match turn_chain(v, tyre, &[radius], pace) {
-            Ok(p) => turns.extend(p),
-            Err(e) => skipped.push((radius, e.to_string())),
+    let manoeuvre = match (a.steer_sweep_deg, pace) {
+        (Some(max), Pace::Speed(u)) => {
+            if !(max.is_finite() && max > 0.0) {
+                anyhow::bail!("--steer-sweep-deg {max}: must be positive");
+            }
+            for k in 1..=12 {
+                let sw = max * k as f64 / 12.0;
+                match kingpin_steer::manoeuvre::steer_point(v, tyre, u, sw / DEG) {
+                    Ok(p) => turns.push(p),
+                    Err(e) => skipped.push((sw, e.to_string())),
+                }
+            }
+            "steer"
         }
-    }
+        _ => {
+            for radius in r.toe.iter().map(|t| t.need.radius) {
+                match turn_chain(v, tyre, &[radius], pace) {
+                    Ok(p) => turns.extend(p),
+                    Err(e) => skipped.push((radius, e.to_string())),
+                }
+            }
+            "radius"
+        }
+    };
     if turns.is_empty() {
         anyhow::bail!(
             "no radius of the range can be driven so: {}",
@@ -477,6 +501,7 @@ fn steering_loads(a: &SteerArgs, v: &Vehicle, tyre: &dyn kingpin_tire::TireModel
     };
     Ok(Loads {
         pace,
+        manoeuvre,
         turns,
         skipped,
         parking_friction: a.parking_friction,
@@ -488,11 +513,12 @@ fn steering_loads(a: &SteerArgs, v: &Vehicle, tyre: &dyn kingpin_tire::TireModel
 fn print_loads(l: &Loads) {
     use kingpin_steer::manoeuvre::Pace;
     println!(
-        "steering loads in steady left turns ({}; inner = left wheel; moments positive to the left; pinion torque positive: the driver holds against it):",
+        "steering loads in steady left turns ({}{}; inner = left wheel; moments positive to the left; pinion torque positive: the driver holds against it):",
         match l.pace {
             Pace::Speed(u) => format!("at {:.1} km/h", u * 3.6),
             Pace::LateralAcceleration(ay) => format!("at {ay:.3} m/s^2"),
-        }
+        },
+        if l.manoeuvre == "steer" { ", a steer sweep" } else { ", over the radius range" }
     );
     println!(
         "  {:>6} {:>7} {:>7} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>8} {:>7}",
@@ -517,8 +543,8 @@ fn print_loads(l: &Loads) {
             p.stress.map_or("-".to_string(), |s| format!("{:.1}", s.safety_von_mises))
         );
     }
-    for (radius, why) in &l.skipped {
-        println!("  {radius:>6.2} skipped: {why}");
+    for (x, why) in &l.skipped {
+        println!("  {x:>6.2} {} skipped: {why}", if l.manoeuvre == "steer" { "deg" } else { "m" });
     }
     if let Some(p) = l.turns.first() {
         let (i, o) = p.wheels;
@@ -627,7 +653,13 @@ fn loads_section(l: &Loads) -> Section {
             l.parking_error.as_ref().map_or(String::new(), |e| format!("Parking not computed: {e}.")),
         ]
         .into_iter()
-        .chain(l.skipped.iter().map(|(r, why)| format!("Radius {} m skipped: {why}.", fmt_num(*r))))
+        .chain(l.skipped.iter().map(|(r, why)| {
+            if l.manoeuvre == "steer" {
+                format!("Steering-wheel angle {} deg skipped: {why}.", fmt_num(*r))
+            } else {
+                format!("Radius {} m skipped: {why}.", fmt_num(*r))
+            }
+        }))
         .filter(|t| !t.is_empty())
         .collect(),
         tables: vec![Table {

@@ -1,8 +1,8 @@
 //! `kingpin study STUDY.toml`: the seeds' workflow in one run. Each step calls the library code
 //! (or the command) of its issue: fit the tyres that come as test data, compare and choose one by
 //! the study's criteria, the steering geometry with the chosen tyre (load transfer, peak lateral
-//! acceleration, Ackermann and static toe), the steering loads at the peak (kingpin moments,
-//! column torque and its stress), the EPS resistant torque, and one report with a summary page.
+//! acceleration, Ackermann and static toe), the steering loads in the tightest turn of the radius
+//! range the linkage holds at 90 % of the peak (kingpin moments, column torque and its stress), the EPS resistant torque, and one report with a summary page.
 //!
 //! ## Study file (TOML)
 //! ```toml
@@ -244,10 +244,16 @@ pub fn run(a: StudyArgs) -> Result<i32> {
         });
     }
     let chain = step(7, "steering loads and column torque with stress", &a.study, || {
-        let r_min = sr.toe.first().map_or(8.0, |t| t.need.radius);
+        // the tightest radius of the range the linkage can hold at that acceleration
         let ay = 0.9 * sr.peak_ay.0.min(sr.peak_ay_milliken.ay);
-        let pts = turn_chain(&v, tyre, &[r_min], Pace::LateralAcceleration(ay))?;
-        pts.into_iter().next().context("no point")
+        let mut last = None;
+        for r in sr.toe.iter().map(|t| t.need.radius) {
+            match turn_chain(&v, tyre, &[r], Pace::LateralAcceleration(ay)) {
+                Ok(p) => return p.into_iter().next().context("no point"),
+                Err(e) => last = Some(e),
+            }
+        }
+        Err(last.map_or_else(|| anyhow::anyhow!("no radius range"), anyhow::Error::from))
     })?;
     let (kl, kr) = (chain.wheels.0.kingpin.total, chain.wheels.1.kingpin.total);
     let (column, stress, tie_left) = (chain.pinion_torque, chain.stress, chain.wheels.0.tie_rod);
@@ -304,7 +310,7 @@ pub fn run(a: StudyArgs) -> Result<i32> {
             }),
         ],
         vec![
-            "kingpin moments at the tightest radius (inner / outer; negative: restoring)".into(),
+            "kingpin moments at the tightest radius held (inner / outer; negative: restoring)".into(),
             format!(
                 "{} / {} N m at {} m, {} m/s^2 (90 % of the peak)",
                 fmt_num(kl),

@@ -436,6 +436,17 @@ fn steer_reports_geometry_ackermann_transfer_and_toe_need() {
         !s40["loads"]["skipped"].as_array().expect("skipped").is_empty(),
         "tight radii are too fast at 40 km/h"
     );
+    // a steer sweep at one speed: tighter turns, more torque, the same speed throughout
+    let sw = json_of(&["steer", &pass, "--loads", "--speed-kph", "60", "--steer-sweep-deg", "120", "--json"]);
+    assert_eq!(sw["loads"]["manoeuvre"], "steer");
+    let pts = sw["loads"]["turns"].as_array().expect("sweep");
+    assert_eq!(pts.len(), 12);
+    for w in pts.windows(2) {
+        let f = |p: &serde_json::Value, k: &str| p[k].as_f64().expect(k);
+        assert!(f(&w[1], "radius") < f(&w[0], "radius") && f(&w[1], "pinion_torque") > f(&w[0], "pinion_torque"));
+        assert!((f(&w[1], "speed") - 60.0 / 3.6).abs() < 1e-12);
+        assert!((f(&w[1], "steering_wheel") - f(&w[0], "steering_wheel") - 10f64.to_radians()).abs() < 1e-6);
+    }
     let out = kingpin().args(["steer", &fsae, "--speed-kph", "40"]).assert().code(2);
     assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("--loads"));
     // a report, and bad vehicles

@@ -329,6 +329,52 @@ pub fn turn_chain(v: &Vehicle, tyre: &dyn TireModel, radii: &[f64], pace: Pace) 
     Ok(out)
 }
 
+/// The steady turn at speed `u` [m/s] that a steering-wheel angle `sw` [rad, > 0, a left turn]
+/// gives: the curvature 1 / R found by bisection so that [`turn_chain`]'s rack travel is the
+/// one `sw` sets (the steer sweep of a manoeuvre). An angle beyond what the tyres hold at that
+/// speed (the car at its limit; 99 % of Milliken's peak lateral acceleration) is an error.
+pub fn steer_point(v: &Vehicle, tyre: &dyn TireModel, u: f64, sw: f64) -> Result<ChainPoint, KinematicsError> {
+    let per_rad = v.rack_gain / (2.0 * std::f64::consts::PI);
+    let target = sw.abs() * per_rad;
+    let peak = crate::transfer::peak_ay_milliken(&v.chassis, tyre, v.inclination, u).map_err(model_err)?;
+    let kappa_hi = 0.99 * peak.ay / (u * u);
+    let at = |kappa: f64| -> Result<ChainPoint, KinematicsError> {
+        turn_chain(v, tyre, &[1.0 / kappa], Pace::Speed(u))?
+            .into_iter()
+            .next()
+            .ok_or_else(|| KinematicsError::Geometry("no point".into()))
+    };
+    let hi = at(kappa_hi)?;
+    if hi.rack.abs() < target {
+        return Err(KinematicsError::Unreachable {
+            what: "steering-wheel angle",
+            value: sw,
+            why: format!(
+                "beyond the tyres' limit at {:.1} km/h ({:.1} deg holds {:.3} m/s^2)",
+                u * 3.6,
+                hi.steering_wheel.to_degrees(),
+                hi.ay
+            ),
+        });
+    }
+    let (mut lo, mut hi_k) = (0.0, kappa_hi);
+    let mut best = hi;
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi_k);
+        let p = at(mid)?;
+        if p.rack.abs() < target {
+            lo = mid;
+        } else {
+            hi_k = mid;
+            best = p;
+        }
+        if (best.rack.abs() - target).abs() < 1e-9 {
+            break;
+        }
+    }
+    Ok(best)
+}
+
 /// Parking (see the module docs) at steering-wheel angles `angles` [rad, >= 0, a left turn],
 /// friction `mu`; the contact patch from the tyre at the static load (its contact length and
 /// width; a tyre that gives no contact length is an error).
@@ -499,6 +545,15 @@ mod tests {
         for p in &g {
             assert!((p.ay - 4.0).abs() < 1e-12 && (p.speed - (4.0 * p.radius).sqrt()).abs() < 1e-12);
         }
+        // the steer sweep: the steady turn a steering-wheel angle gives is the turn chain's point
+        // at that radius (round trip)
+        let p = steer_point(&v, &t, 15.0, chain[1].steering_wheel).expect("steer point");
+        assert!((p.radius - 50.0).abs() < 1e-4 * 50.0, "{}", p.radius);
+        assert!((p.pinion_torque - chain[1].pinion_torque).abs() < 1e-4 * chain[1].pinion_torque);
+        assert!(
+            steer_point(&v, &t, 25.0, 6.0).is_err(),
+            "a full turn of the wheel at 90 km/h is beyond the tyres"
+        );
         // beyond the tyres: an error naming the radius
         let e = turn_chain(&v, &t, &[30.0], Pace::LateralAcceleration(12.0)).expect_err("too fast");
         assert!(e.to_string().contains("turn radius = 30"), "{e}");
