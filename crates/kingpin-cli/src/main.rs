@@ -113,12 +113,14 @@ wheel loads by Milliken's transfer, the kingpin moments in vector form at the li
 positions, the rack force by virtual work, the pinion and steering-wheel torque."
     )]
     Eps(eps::EpsArgs),
-    /// Virtual test rig on the physical (brush) tyre: footprint, stiffness, cornering, a protocol run.
+    /// Virtual test rig on the physical (brush) tyre: footprint, stiffness, cornering, modal, a protocol run.
     #[command(
-        after_help = "Example:\n  kingpin rig examples/truck/rhs_315_80r22_5.toml --test cornering --report rig/\n  kingpin rig examples/truck/rhs_315_80r22_5.toml --test protocol -o truck.dat && kingpin fit truck.dat -o truck.tir\n\n\
+        after_help = "Example:\n  kingpin rig examples/truck_315_80R22.5.toml --test cornering --report rig/\n  kingpin rig examples/truck_315_80R22.5.toml --test protocol -o truck.dat && kingpin fit truck.dat -o truck.tir\n\n\
 Tests (seed 002): footprint (contact area and length vs load and pressure), stiffness (vertical\n\
 stiffness vs pressure from a load ramp), cornering (Fy, Mz vs slip 0-12 deg over loads, pressures\n\
-and speeds; cornering stiffness as the 0-2 deg slope), protocol (a TTC-like cornering run for the fitter)."
+and speeds; cornering stiffness as the 0-2 deg slope), modal (first vertical and fore-aft modes\n\
+vs pressure from a 2.5 m drum with a 15 mm cleat, rigid ring, spectrum of the hub forces),\n\
+protocol (a TTC-like cornering run for the fitter)."
     )]
     Rig(rig::RigArgs),
     /// The whole chain from one study file: fit, compare and choose, steering, loads, EPS, report.

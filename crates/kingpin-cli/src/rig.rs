@@ -4,7 +4,7 @@
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use kingpin_physics::brush::BrushTyre;
-use kingpin_physics::rig::{cornering, footprint, vertical_stiffness};
+use kingpin_physics::rig::{cornering, footprint, modal, vertical_stiffness, Drum};
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
 use kingpin_tire::TireModel;
@@ -22,6 +22,8 @@ pub enum RigTest {
     Stiffness,
     /// Fy and Mz against slip angle 0-12 deg over loads, pressures and speeds.
     Cornering,
+    /// First vertical and fore-aft modes against pressure from a drum-cleat run (rigid ring).
+    Modal,
     /// A TTC-like cornering protocol written with -o (for `kingpin fit`).
     Protocol,
 }
@@ -221,6 +223,69 @@ pub fn run(a: RigArgs) -> Result<i32> {
                     .collect(),
             });
         }
+        RigTest::Modal => {
+            let load = loads(&[t.p.nominal_load_n / 1e3]).first().copied().unwrap_or(t.p.nominal_load_n);
+            let drum = Drum::seed_002(load);
+            let m = modal(&t, &pressures, &drum)?;
+            if a.json {
+                println!("{}", serde_json::to_string_pretty(&json!({"drum": drum, "modal": m}))?);
+            } else {
+                println!(
+                    "{}: drum-cleat run (drum {} m at {} rad/s, cleat {} mm), load {:.1} kN",
+                    t.name(),
+                    2.0 * drum.radius,
+                    drum.speed,
+                    drum.cleat_height * 1e3,
+                    load / 1e3
+                );
+                println!(
+                    "  {:>8} {:>12} {:>12} {:>14} {:>14}",
+                    "P kPa", "vertical Hz", "fore-aft Hz", "ring vert. Hz", "ring f-a Hz"
+                );
+                for r in &m {
+                    println!(
+                        "  {:>8.1} {:>12.1} {:>12.1} {:>14.2} {:>14.2}",
+                        r.pressure / 1e3,
+                        r.vertical_hz,
+                        r.longitudinal_hz,
+                        r.analytic_hz.0,
+                        r.analytic_hz.1
+                    );
+                }
+            }
+            let mut sp = Chart::new(
+                "Spectrum of the hub's vertical force after the cleat",
+                "frequency [Hz]",
+                "|Fz| [N s]",
+            );
+            for r in &m {
+                sp.series.push(Series::line(
+                    format!("{:.1} kPa", r.pressure / 1e3),
+                    r.spectrum.0.clone(),
+                    r.spectrum.1.clone(),
+                ));
+            }
+            section.charts.push(sp);
+            section.charts.push(
+                Chart::new("First modes against pressure", "inflation pressure [kPa]", "frequency [Hz]")
+                    .with(
+                        Series::line(
+                            "vertical",
+                            m.iter().map(|r| r.pressure / 1e3).collect(),
+                            m.iter().map(|r| r.vertical_hz).collect(),
+                        )
+                        .with_markers(),
+                    )
+                    .with(
+                        Series::line(
+                            "fore-aft",
+                            m.iter().map(|r| r.pressure / 1e3).collect(),
+                            m.iter().map(|r| r.longitudinal_hz).collect(),
+                        )
+                        .with_markers(),
+                    ),
+            );
+        }
         RigTest::Protocol => {
             let Some(out) = &a.output else {
                 bail!("--test protocol writes a data file: give -o OUT (.dat, .mat, .tdx or .csv)");
@@ -239,6 +304,40 @@ pub fn run(a: RigArgs) -> Result<i32> {
                 run.duration().unwrap_or(0.0),
                 out.display()
             );
+            let summary = json!({
+                "output": out.display().to_string(),
+                "samples": run.len(),
+                "duration_s": run.duration(),
+                "loads_n": p.loads_n,
+                "pressures_pa": p.pressures_pa,
+                "inclinations_rad": p.inclinations_rad,
+                "speed_mps": p.speed_mps,
+            });
+            if a.json {
+                println!("{}", serde_json::to_string_pretty(&summary)?);
+            }
+            section.tables.push(Table {
+                caption: "Virtual protocol run".into(),
+                header: vec!["item".into(), "value".into()],
+                rows: vec![
+                    vec!["file".into(), out.display().to_string()],
+                    vec!["samples".into(), run.len().to_string()],
+                    vec!["duration [s]".into(), fmt_num(run.duration().unwrap_or(0.0))],
+                    vec![
+                        "loads [kN]".into(),
+                        p.loads_n.iter().map(|l| fmt_num(l / 1e3)).collect::<Vec<_>>().join(", "),
+                    ],
+                    vec![
+                        "pressures [kPa]".into(),
+                        p.pressures_pa.iter().map(|l| fmt_num(l / 1e3)).collect::<Vec<_>>().join(", "),
+                    ],
+                    vec![
+                        "inclinations [deg]".into(),
+                        p.inclinations_rad.iter().map(|l| fmt_num(l * DEG)).collect::<Vec<_>>().join(", "),
+                    ],
+                    vec!["speed [km/h]".into(), fmt_num(p.speed_mps * 3.6)],
+                ],
+            });
         }
     }
     if let Some(dir) = &a.report {

@@ -603,7 +603,7 @@ fn eps_maps_the_resistant_torque_by_source() {
 /// the physical tyre's.
 #[test]
 fn rig_tests_and_the_physical_tyre_to_magic_formula_loop() {
-    let tyre = root().join("examples/truck/rhs_315_80r22_5.toml").display().to_string();
+    let tyre = root().join("examples/truck_315_80R22.5.toml").display().to_string();
     let k = json_of(&["rig", &tyre, "--test", "stiffness", "--json"]);
     let ks: Vec<f64> = k["stiffness"]
         .as_array()
@@ -628,15 +628,22 @@ fn rig_tests_and_the_physical_tyre_to_magic_formula_loop() {
     assert_eq!(c["cornering"].as_array().expect("c").len(), 3);
     let f = json_of(&["rig", &tyre, "--test", "footprint", "--json"]);
     assert_eq!(f["footprint"].as_array().expect("f").len(), 9);
+    // modal: the rigid ring's modes from the drum-cleat run, rising with pressure
+    let m = json_of(&["rig", &tyre, "--test", "modal", "--json"]);
+    let modes = m["modal"].as_array().expect("modal");
+    assert_eq!(modes.len(), 3);
+    let hz = |i: usize, k: &str| modes[i][k].as_f64().expect(k);
+    assert!(hz(0, "vertical_hz") < hz(1, "vertical_hz") && hz(1, "vertical_hz") < hz(2, "vertical_hz"));
+    assert!(hz(1, "longitudinal_hz") < hz(1, "vertical_hz"), "fore-aft below vertical here");
+    assert!((hz(1, "vertical_hz") - modes[1]["analytic_hz"][0].as_f64().expect("a")).abs() < 0.5);
     // the loop
     let dir = tmp("rig");
     std::fs::create_dir_all(&dir).expect("dir");
     let dat = dir.join("truck.dat").display().to_string();
     let tir_out = dir.join("truck.tir").display().to_string();
-    kingpin()
-        .args(["rig", &tyre, "--test", "protocol", "--pressures-kpa", "848.1", "-o", &dat])
-        .assert()
-        .success();
+    let pj = json_of(&["rig", &tyre, "--test", "protocol", "--pressures-kpa", "848.1", "-o", &dat, "--json"]);
+    assert!(pj["samples"].as_u64().expect("samples") > 1000);
+    assert_eq!(pj["loads_n"].as_array().expect("loads").len(), 3);
     kingpin()
         .args(["fit", &dat, "-o", &tir_out, "--stages", "fy0,mz0"])
         .assert()

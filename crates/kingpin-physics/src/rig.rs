@@ -122,6 +122,163 @@ pub fn cornering(m: &dyn TireModel, loads: &[f64], pressures: &[f64], speeds: &[
     Ok(out)
 }
 
+/// The drum-cleat run of the modal test (seed 002: a 2.5 m drum with a 15 mm cleat at
+/// 11.1 rad/s).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Drum {
+    /// Drum radius [m].
+    pub radius: f64,
+    /// Drum speed [rad/s].
+    pub speed: f64,
+    /// Cleat height [m].
+    pub cleat_height: f64,
+    /// Cleat length along the drum surface [m].
+    pub cleat_length: f64,
+    /// Tyre load [N].
+    pub load: f64,
+}
+
+impl Drum {
+    /// Seed 002's drum at the tyre's nominal load (cleat 20 mm long).
+    pub fn seed_002(load: f64) -> Drum {
+        Drum {
+            radius: 1.25,
+            speed: 11.1,
+            cleat_height: 0.015,
+            cleat_length: 0.02,
+            load,
+        }
+    }
+}
+
+/// The first vertical and longitudinal modes at one pressure.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Modal {
+    /// Pressure [Pa].
+    pub pressure: f64,
+    /// First vertical mode from the spectrum of the hub's vertical force [Hz].
+    pub vertical_hz: f64,
+    /// First longitudinal (fore-aft) mode from the hub's longitudinal force [Hz].
+    pub longitudinal_hz: f64,
+    /// The rigid ring's damped natural frequencies, vertical and longitudinal [Hz].
+    pub analytic_hz: (f64, f64),
+    /// Spectrum frequencies [Hz] and magnitudes of the hub forces (vertical, longitudinal)
+    /// [N s] after the cleat has left the contact.
+    pub spectrum: (Vec<f64>, Vec<f64>, Vec<f64>),
+}
+
+/// The modal test on the rigid-ring model (Zegelaar and Pacejka's rigid ring, reduced to the
+/// belt's vertical and fore-aft translations with the hub held; Pacejka 2012 ch. 9): the belt
+/// (mass m) on the sidewall springs (radial k_sv, from the tyre's vertical stiffness k_z and
+/// the residual contact stiffness k_cz in series, 1/k_z = 1/k_sv + 1/k_cz; longitudinal
+/// k_sx = k_sx0 + k_sxp p), the contact as residual springs to the drum surface (k_cz, k_cx),
+/// damping ratio zeta per mode. The cleat enters through the enveloped road: the effective
+/// height h_e(t) is the cleat height times its overlap with the contact length, and the
+/// effective fore-aft input is -R dh_e/dx (the belt pushed back by the inclined effective
+/// plane). The equations m z'' = -k_sv z - c_z z' - k_cz (z - h_e) (and the same in x) are
+/// integrated with RK4 at 20 kHz for 1 s; the hub forces k_s q + c q' after the cleat leaves the
+/// contact are transformed (a DFT at 0.1 Hz steps, 5-300 Hz) and the peak is the mode.
+pub fn modal(t: &crate::brush::BrushTyre, pressures: &[f64], drum: &Drum) -> Result<Vec<Modal>, ModelError> {
+    let ring =
+        t.p.ring
+            .ok_or_else(|| ModelError::Other(format!("{}: the modal test needs the [ring] parameters", t.p.name)))?;
+    let m = ring.belt_mass_kg;
+    let v = drum.radius * drum.speed;
+    let mut out = Vec::new();
+    for &p in pressures {
+        let st = t.state(&op(drum.load, 0.0, p, v));
+        let kz = st.vertical_stiffness;
+        let kcz = ring.contact_vertical_stiffness_n_per_m;
+        if kcz <= kz {
+            return Err(ModelError::Other(format!(
+                "{}: [ring] contact_vertical_stiffness_n_per_m ({kcz}) must exceed the tyre's vertical stiffness ({kz:.0} N/m at {:.0} kPa)",
+                t.p.name,
+                p / 1e3
+            )));
+        }
+        let ksv = kz * kcz / (kcz - kz);
+        let ksx = ring.sidewall_longitudinal_structure_n_per_m + ring.sidewall_longitudinal_per_pa * p;
+        let kcx = ring.contact_longitudinal_stiffness_n_per_m;
+        let two_a = 2.0 * st.half_length;
+        let rt = t.p.unloaded_radius_m;
+        // the enveloped cleat: overlap of the cleat [x0, x0 + lc] with the contact [-a, a], the
+        // cleat entering at the leading edge at t = 0 and moving back at the surface speed
+        let (a, lc, h) = (0.5 * two_a, drum.cleat_length, drum.cleat_height);
+        let height = |time: f64| {
+            let front = a - v * time; // the cleat's leading edge position
+            let (lo, hi) = ((front - lc).max(-a), front.min(a));
+            h * (hi - lo).max(0.0) / two_a
+        };
+        let dh = |time: f64| {
+            let e = 1e-6;
+            (height(time + e) - height(time - e)) / (2.0 * e * v)
+        };
+        let inputs = [(ksv, kcz), (ksx, kcx)];
+        let dt = 5e-5;
+        let n = (1.0 / dt) as usize;
+        let leave = (two_a + lc) / v;
+        let mut forces: Vec<Vec<f64>> = Vec::new();
+        let mut analytic = [0.0; 2];
+        for (dir, (ks, kc)) in inputs.iter().enumerate() {
+            let k = ks + kc;
+            let wn = (k / m).sqrt();
+            let c = 2.0 * ring.damping_ratio * (k * m).sqrt();
+            analytic[dir] = wn * (1.0 - ring.damping_ratio * ring.damping_ratio).sqrt() / (2.0 * std::f64::consts::PI);
+            let u = |time: f64| if dir == 0 { height(time) } else { -rt * dh(time) };
+            let acc = |time: f64, q: f64, qd: f64| (-ks * q - c * qd - kc * (q - u(time))) / m;
+            let (mut q, mut qd) = (0.0, 0.0);
+            let mut f = Vec::new();
+            for i in 0..n {
+                let time = i as f64 * dt;
+                if time >= leave {
+                    f.push(ks * q + c * qd);
+                }
+                // RK4
+                let (k1q, k1v) = (qd, acc(time, q, qd));
+                let (k2q, k2v) = (qd + 0.5 * dt * k1v, acc(time + 0.5 * dt, q + 0.5 * dt * k1q, qd + 0.5 * dt * k1v));
+                let (k3q, k3v) = (qd + 0.5 * dt * k2v, acc(time + 0.5 * dt, q + 0.5 * dt * k2q, qd + 0.5 * dt * k2v));
+                let (k4q, k4v) = (qd + dt * k3v, acc(time + dt, q + dt * k3q, qd + dt * k3v));
+                q += dt / 6.0 * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
+                qd += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+            }
+            forces.push(f);
+        }
+        let freqs: Vec<f64> = (0..=2950).map(|i| 5.0 + 0.1 * i as f64).collect();
+        let dft = |f: &[f64]| -> Vec<f64> {
+            freqs
+                .iter()
+                .map(|hz| {
+                    let w = 2.0 * std::f64::consts::PI * hz * dt;
+                    let (mut re, mut im) = (0.0, 0.0);
+                    let (c1, s1) = (w.cos(), w.sin());
+                    let (mut c, mut s) = (1.0, 0.0);
+                    for x in f {
+                        re += x * c;
+                        im -= x * s;
+                        (c, s) = (c * c1 - s * s1, s * c1 + c * s1);
+                    }
+                    (re * re + im * im).sqrt() * dt
+                })
+                .collect()
+        };
+        let (sz, sx) = (dft(&forces[0]), dft(&forces[1]));
+        let peak = |sp: &[f64]| {
+            sp.iter()
+                .enumerate()
+                .max_by(|x, y| x.1.total_cmp(y.1))
+                .map_or(f64::NAN, |(i, _)| freqs[i])
+        };
+        out.push(Modal {
+            pressure: p,
+            vertical_hz: peak(&sz),
+            longitudinal_hz: peak(&sx),
+            analytic_hz: (analytic[0], analytic[1]),
+            spectrum: (freqs.clone(), sz, sx),
+        });
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -129,9 +286,36 @@ mod tests {
 
     fn truck() -> BrushTyre {
         let text =
-            std::fs::read_to_string(std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/truck/rhs_315_80r22_5.toml"))
+            std::fs::read_to_string(std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/truck_315_80R22.5.toml"))
                 .expect("example");
         BrushTyre::from_toml(&text, "truck").expect("params")
+    }
+
+    /// The modal test finds the rigid ring's modes in the spectra of the hub forces (within the
+    /// 0.1 Hz grid and the decay's spectral spread), and both modes rise with pressure
+    /// (seed 002: the sidewalls stiffen with inflation).
+    #[test]
+    fn modal_test_finds_the_ring_modes() {
+        let t = truck();
+        let m = modal(&t, &[427.5e3, 848.1e3, 1272.2e3], &Drum::seed_002(t.p.nominal_load_n)).expect("modal");
+        for r in &m {
+            assert!((r.vertical_hz - r.analytic_hz.0).abs() < 0.01 * r.analytic_hz.0, "{r:?}");
+            assert!(
+                (r.longitudinal_hz - r.analytic_hz.1).abs() < 0.01 * r.analytic_hz.1,
+                "{:?}",
+                (r.longitudinal_hz, r.analytic_hz)
+            );
+            assert!(r.vertical_hz > 20.0 && r.vertical_hz < 150.0);
+        }
+        assert!(m[1].vertical_hz > m[0].vertical_hz && m[2].vertical_hz > m[1].vertical_hz);
+        assert!(m[1].longitudinal_hz > m[0].longitudinal_hz && m[2].longitudinal_hz > m[1].longitudinal_hz);
+        // without [ring] the test says what is missing
+        let mut bare = truck();
+        bare.p.ring = None;
+        assert!(modal(&bare, &[848.1e3], &Drum::seed_002(40e3))
+            .expect_err("no ring")
+            .to_string()
+            .contains("[ring]"));
     }
 
     #[test]
@@ -160,10 +344,13 @@ mod tests {
             );
             assert_eq!(s.alpha.len(), 49);
         }
-        // peak force grows with load; seed 002: about 33 kN at 53.4 kN and 100 km/h, lower at speed
+        // peak force grows with load; seed 002: about 31-33 kN at 53.4 kN (10 km/h), lower at
+        // speed, about 25 kN at 12 deg and 100 km/h
         let peak = |s: &Cornering| s.fy.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         assert!(peak(&c[2]) > peak(&c[1]) && peak(&c[1]) > peak(&c[0]));
         assert!(peak(&c[5]) < peak(&c[2]));
-        assert!(peak(&c[5]) > 28e3 && peak(&c[5]) < 40e3, "{}", peak(&c[5]));
+        assert!(peak(&c[2]) > 29e3 && peak(&c[2]) < 35e3, "{}", peak(&c[2]));
+        let at12 = c[5].fy.last().expect("12 deg").abs();
+        assert!(at12 > 22e3 && at12 < 28e3, "{at12}");
     }
 }
