@@ -60,3 +60,15 @@ fn protocol_100k_points() -> f64 {
         .map(|i| t.evaluate(&point(i)).map(|o| o.fy).unwrap_or(0.0))
         .sum()
 }
+
+/// One point of pure side slip at 4 deg (the cornering tests' case), carcass twist iterated.
+#[divan::bench]
+fn one_point_pure_side_slip(b: divan::Bencher) {
+    let t = truck();
+    let op = OperatingPoint {
+        alpha: 4f64.to_radians(),
+        kappa: 0.0,
+        ..point(0)
+    };
+    b.bench(|| t.evaluate(divan::black_box(&op)).map(|o| o.fy).unwrap_or(f64::NAN));
+}

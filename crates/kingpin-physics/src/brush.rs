@@ -13,7 +13,9 @@
 //!   area = pi a b (elliptic footprint).
 //! * Pressure along the contact, q_z(x) per unit length with integral Fz: parabolic
 //!   q_z = (3 Fz / 4 a)(1 - (x/a)^2), or trapezoidal (flat in the middle, falling linearly to
-//!   zero over the fraction e of the half-length at each end, q_z = Fz / (a (2 - e)) on the flat).
+//!   zero over the fraction e of the half-length at each end, q_z = Fz / (a (2 - e)) on the flat),
+//!   shaped by load and pressure through the deflection: e = e_nom sqrt(rho_nom / rho) (a deeper
+//!   deflection flattens it; [`BrushTyre::ramp_fraction`]).
 //! * Slip: theoretical slips sigma_x = kappa / (1 + kappa), sigma_y = tan(alpha_e) / (1 + kappa)
 //!   plus c_gamma gamma (camber as an extra side slip, a linear camber thrust that saturates with
 //!   the rest); alpha_e = alpha - Mz / c_psi, the slip left after the carcass twists under the
@@ -306,14 +308,26 @@ impl BrushTyre {
         self.p.vertical_stiffness_structure_n_per_m + self.p.vertical_stiffness_per_pa * p
     }
 
-    /// The tread elements' forces at the theoretical slips (sx, sy), friction `mu`.
-    /// `dmu` is d(ln mu)/d(sigma_y), for the derivative of the friction limit.
-    fn contact(&self, fz: f64, a: f64, mu: f64, dmu: f64, sx: f64, sy: f64) -> Contact {
+    /// The trapezoid's ramp fraction at deflection `rho`: the file's value at the nominal load
+    /// and pressure, scaled by sqrt(rho_nom / rho) (a deeper deflection flattens the pressure
+    /// along the contact: more load, or less pressure), within [0.05, 1].
+    pub fn ramp_fraction(&self, rho: f64) -> f64 {
+        let q = &self.p;
+        let rho_nom = q.nominal_load_n / self.vertical_stiffness(q.nominal_pressure_pa);
+        if rho <= 0.0 {
+            return 1.0;
+        }
+        (q.trapezoid_ramp_fraction * (rho_nom / rho).sqrt()).clamp(0.05, 1.0)
+    }
+
+    /// The tread elements' forces at the theoretical slips (sx, sy), friction `mu`, ramp
+    /// fraction `e`; `dmu` is d(ln mu)/d(sigma_y), for the derivative of the friction limit.
+    #[allow(clippy::too_many_arguments)]
+    fn contact(&self, fz: f64, a: f64, e: f64, mu: f64, dmu: f64, sx: f64, sy: f64) -> Contact {
         let q = &self.p;
         let n = q.elements;
         let dx = 2.0 * a / n as f64;
         let (cx, cy) = (q.tread_longitudinal_stiffness_n_per_m2, q.tread_lateral_stiffness_n_per_m2);
-        let e = q.trapezoid_ramp_fraction;
         // the friction limit per unit length, mu q_z(x), as a function of xi = x / a: the
         // element's mean line load (the parabola integrated exactly over the element)
         let dxi = 2.0 / n as f64;
@@ -327,8 +341,9 @@ impl BrushTyre {
         let dstep = cy * dx;
         let (mut dtx, mut dty) = (0.0, 0.5 * dstep);
         let (mut sum_x, mut sum_y, mut sum_m, mut sum_dm, mut stuck) = (0.0, 0.0, 0.0, 0.0, 0usize);
+        let mut xi = 1.0 + 0.5 * dxi;
         for i in 0..n {
-            let xi = 1.0 - (i as f64 + 0.5) * dxi;
+            xi -= dxi;
             let limit = if parabolic {
                 par * (par_c - xi * xi)
             } else {
@@ -338,6 +353,19 @@ impl BrushTyre {
                 tx += stx;
                 ty += sty;
                 dty += dstep;
+            }
+            if sx == 0.0 {
+                // pure side slip: the stress stays along y, no square root on the chain
+                if ty.abs() > limit {
+                    ty = limit.copysign(ty);
+                    dty = ty * dmu;
+                } else {
+                    stuck += 1;
+                }
+                sum_y += ty;
+                sum_m += xi * ty;
+                sum_dm += xi * dty;
+                continue;
             }
             let t2 = tx * tx + ty * ty;
             if t2 > limit * limit {
@@ -382,6 +410,7 @@ impl BrushTyre {
         let width = q.tread_width_m * (1.0 - (-rho / q.width_deflection_m).exp());
         let area = std::f64::consts::PI * a * 0.5 * width;
         let pc = if area > 0.0 { fz / area } else { 0.0 };
+        let ramp = self.ramp_fraction(rho);
         let pressure_factor = if q.friction_pressure_exponent != 0.0 && pc > 0.0 {
             (pc / q.friction_reference_pressure_pa).powf(-q.friction_pressure_exponent)
         } else {
@@ -418,7 +447,7 @@ impl BrushTyre {
             } else {
                 0.0
             };
-            (self.contact(fz, a, mu, dmu, sx, sy), mu)
+            (self.contact(fz, a, ramp, mu, dmu, sx, sy), mu)
         };
         // the carcass twists under Mz: g(alpha_e) = alpha_e - alpha + Mz(alpha_e) / c_psi = 0,
         // Newton from the small-slip solution alpha / (1 + C (a/3) / c_psi) (exact in adhesion)
@@ -658,6 +687,13 @@ mod tests {
         assert!((tra.state(&op(fz, slide)).fy.abs() - mu * fz).abs() < 1e-3 * fz);
         let mid = 3f64.to_radians();
         assert!((par.state(&op(fz, mid)).fy - tra.state(&op(fz, mid)).fy).abs() > 1e-3 * fz);
+        // the shape follows load and pressure: the file's ramp at the nominal point, flatter
+        // under more load, rounder at more pressure
+        let rho = |fz: f64, p: f64| fz / tra.vertical_stiffness(p);
+        let (p0, f0) = (tra.p.nominal_pressure_pa, tra.p.nominal_load_n);
+        assert!((tra.ramp_fraction(rho(f0, p0)) - tra.p.trapezoid_ramp_fraction).abs() < 1e-12);
+        assert!(tra.ramp_fraction(rho(1.5 * f0, p0)) < tra.p.trapezoid_ramp_fraction);
+        assert!(tra.ramp_fraction(rho(f0, 1.5 * p0)) > tra.p.trapezoid_ramp_fraction);
     }
 
     /// The carcass: its twist under Mz lowers the cornering stiffness to C / (1 + C a / (3
