@@ -159,13 +159,23 @@ fn help_has_examples() {
         vec!["synth", "--help"],
         vec!["analyze", "--help"],
         vec!["compare", "--help"],
+        vec!["doe", "--help"],
+        vec!["steer", "--help"],
+        vec!["eps", "--help"],
+        vec!["rig", "--help"],
+        vec!["study", "--help"],
     ] {
         let out = kingpin().args(&args).assert().success();
         let text = String::from_utf8(out.get_output().stdout.clone()).expect("utf8");
         assert!(text.contains("Example:"), "{args:?}");
+        // each help text is a snapshot: a changed option or example shows up in review
+        let name = format!("help_{}", args[..args.len() - 1].join("_"));
+        insta::assert_snapshot!(name, text);
     }
     let out = kingpin().args(["eval", "--help"]).assert().success();
     insta::assert_snapshot!("eval_help", String::from_utf8(out.get_output().stdout.clone()).expect("utf8"));
+    let out = kingpin().arg("--help").assert().success();
+    insta::assert_snapshot!("help_top", String::from_utf8(out.get_output().stdout.clone()).expect("utf8"));
 }
 
 #[test]

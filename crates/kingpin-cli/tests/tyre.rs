@@ -672,6 +672,27 @@ fn rig_tests_and_the_physical_tyre_to_magic_formula_loop() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// The study's summary of decisions, as the user reads it, is a snapshot: any change in a
+/// decision or a key number shows up in review.
+#[test]
+fn the_fsae_study_summary_snapshot() {
+    let dir = tmp("study-summary");
+    let out = kingpin()
+        .args([
+            "study",
+            &root().join("examples/fsae/study.toml").display().to_string(),
+            "--report",
+            dir.to_str().expect("dir"),
+        ])
+        .assert()
+        .success();
+    let text = String::from_utf8(out.get_output().stdout.clone())
+        .expect("utf8")
+        .replace(&dir.display().to_string(), "[REPORT]");
+    insta::assert_snapshot!("fsae_study_summary", text);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// The README's main job: the FSAE study runs every step and writes one report.
 #[test]
 fn the_fsae_study_runs_the_whole_chain() {
