@@ -276,15 +276,15 @@ fn fit_poly(a: &FitArgs) -> Result<i32> {
 
 pub fn fit(a: FitArgs) -> Result<i32> {
     use kingpin_data::segment::Kind;
-    use kingpin_fit::mf::{fit_pure_observed, set_ranges_from_data, FitOptions, StageReport};
-    use kingpin_mf::{MagicFormula, PureForce};
+    use kingpin_fit::mf::StageReport;
+    use kingpin_mf::MagicFormula;
     let fittyp = match a.model {
         FitModel::Mf61 => 61,
         FitModel::Mf62 => 62,
         FitModel::Mf52 => 6,
         FitModel::Poly => return fit_poly(&a),
     };
-    let mut template = match &a.template {
+    let template = match &a.template {
         Some(t) => load(t)?,
         None => MagicFormula::from_tir_str(&format!("[MODEL]\nFITTYP = {fittyp}\n")).map_err(anyhow::Error::from)?,
     };
@@ -340,251 +340,90 @@ pub fn fit(a: FitArgs) -> Result<i32> {
     if a.holdout.is_some_and(|k| k < 2) {
         bail!("--holdout K needs K >= 2 (every K-th sweep is held out)");
     }
-    // R0: the flag, else the template's when it has one, else from the loaded radius of the data
-    if let Some(r0) = a.unloaded_radius {
-        template.params.UNLOADED_RADIUS = r0;
-    } else if a.template.is_none() {
-        let all: Vec<&Run> = runs.iter().map(|(_, r, _)| r).collect();
-        match kingpin_fit::mf::unloaded_radius_from_data(&all) {
-            Some(r0) => {
-                template.params.UNLOADED_RADIUS = r0;
-                eprintln!("unloaded radius {r0:.4} m from the loaded radius extrapolated to zero load");
-            }
-            None => eprintln!(
-                "warning: no usable loaded-radius channel; unloaded radius {} m is the default (give --unloaded-radius)",
-                template.params.UNLOADED_RADIUS
+    let staged_opts = kingpin_fit::staged::StagedOptions {
+        stages: a.stages.clone(),
+        unloaded_radius: a.unloaded_radius,
+        template_given: a.template.is_some(),
+        nominal_load: a.nominal_load,
+        nominal_pressure: a.nominal_pressure,
+        holdout: a.holdout,
+        seed: a.seed,
+        starts: a.starts,
+    };
+    let named: Vec<(String, &Run, &kingpin_data::segment::Segmentation)> =
+        runs.iter().map(|(f, r, s)| (f.display().to_string(), r, s)).collect();
+    // a bar over each family's sub-stages (nominal, load, camber, pressure; twice with a
+    // hold-out), drawn only when stderr is a terminal
+    let mut bar: Option<indicatif::ProgressBar> = None;
+    let mut started = 0u64;
+    let mut on = |e: kingpin_fit::staged::Event| {
+        use kingpin_fit::staged::Event;
+        match e {
+            Event::Warning(w) => eprintln!(
+                "{}",
+                if w.starts_with("unloaded radius") {
+                    w
+                } else {
+                    format!("warning: {w}")
+                }
             ),
+            Event::Sweeps { secs, .. } => eprintln!("  (sweep curve fits: {secs:.1} s)"),
+            Event::FamilyStart { name, run, subs } => {
+                eprintln!("fitting {name} on {run} ...");
+                let b = indicatif::ProgressBar::new(subs)
+                    .with_style(
+                        indicatif::ProgressStyle::with_template("  {prefix:<4} [{bar:24}] {pos}/{len} {msg} ({elapsed})")
+                            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+                    )
+                    .with_prefix(name);
+                b.enable_steady_tick(std::time::Duration::from_millis(120));
+                bar = Some(b);
+                started = 0;
+            }
+            Event::SubStage { name, validating } => {
+                if let Some(b) = &bar {
+                    // the position counts the sub-stages done; the message names the running one
+                    b.set_position(started);
+                    started += 1;
+                    if started > b.length().unwrap_or(0) {
+                        b.set_length(started);
+                    }
+                    b.set_message(format!("{}{name}", if validating { "validating " } else { "fitting " }));
+                }
+            }
+            Event::FamilyDone { family, secs } => {
+                if let Some(b) = bar.take() {
+                    b.finish_and_clear();
+                }
+                eprintln!("  ({}: {secs:.1} s)", family.name);
+                print_family(family);
+            }
         }
-    }
-    const STAGES: [&str; 8] = ["fy0", "mz0", "mx", "fx0", "my", "fx", "fy", "mz"];
-    if let Some(bad) = a.stages.iter().find(|s| !STAGES.iter().any(|k| k.eq_ignore_ascii_case(s))) {
-        bail!("unknown or not yet supported stage {bad:?}; supported: {}", STAGES.join(", "));
-    }
-    let want = |s: &str| a.stages.is_empty() || a.stages.iter().any(|x| x.eq_ignore_ascii_case(s));
-    let mut model = template.clone();
+    };
+    let staged = kingpin_fit::staged::fit_runs(&named, &template, &staged_opts, &mut on)?;
+    let model = staged.model;
     let mut reports: Vec<(String, StageReport)> = Vec::new();
     let mut conditions: Vec<Value> = Vec::new();
-    let mut nominal_set = false;
-    let mut fitted: Vec<&str> = Vec::new();
     let mut families: Vec<crate::fitreport::Family> = Vec::new();
-    let mut sweep_cache: std::collections::HashMap<String, Vec<kingpin_fit::sweep::SweepFit>> = std::collections::HashMap::new();
-    for (which, swept, name) in [
-        (PureForce::Fy0, Swept::SlipAngle, "fy0"),
-        (PureForce::Mz0, Swept::SlipAngle, "mz0"),
-        (PureForce::Mx, Swept::SlipAngle, "mx"),
-        (PureForce::Fx0, Swept::SlipRatio, "fx0"),
-        (PureForce::My, Swept::SlipRatio, "my"),
-        (PureForce::Fx, Swept::SlipRatio, "fx"),
-        (PureForce::Fy, Swept::SlipRatio, "fy"),
-        (PureForce::Mz, Swept::SlipRatio, "mz"),
-    ] {
-        if !want(name) {
-            continue;
-        }
-        let moment = match which {
-            PureForce::Mz0 | PureForce::Mz => Some((Signal::Mz, "aligning")),
-            PureForce::Mx => Some((Signal::Mx, "overturning")),
-            PureForce::My => Some((Signal::My, "rolling-resistance")),
-            _ => None,
-        };
-        if let Some((signal, what)) = moment {
-            // a channel of NaN only (a model without that moment made the data) is no channel
-            if !runs
-                .iter()
-                .any(|(_, r, _)| r.signal(signal).is_some_and(|v| v.iter().any(|x| x.is_finite())))
-            {
-                if !a.stages.is_empty() {
-                    bail!("stage {name}: no {what}-moment channel in the data");
-                }
-                continue;
-            }
-        }
-        let Some((run_index, (f, run, seg))) = runs
-            .iter()
-            .enumerate()
-            .max_by_key(|(_, (_, _, seg))| seg.segments.iter().filter(|s| s.swept == swept).count())
-        else {
-            continue;
-        };
-        let combined = matches!(which, PureForce::Fx | PureForce::Fy | PureForce::Mz);
-        // combined slip needs slip-ratio sweeps at a slip angle
-        let usable = |s: &kingpin_data::segment::Segment| s.swept == swept && (!combined || s.fixed_slip.abs() > 0.5f64.to_radians());
-        if !seg.segments.iter().any(usable) {
-            if !a.stages.is_empty() {
-                bail!(
-                    "stage {name}: no {swept:?} sweeps{} in the data",
-                    if combined { " at a slip angle" } else { "" }
-                );
-            }
-            continue;
-        }
-        // (the sweep curve fits of a run are made once, for all its stages)
-        let key = f.display().to_string();
-        if !sweep_cache.contains_key(&key) {
-            let t0 = std::time::Instant::now();
-            sweep_cache.insert(key.clone(), kingpin_fit::sweep::fit_sweeps(run, seg, None, true));
-            eprintln!("  (sweep curve fits: {:.1} s)", t0.elapsed().as_secs_f64());
-        }
-        let sweeps = &sweep_cache[&key];
-        eprintln!("fitting {name} on {} ...", f.display());
-        let t0 = std::time::Instant::now();
-        if matches!(which, PureForce::Mz0 | PureForce::Mx | PureForce::Fy | PureForce::Mz)
-            && !fitted.contains(&"fy0")
-            && a.template.is_none()
-        {
-            eprintln!("warning: stage {name} rests on Fy0, which is not fitted here (no slip-angle sweeps, no template): MF defaults");
-        }
-        if matches!(which, PureForce::My | PureForce::Fx) && !fitted.contains(&"fx0") && a.template.is_none() {
-            eprintln!("warning: stage {name} rests on Fx0, which is not fitted here (no template): MF defaults");
-        }
-        let fo = FitOptions {
-            set_nominal: !nominal_set,
-            nominal_load: a.nominal_load,
-            nominal_pressure: a.nominal_pressure,
-            holdout_every: None,
-            seed: a.seed,
-            starts: a.starts,
-        };
-        // a bar over the sub-stages (nominal, load, camber, pressure; twice with a hold-out),
-        // drawn only when stderr is a terminal
-        let lv = &seg.levels;
-        let subs = 1
-            + u64::from(lv.load_n.len() > 1)
-            + u64::from(lv.inclination_rad.iter().any(|g| g.abs() > 0.2f64.to_radians()))
-            + u64::from(lv.pressure_pa.len() > 1);
-        let bar = indicatif::ProgressBar::new(subs * if a.holdout.is_some() { 2 } else { 1 })
-            .with_style(
-                indicatif::ProgressStyle::with_template("  {prefix:<4} [{bar:24}] {pos}/{len} {msg} ({elapsed})")
-                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-            )
-            .with_prefix(name);
-        bar.enable_steady_tick(std::time::Duration::from_millis(120));
-        let started = std::cell::Cell::new(0u64);
-        let show = |prefix: &'static str| {
-            let (bar, started) = (bar.clone(), &started);
-            move |stage: &str| {
-                // the position counts the sub-stages done; the message names the running one
-                bar.set_position(started.get());
-                started.set(started.get() + 1);
-                if started.get() > bar.length().unwrap_or(0) {
-                    bar.set_length(started.get());
-                }
-                bar.set_message(format!("{prefix}{stage}"));
-            }
-        };
-        let mut fit = fit_pure_observed(which, run, seg, sweeps, &model, &fo, &show("fitting "))
-            .with_context(|| format!("stage {name}: too little data"))?;
-        if let Some(k) = a.holdout {
-            // the validation fit: same start, about one sweep in k left out
-            let v = fit_pure_observed(
-                which,
-                run,
-                seg,
-                sweeps,
-                &model,
-                &FitOptions {
-                    holdout_every: Some(k),
-                    ..fo
-                },
-                &show("validating "),
-            );
-            for (s, vs) in fit.stages.iter_mut().zip(v.iter().flat_map(|v| v.stages.iter())) {
-                if s.name == vs.name {
-                    s.holdout = vs.holdout;
-                    s.holdout_samples = vs.holdout_samples;
-                }
-            }
-            if let Some(v) = &v {
-                fit.holdout_conditions.clone_from(&v.holdout_conditions);
-            }
-        }
-        bar.finish_and_clear();
-        eprintln!("  ({name}: {:.1} s)", t0.elapsed().as_secs_f64());
-        nominal_set = true;
-        fitted.push(name);
-        for s in &fit.stages {
-            eprintln!(
-                "  {:<14} {:>6} samples  {:>2} coefficients  {:?} after {} iterations  RMSE {:.2} {}  R^2 {:.5}{}",
-                s.name,
-                s.samples,
-                s.params.len(),
-                s.solver.termination,
-                s.solver.iterations,
-                s.quality.rmse,
-                if matches!(which, PureForce::Mz0 | PureForce::Mx | PureForce::My | PureForce::Mz) {
-                    "N m"
-                } else {
-                    "N"
-                },
-                s.quality.r2,
-                if s.unidentifiable.is_empty() {
-                    String::new()
-                } else {
-                    format!("  not identifiable: {}", s.unidentifiable.join(", "))
-                }
-            );
-            if s.starts > 1 {
-                eprintln!(
-                    "  {:<14} best of {} starts: start {} (0 = from the sweep fits)",
-                    "", s.starts, s.best_start
-                );
-            }
-            if let Some(h) = s.holdout {
-                eprintln!(
-                    "  {:<14} {:>6} held out                                        RMSE {:.2} {}  R^2 {:.5}  RMSE/peak {:.2} %",
-                    "",
-                    s.holdout_samples,
-                    h.rmse,
-                    if matches!(which, PureForce::Mz0 | PureForce::Mx | PureForce::My | PureForce::Mz) {
-                        "N m"
-                    } else {
-                        "N"
-                    },
-                    h.r2,
-                    100.0 * h.nrmse
-                );
-            }
+    for fam in &staged.families {
+        let f = &runs[fam.run].0;
+        for s in &fam.fit.stages {
             reports.push((f.display().to_string(), s.clone()));
         }
-        for (what, conds) in [("conditions", &fit.conditions), ("held-out conditions", &fit.holdout_conditions)] {
-            let Some(w) = conds.iter().max_by(|a, b| a.quality.nrmse.total_cmp(&b.quality.nrmse)) else {
-                continue;
-            };
-            eprintln!(
-                "  {:<14} {} {what}; worst RMSE/peak {:.2} % at Fz {:.0} N, IA {:.2} deg, P {:.1} kPa{}",
-                "",
-                conds.len(),
-                100.0 * w.quality.nrmse,
-                w.load_n,
-                w.inclination_rad.to_degrees(),
-                w.pressure_pa / 1e3,
-                if w.fixed_slip != 0.0 {
-                    format!(", SA {:.1} deg", w.fixed_slip.to_degrees())
-                } else {
-                    String::new()
-                }
-            );
-        }
         families.push(crate::fitreport::Family {
-            which,
-            name,
-            run: run_index,
-            conditions: fit.conditions.clone(),
-            holdout_conditions: fit.holdout_conditions.clone(),
+            which: fam.which,
+            name: fam.name,
+            run: fam.run,
+            conditions: fam.fit.conditions.clone(),
+            holdout_conditions: fam.fit.holdout_conditions.clone(),
         });
         conditions.push(json!({
             "file": f.display().to_string(),
-            "family": name,
-            "conditions": fit.conditions,
-            "holdout_conditions": fit.holdout_conditions,
+            "family": fam.name,
+            "conditions": fam.fit.conditions,
+            "holdout_conditions": fam.fit.holdout_conditions,
         }));
-        model = fit.model;
     }
-    if reports.is_empty() {
-        bail!("nothing to fit: the data has no slip-angle or slip-ratio sweeps");
-    }
-    let all: Vec<&Run> = runs.iter().map(|(_, r, _)| r).collect();
-    set_ranges_from_data(&mut model, &all);
     let check = kingpin_mf::check::check(&model);
     // atomic write: a temporary file beside the target, then a rename
     let tmp = a.output.with_extension("tir.tmp");
@@ -611,4 +450,68 @@ pub fn fit(a: FitArgs) -> Result<i32> {
         std::fs::write(j, serde_json::to_string_pretty(&v)?).with_context(|| format!("cannot write {}", j.display()))?;
     }
     Ok(if check.usable() { 0 } else { 1 })
+}
+
+/// One fitted family's lines on stderr: each stage's outcome, its hold-out quality, and the
+/// worst condition.
+fn print_family(fam: &kingpin_fit::staged::FamilyFit) {
+    use kingpin_mf::PureForce;
+    let unit = if matches!(fam.which, PureForce::Mz0 | PureForce::Mx | PureForce::My | PureForce::Mz) {
+        "N m"
+    } else {
+        "N"
+    };
+    let fit = &fam.fit;
+    for s in &fit.stages {
+        eprintln!(
+            "  {:<14} {:>6} samples  {:>2} coefficients  {:?} after {} iterations  RMSE {:.2} {unit}  R^2 {:.5}{}",
+            s.name,
+            s.samples,
+            s.params.len(),
+            s.solver.termination,
+            s.solver.iterations,
+            s.quality.rmse,
+            s.quality.r2,
+            if s.unidentifiable.is_empty() {
+                String::new()
+            } else {
+                format!("  not identifiable: {}", s.unidentifiable.join(", "))
+            }
+        );
+        if s.starts > 1 {
+            eprintln!(
+                "  {:<14} best of {} starts: start {} (0 = from the sweep fits)",
+                "", s.starts, s.best_start
+            );
+        }
+        if let Some(h) = s.holdout {
+            eprintln!(
+                "  {:<14} {:>6} held out                                        RMSE {:.2} {unit}  R^2 {:.5}  RMSE/peak {:.2} %",
+                "",
+                s.holdout_samples,
+                h.rmse,
+                h.r2,
+                100.0 * h.nrmse
+            );
+        }
+    }
+    for (what, conds) in [("conditions", &fit.conditions), ("held-out conditions", &fit.holdout_conditions)] {
+        let Some(w) = conds.iter().max_by(|a, b| a.quality.nrmse.total_cmp(&b.quality.nrmse)) else {
+            continue;
+        };
+        eprintln!(
+            "  {:<14} {} {what}; worst RMSE/peak {:.2} % at Fz {:.0} N, IA {:.2} deg, P {:.1} kPa{}",
+            "",
+            conds.len(),
+            100.0 * w.quality.nrmse,
+            w.load_n,
+            w.inclination_rad.to_degrees(),
+            w.pressure_pa / 1e3,
+            if w.fixed_slip != 0.0 {
+                format!(", SA {:.1} deg", w.fixed_slip.to_degrees())
+            } else {
+                String::new()
+            }
+        );
+    }
 }

@@ -25,6 +25,7 @@ pub mod doe;
 mod lm;
 pub mod mf;
 mod problem;
+pub mod staged;
 pub mod sweep;
 
 pub use kingpin_tire::scalar::{Dual, Scalar};
