@@ -287,7 +287,6 @@ pub fn fit_runs(
                 fit.holdout_conditions.clone_from(&v.holdout_conditions);
             }
         }
-        drop(on_cell);
         nominal_set = true;
         model = fit.model.clone();
         families.push(FamilyFit {
