@@ -210,7 +210,7 @@ pub enum TirError {
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum EvalError {
     /// An input value is NaN or infinite.
-    #[error("row {row}: input {field} is not a finite number ({value})")]
+    #[error("row {row}, column {field}: {value} is not a finite number")]
     NonFinite {
         /// 1-based row number.
         row: usize,

@@ -161,7 +161,7 @@ fn nan_input_is_an_error_naming_the_row() {
     pts[3].alpha = f64::NAN;
     let mut out = vec![Default::default(); 5];
     let e = mf.evaluate_batch(&pts, &MfOptions::default(), &mut out).expect_err("nan");
-    assert_eq!(e.to_string(), "row 4: input alpha is not a finite number (NaN)");
+    assert_eq!(e.to_string(), "row 4, column alpha: NaN is not a finite number");
 }
 
 /// A small deterministic generator (xorshift64*), so that the test needs no seed file.

@@ -1,0 +1,233 @@
+"""Kingpin from Python: Magic Formula tyres, test data, fitting and tyre characteristics.
+
+Everything is SI and ISO-W (angles in radians), as inside Kingpin and MFeval. The heavy work runs
+in Rust (the same library code as the ``kingpin`` command), with the GIL released.
+
+>>> import numpy as np, kingpin
+>>> t = kingpin.Tire.from_tir("tests/fixtures/tir/simscape__MagicFormula61_Paramerters.tir")
+>>> out = t.eval(Fz=4000.0, kappa=0.0, alpha=np.linspace(-0.2, 0.2, 41))
+>>> out["Fy"].shape
+(41,)
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _kingpin
+from ._kingpin import KingpinError
+
+__all__ = ["Tire", "Data", "KingpinError", "OUTPUTS", "read", "fit", "characteristics"]
+
+#: The 30 output names of :meth:`Tire.eval`, in MFeval's order (the CLI's columns).
+OUTPUTS: Tuple[str, ...] = tuple(_kingpin.output_names())
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+def _f64(name: str, x: Any) -> np.ndarray:
+    try:
+        a = np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise KingpinError(f"input {name} is not numeric: {e}") from None
+    return a
+
+
+class Tire:
+    """A Magic Formula tyre (MF 5.2, 6.1 or 6.2) from a ``.tir`` property file."""
+
+    def __init__(self, native: "_kingpin.Tire") -> None:
+        self._t = native
+
+    @classmethod
+    def from_tir(cls, path: PathLike) -> "Tire":
+        """Read a property file (any of Kingpin's ``.tir`` dialects; units converted to SI)."""
+        return cls(_kingpin.Tire.from_tir(os.fspath(path)))
+
+    @classmethod
+    def from_tir_str(cls, text: str) -> "Tire":
+        """Parse a property file's text."""
+        return cls(_kingpin.Tire.from_tir_str(text))
+
+    @property
+    def version(self) -> str:
+        """"MF 5.2", "MF 6.1" or "MF 6.2"."""
+        return self._t.version
+
+    @property
+    def name(self) -> str:
+        return self._t.name
+
+    def param(self, key: str) -> float:
+        """A coefficient by key (SI), e.g. ``"FNOMIN"``."""
+        return self._t.param(key)
+
+    def eval(
+        self,
+        Fz: Any,
+        kappa: Any,
+        alpha: Any,
+        gamma: Any = 0.0,
+        phit: Any = 0.0,
+        Vx: Any = None,
+        P: Any = None,
+        mode: Optional[int] = None,
+        pure: bool = False,
+    ) -> Dict[str, np.ndarray]:
+        """Evaluate at operating points given as numbers or arrays of any shape.
+
+        The inputs broadcast against each other (numpy rules); any real dtype and any strides
+        are accepted. ``Vx=None`` takes the file's LONGVL, ``P=None`` its nominal pressure.
+        ``mode`` is MFeval's useMode (e.g. 111, 121, 211; None: limits on, no alpha*, combined
+        slip, no turn slip, as the CLI); ``pure=True`` leaves out the combined-slip weighting.
+        Returns a dict of the 30 outputs (:data:`OUTPUTS`), each of the broadcast shape.
+        """
+        ins = [
+            _f64("Fz", Fz),
+            _f64("kappa", kappa),
+            _f64("alpha", alpha),
+            _f64("gamma", gamma),
+            _f64("phit", phit),
+            _f64("Vx", np.nan if Vx is None else Vx),
+            _f64("P", np.nan if P is None else P),
+        ]
+        try:
+            b = np.broadcast_arrays(*ins)
+        except ValueError as e:
+            raise KingpinError(f"inputs do not broadcast: {e}") from None
+        shape = b[0].shape
+        flat = [np.ascontiguousarray(x).reshape(-1) for x in b]
+        out = self._t.eval_flat(*flat, use_mode=mode, pure=pure)
+        return {k: out[k].reshape(shape) for k in OUTPUTS}
+
+    def to_tir(self, path: Optional[PathLike] = None) -> Optional[str]:
+        """The property file (MF 6.1/6.2 layout, SI units): its text, or written to ``path``
+        (atomically) when given."""
+        return self._t.to_tir(None if path is None else os.fspath(path))
+
+    def check(self) -> Tuple[bool, List[Tuple[str, str]]]:
+        """``kingpin tir check``: (usable, [(severity, message), ...])."""
+        return self._t.check()
+
+    def characteristics(self, **kwargs: Any) -> Dict[str, Any]:
+        """See :func:`characteristics`."""
+        return characteristics(self, **kwargs)
+
+    def __repr__(self) -> str:
+        return repr(self._t)
+
+
+@dataclass
+class Data:
+    """A test run: channels in SI and ISO-W as numpy arrays, their units and signals, the
+    file's metadata and the segments (sweeps, warm-ups) Kingpin finds."""
+
+    path: str
+    channels: Dict[str, np.ndarray]
+    units: Dict[str, str]
+    signals: Dict[str, str]
+    meta: Dict[str, Any]
+    segments: List[Dict[str, Any]] = field(default_factory=list)
+    levels: Dict[str, Any] = field(default_factory=dict)
+
+    def signal(self, name: str) -> np.ndarray:
+        """A channel by its signal (``"Fy"``, ``"SlipAngle"``, ... as in :attr:`signals`)."""
+        for ch, s in self.signals.items():
+            if s.lower() == name.lower():
+                return self.channels[ch]
+        raise KingpinError(f"{self.path}: no {name} channel (signals: {', '.join(sorted(set(self.signals.values())))})")
+
+    def __len__(self) -> int:
+        return int(self.meta.get("samples", 0))
+
+
+def read(path: PathLike, convention: Optional[str] = None) -> Data:
+    """Read TTC ``.dat``/``.mat`` (v5, v7, v7.3), TYDEX ``.tdx`` or CSV test data.
+
+    ``convention`` overrides the file's sign convention ("sae", "iso-w", "adapted-iso"; default:
+    SAE for TTC files, ISO-W otherwise). Channels come back converted to SI and ISO-W.
+    """
+    p = os.fspath(path)
+    channels, units, signals, meta, seg = _kingpin.read_run(p, convention)
+    s = json.loads(seg)
+    return Data(
+        path=p,
+        channels=dict(channels),
+        units=dict(units),
+        signals=dict(signals),
+        meta=json.loads(meta),
+        segments=s.get("segments", []),
+        levels=s.get("levels", {}),
+    )
+
+
+def fit(
+    data: Union[PathLike, Data, Sequence[Union[PathLike, Data]]],
+    model: str = "mf61",
+    stages: Optional[Sequence[str]] = None,
+    template: Optional[Tire] = None,
+    unloaded_radius: Optional[float] = None,
+    nominal_load: Optional[float] = None,
+    nominal_pressure: Optional[float] = None,
+    holdout: Optional[int] = None,
+    seed: int = 0,
+    starts: Optional[int] = None,
+    include_warmup: bool = False,
+) -> Tuple[Tire, Dict[str, Any]]:
+    """The staged Magic Formula fit of ``kingpin fit``: returns the tyre and the fit report
+    (stages with their quality, standard errors and correlations, per-condition quality).
+
+    ``data`` is a file, a :class:`Data` from :func:`read` (its file is fitted), or a list of
+    them. ``model`` is "mf61", "mf62" or "mf52"; ``stages`` a subset of fy0, mz0, mx, fx0, my,
+    fx, fy, mz (default: all the data supports). The same inputs and seed give the same tyre.
+    """
+    items = data if isinstance(data, (list, tuple)) else [data]
+    paths = [d.path if isinstance(d, Data) else os.fspath(d) for d in items]
+    tire, report = _kingpin.fit_files(
+        paths,
+        model=model,
+        stages=list(stages or []),
+        template=None if template is None else template._t,
+        unloaded_radius=unloaded_radius,
+        nominal_load=nominal_load,
+        nominal_pressure=nominal_pressure,
+        holdout=holdout,
+        seed=seed,
+        starts=starts,
+        include_warmup=include_warmup,
+    )
+    return Tire(tire), json.loads(report)
+
+
+def characteristics(
+    tire: Tire,
+    loads: Optional[Sequence[float]] = None,
+    pressure: float = 0.0,
+    inclination: float = 0.0,
+    speed: Optional[float] = None,
+    alpha_max: Optional[float] = None,
+    kappa_max: Optional[float] = None,
+    points: Optional[int] = None,
+) -> Dict[str, Any]:
+    """Tyre characteristics as ``kingpin analyze`` computes them: per load, peak Fy and its slip
+    angle, cornering stiffness (zero-slip and instantaneous) and its coefficient, friction,
+    aligning moment and pneumatic trail, camber stiffness, energy under the curve.
+
+    ``loads`` [N] default to 0.25-1.5 x FNOMIN; ``pressure`` [Pa] 0 for the nominal one;
+    ``inclination`` [rad]; ``speed`` [m/s] default LONGVL; ``alpha_max`` [rad], ``kappa_max``.
+    """
+    text = tire._t.characteristics_json(
+        loads=None if loads is None else [float(x) for x in loads],
+        pressure=float(pressure),
+        inclination=float(inclination),
+        speed=speed,
+        alpha_max=alpha_max,
+        kappa_max=kappa_max,
+        points=points,
+    )
+    return json.loads(text)

@@ -1,0 +1,428 @@
+//! # kingpin-py
+//!
+//! The native half of the `kingpin` Python package (PyO3 + numpy, built with maturin): the
+//! Magic Formula engine on numpy arrays (GIL released, points evaluated in parallel), test-data
+//! reading, the staged fit and the tyre characteristics, each a thin call into the library crate
+//! that the `kingpin` binary uses. The Python layer (`python/kingpin/__init__.py`) does the
+//! broadcasting, dtype conversion and the dataclasses; this module sees contiguous `float64`
+//! vectors only.
+//!
+//! Errors are raised as `kingpin.KingpinError` with the library's message, the text the CLI
+//! prints after `error:`.
+
+use kingpin_mf::{MagicFormula, MfOptions};
+use kingpin_tire::{OperatingPoint, TireModel, TireOutput, OUTPUT_NAMES};
+use numpy::{PyArray1, PyReadonlyArray1};
+use pyo3::exceptions::PyException;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rayon::prelude::*;
+use std::path::PathBuf;
+
+pyo3::create_exception!(
+    _kingpin,
+    KingpinError,
+    PyException,
+    "An error of Kingpin (bad file, bad input, a fit that cannot run)."
+);
+
+fn err(e: impl std::fmt::Display) -> PyErr {
+    KingpinError::new_err(e.to_string())
+}
+
+/// A Magic Formula tyre (a `.tir` property file).
+#[pyclass(module = "kingpin._kingpin", name = "Tire")]
+#[derive(Clone)]
+struct Tire {
+    mf: MagicFormula,
+}
+
+/// Points evaluated per parallel task.
+const CHUNK: usize = 4096;
+
+#[pymethods]
+impl Tire {
+    /// Read a property file.
+    #[staticmethod]
+    fn from_tir(path: PathBuf) -> PyResult<Tire> {
+        MagicFormula::from_file(&path).map(|mf| Tire { mf }).map_err(err)
+    }
+
+    /// Parse a property file's text.
+    #[staticmethod]
+    fn from_tir_str(text: &str) -> PyResult<Tire> {
+        MagicFormula::from_tir_str(text).map(|mf| Tire { mf }).map_err(err)
+    }
+
+    /// The model's version ("MF 6.1", ...).
+    #[getter]
+    fn version(&self) -> String {
+        self.mf.version.to_string()
+    }
+
+    /// Name (the file name and version).
+    #[getter]
+    fn name(&self) -> String {
+        TireModel::name(&self.mf)
+    }
+
+    /// A coefficient by its key (SI), e.g. "FNOMIN", "PDY1".
+    fn param(&self, key: &str) -> PyResult<f64> {
+        self.mf
+            .params
+            .get(&key.to_ascii_uppercase())
+            .ok_or_else(|| err(format!("no coefficient {key}")))
+    }
+
+    /// The property file's text (MF 6.1/6.2, SI); written to `path` atomically when given.
+    #[pyo3(signature = (path=None))]
+    fn to_tir(&self, path: Option<PathBuf>) -> PyResult<Option<String>> {
+        let text = self.mf.to_tir();
+        match path {
+            None => Ok(Some(text)),
+            Some(p) => {
+                let tmp = p.with_extension("tir.tmp");
+                std::fs::write(&tmp, &text).map_err(|e| err(format!("cannot write {}: {e}", tmp.display())))?;
+                std::fs::rename(&tmp, &p).map_err(|e| err(format!("cannot write {}: {e}", p.display())))?;
+                Ok(None)
+            }
+        }
+    }
+
+    /// `kingpin tir check` as (usable, [(severity, message), ...]).
+    fn check(&self) -> (bool, Vec<(String, String)>) {
+        let r = kingpin_mf::check::check(&self.mf);
+        (
+            r.usable(),
+            r.findings
+                .iter()
+                .map(|f| (format!("{:?}", f.severity), f.message.clone()))
+                .collect(),
+        )
+    }
+
+    /// Evaluate on contiguous, equal-length float64 vectors (the Python layer broadcasts);
+    /// `vx` and `p` NaN where the file's LONGVL / nominal pressure is meant. `use_mode` is
+    /// MFeval's (111, 121, 211, ...), None for the CLI's default; `pure` drops the combined-slip
+    /// weighting. Returns the 30 outputs by the CLI's column names. The GIL is released while
+    /// the points are evaluated in parallel.
+    #[pyo3(signature = (fz, kappa, alpha, gamma, phit, vx, p, use_mode=None, pure=false))]
+    #[allow(clippy::too_many_arguments)]
+    fn eval_flat<'py>(
+        &self,
+        py: Python<'py>,
+        fz: PyReadonlyArray1<'py, f64>,
+        kappa: PyReadonlyArray1<'py, f64>,
+        alpha: PyReadonlyArray1<'py, f64>,
+        gamma: PyReadonlyArray1<'py, f64>,
+        phit: PyReadonlyArray1<'py, f64>,
+        vx: PyReadonlyArray1<'py, f64>,
+        p: PyReadonlyArray1<'py, f64>,
+        use_mode: Option<i64>,
+        pure: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let mut opts = match use_mode {
+            Some(m) => MfOptions::from_use_mode(m).map_err(err)?,
+            None => MfOptions::default(),
+        };
+        if pure {
+            opts.combined = false;
+        }
+        let cols = [&fz, &kappa, &alpha, &gamma, &phit, &vx, &p].map(|a| a.as_slice());
+        let mut ins: Vec<&[f64]> = Vec::with_capacity(7);
+        for c in cols {
+            ins.push(c.map_err(|_| err("inputs must be contiguous float64 arrays"))?);
+        }
+        let n = ins[0].len();
+        if ins.iter().any(|c| c.len() != n) {
+            return Err(err("inputs must have the same length"));
+        }
+        let (vx0, p0) = (self.mf.params.LONGVL, 0.0);
+        let mf = &self.mf;
+        let result: Result<Vec<Vec<f64>>, String> = py.allow_threads(|| {
+            let mut outs: Vec<Vec<f64>> = (0..30).map(|_| vec![0.0; n]).collect();
+            // each column cut into the same chunks, the chunks handed out in parallel
+            let mut chunks: Vec<Vec<&mut [f64]>> = (0..n.div_ceil(CHUNK)).map(|_| Vec::with_capacity(30)).collect();
+            for col in outs.iter_mut() {
+                for (k, c) in col.chunks_mut(CHUNK).enumerate() {
+                    chunks[k].push(c);
+                }
+            }
+            chunks.into_par_iter().enumerate().try_for_each(|(k, mut cols)| {
+                let start = k * CHUNK;
+                let len = cols.first().map_or(0, |c| c.len());
+                let pts: Vec<OperatingPoint> = (start..start + len)
+                    .map(|i| OperatingPoint {
+                        fz: ins[0][i],
+                        kappa: ins[1][i],
+                        alpha: ins[2][i],
+                        gamma: ins[3][i],
+                        phit: ins[4][i],
+                        vx: if ins[5][i].is_nan() { vx0 } else { ins[5][i] },
+                        p: if ins[6][i].is_nan() { p0 } else { ins[6][i] },
+                    })
+                    .collect();
+                let mut out = vec![TireOutput::default(); len];
+                mf.evaluate_batch_serial(&pts, &opts, &mut out).map_err(|e| {
+                    // the library names the 1-based row within this chunk: make it the row of
+                    // the flattened input, as the CLI names the row of its table
+                    match e {
+                        kingpin_mf::EvalError::NonFinite { row, field, value } => kingpin_mf::EvalError::NonFinite {
+                            row: row + start,
+                            field,
+                            value,
+                        }
+                        .to_string(),
+                    }
+                })?;
+                for (j, o) in out.iter().enumerate() {
+                    for (c, v) in cols.iter_mut().zip(o.to_array()) {
+                        c[j] = v;
+                    }
+                }
+                Ok::<(), String>(())
+            })?;
+            Ok(outs)
+        });
+        let outs = result.map_err(err)?;
+        let d = PyDict::new(py);
+        for (name, col) in OUTPUT_NAMES.iter().zip(outs) {
+            d.set_item(*name, PyArray1::from_vec(py, col))?;
+        }
+        Ok(d)
+    }
+
+    /// The tyre characteristics (as `kingpin analyze --json`'s), as a JSON text.
+    #[pyo3(signature = (loads=None, pressure=0.0, inclination=0.0, speed=None, alpha_max=None, kappa_max=None, points=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn characteristics_json(
+        &self,
+        py: Python<'_>,
+        loads: Option<Vec<f64>>,
+        pressure: f64,
+        inclination: f64,
+        speed: Option<f64>,
+        alpha_max: Option<f64>,
+        kappa_max: Option<f64>,
+        points: Option<usize>,
+    ) -> PyResult<String> {
+        let mut spec = kingpin_tire::characteristics::Spec::for_model(&self.mf);
+        if let Some(l) = loads {
+            spec.loads = l;
+        }
+        spec.pressure = pressure;
+        spec.inclination = inclination;
+        if let Some(v) = speed {
+            spec.speed = v;
+        }
+        if let Some(a) = alpha_max {
+            spec.alpha_max = a;
+        }
+        if let Some(k) = kappa_max {
+            spec.kappa_max = k;
+        }
+        if let Some(n) = points {
+            spec.points = n;
+        }
+        let mf = &self.mf;
+        let c = py
+            .allow_threads(|| kingpin_tire::characteristics::characteristics(mf, &spec))
+            .map_err(err)?;
+        serde_json::to_string(&c).map_err(err)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("Tire({})", TireModel::name(&self.mf))
+    }
+}
+
+/// Read test data (TTC .dat/.mat, TYDEX .tdx, CSV): (channels {name: array (SI, ISO-W)},
+/// units {name: unit}, signals {name: signal}, meta JSON, segments JSON).
+#[pyfunction]
+#[pyo3(signature = (path, convention=None))]
+#[allow(clippy::type_complexity)]
+fn read_run<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    convention: Option<&str>,
+) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyDict>, Bound<'py, PyDict>, String, String)> {
+    let conv = match convention {
+        Some(c) => Some(c.parse::<kingpin_tire::axes::Convention>().map_err(err)?),
+        None => None,
+    };
+    let (run, seg) = py
+        .allow_threads(|| {
+            let run = kingpin_data::io::read(&path, conv, None)?;
+            let seg = kingpin_data::segment::segment(&run, &kingpin_data::segment::SegmentOptions::default());
+            Ok::<_, kingpin_data::DataError>((run, seg))
+        })
+        .map_err(err)?;
+    let (channels, units, signals) = (PyDict::new(py), PyDict::new(py), PyDict::new(py));
+    for c in &run.channels {
+        channels.set_item(&c.name, PyArray1::from_slice(py, &c.values))?;
+        units.set_item(&c.name, c.unit.to_string())?;
+        if let Some(s) = c.signal {
+            signals.set_item(&c.name, format!("{s:?}"))?;
+        }
+    }
+    let meta = serde_json::json!({
+        "title": run.meta.title,
+        "path": run.meta.path,
+        "format": run.meta.format.map(|f| format!("{f:?}")),
+        "convention": format!("{:?}", run.meta.convention),
+        "info": run.meta.info,
+        "samples": run.len(),
+        "duration_s": run.duration(),
+    });
+    Ok((
+        channels,
+        units,
+        signals,
+        meta.to_string(),
+        serde_json::to_string(&seg).map_err(err)?,
+    ))
+}
+
+/// The staged Magic Formula fit of test-data files (as `kingpin fit`): (tyre, report JSON).
+#[pyfunction]
+#[pyo3(signature = (paths, model="mf61", stages=Vec::new(), template=None, unloaded_radius=None, nominal_load=None, nominal_pressure=None, holdout=None, seed=0, starts=None, include_warmup=false))]
+#[allow(clippy::too_many_arguments)]
+fn fit_files(
+    py: Python<'_>,
+    paths: Vec<PathBuf>,
+    model: &str,
+    stages: Vec<String>,
+    template: Option<Tire>,
+    unloaded_radius: Option<f64>,
+    nominal_load: Option<f64>,
+    nominal_pressure: Option<f64>,
+    holdout: Option<usize>,
+    seed: u64,
+    starts: Option<usize>,
+    include_warmup: bool,
+) -> PyResult<(Tire, String)> {
+    let fittyp = match model.to_ascii_lowercase().as_str() {
+        "mf61" => 61,
+        "mf62" => 62,
+        "mf52" => 6,
+        m => return Err(err(format!("model {m:?}: one of mf61, mf62, mf52"))),
+    };
+    let template_given = template.is_some();
+    let template = match template {
+        Some(t) => t.mf,
+        None => MagicFormula::from_tir_str(&format!("[MODEL]\nFITTYP = {fittyp}\n")).map_err(err)?,
+    };
+    for (name, v) in [
+        ("nominal_load", nominal_load),
+        ("nominal_pressure", nominal_pressure),
+        ("unloaded_radius", unloaded_radius),
+    ] {
+        if let Some(x) = v {
+            if !(x.is_finite() && x > 0.0) {
+                return Err(err(format!("{name} must be positive, got {x}")));
+            }
+        }
+    }
+    if holdout.is_some_and(|k| k < 2) {
+        return Err(err("holdout K needs K >= 2 (every K-th sweep is held out)"));
+    }
+    let o = kingpin_fit::staged::StagedOptions {
+        stages,
+        unloaded_radius,
+        template_given,
+        nominal_load,
+        nominal_pressure,
+        holdout,
+        seed,
+        starts: starts.unwrap_or(kingpin_fit::mf::DEFAULT_STARTS),
+    };
+    let (tire, report) = py.allow_threads(|| -> Result<(Tire, String), String> {
+        let mut runs = Vec::new();
+        for p in &paths {
+            let run = kingpin_data::io::read(p, None, None).map_err(|e| e.to_string())?;
+            let mut seg = kingpin_data::segment::segment(&run, &kingpin_data::segment::SegmentOptions::default());
+            if include_warmup {
+                for s in &mut seg.segments {
+                    if s.kind == kingpin_data::segment::Kind::Warmup {
+                        s.kind = kingpin_data::segment::Kind::Sweep;
+                    }
+                }
+            }
+            runs.push((p.display().to_string(), run, seg));
+        }
+        let named: Vec<_> = runs.iter().map(|(n, r, s)| (n.clone(), r, s)).collect();
+        let mut warnings = Vec::new();
+        let mut on = |e: kingpin_fit::staged::Event| {
+            if let kingpin_fit::staged::Event::Warning(w) = e {
+                warnings.push(w);
+            }
+        };
+        let fit = kingpin_fit::staged::fit_runs(&named, &template, &o, &mut on).map_err(|e| e.to_string())?;
+        let check = kingpin_mf::check::check(&fit.model);
+        let report = serde_json::json!({
+            "usable": check.usable(),
+            "warnings": warnings,
+            "stages": fit.families.iter().flat_map(|f| { let file = runs[f.run].0.clone(); f.fit.stages.iter().map(move |s| serde_json::json!({"file": file, "family": f.name, "report": s})) }).collect::<Vec<_>>(),
+            "conditions": fit.families.iter().map(|f| serde_json::json!({"file": runs[f.run].0, "family": f.name, "conditions": f.fit.conditions, "holdout_conditions": f.fit.holdout_conditions})).collect::<Vec<_>>(),
+        });
+        Ok((Tire { mf: fit.model }, report.to_string()))
+    })
+    .map_err(err)?;
+    Ok((tire, report))
+}
+
+/// For the benchmark script: seconds the Rust batch API (`MagicFormula::evaluate_batch`, all
+/// threads, outputs into a `Vec<TireOutput>`) takes for the points (fz, kappa, alpha) at zero
+/// inclination and turn slip, LONGVL, nominal pressure, default options.
+#[pyfunction]
+fn bench_batch(
+    py: Python<'_>,
+    tire: &Tire,
+    fz: PyReadonlyArray1<'_, f64>,
+    kappa: PyReadonlyArray1<'_, f64>,
+    alpha: PyReadonlyArray1<'_, f64>,
+) -> PyResult<f64> {
+    let (fz, kappa, alpha) = (
+        fz.as_slice().map_err(err)?,
+        kappa.as_slice().map_err(err)?,
+        alpha.as_slice().map_err(err)?,
+    );
+    let vx = tire.mf.params.LONGVL;
+    let pts: Vec<OperatingPoint> = (0..fz.len())
+        .map(|i| OperatingPoint {
+            fz: fz[i],
+            kappa: kappa[i],
+            alpha: alpha[i],
+            gamma: 0.0,
+            phit: 0.0,
+            vx,
+            p: 0.0,
+        })
+        .collect();
+    let mf = &tire.mf;
+    py.allow_threads(|| {
+        let mut out = vec![TireOutput::default(); pts.len()];
+        let t0 = std::time::Instant::now();
+        mf.evaluate_batch(&pts, &MfOptions::default(), &mut out)
+            .map_err(|e| e.to_string())?;
+        Ok::<f64, String>(t0.elapsed().as_secs_f64())
+    })
+    .map_err(err)
+}
+
+/// The 30 output names, in MFeval's order.
+#[pyfunction]
+fn output_names() -> Vec<&'static str> {
+    OUTPUT_NAMES.to_vec()
+}
+
+#[pymodule]
+fn _kingpin(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Tire>()?;
+    m.add_function(wrap_pyfunction!(read_run, m)?)?;
+    m.add_function(wrap_pyfunction!(fit_files, m)?)?;
+    m.add_function(wrap_pyfunction!(output_names, m)?)?;
+    m.add_function(wrap_pyfunction!(bench_batch, m)?)?;
+    m.add("KingpinError", m.py().get_type::<KingpinError>())?;
+    Ok(())
+}
