@@ -223,8 +223,11 @@ struct Contact {
     fy: f64,
     mz: f64,
     adhesion: f64,
-    /// d(Mz)/d(sigma_y) at constant friction (for the carcass-twist Newton step).
+    /// d(Mz)/d(sigma_y), friction law included (for the carcass-twist Newton step).
     dmz_dsy: f64,
+    /// d(Fx)/d(sigma_y) and d(Fy)/d(sigma_y), for the final linear correction.
+    dfx_dsy: f64,
+    dfy_dsy: f64,
 }
 
 impl BrushTyre {
@@ -323,9 +326,8 @@ impl BrushTyre {
     /// The tread elements' forces at the theoretical slips (sx, sy), friction `mu`, ramp
     /// fraction `e`; `dmu` is d(ln mu)/d(sigma_y), for the derivative of the friction limit.
     #[allow(clippy::too_many_arguments)]
-    fn contact(&self, fz: f64, a: f64, e: f64, mu: f64, dmu: f64, sx: f64, sy: f64) -> Contact {
+    fn contact(&self, n: usize, fz: f64, a: f64, e: f64, mu: f64, dmu: f64, sx: f64, sy: f64) -> Contact {
         let q = &self.p;
-        let n = q.elements;
         let dx = 2.0 * a / n as f64;
         let (cx, cy) = (q.tread_longitudinal_stiffness_n_per_m2, q.tread_lateral_stiffness_n_per_m2);
         // the friction limit per unit length, mu q_z(x), as a function of xi = x / a: the
@@ -340,7 +342,8 @@ impl BrushTyre {
         // and the stress's derivatives with respect to sigma_y
         let dstep = cy * dx;
         let (mut dtx, mut dty) = (0.0, 0.5 * dstep);
-        let (mut sum_x, mut sum_y, mut sum_m, mut sum_dm, mut stuck) = (0.0, 0.0, 0.0, 0.0, 0usize);
+        let (mut sum_x, mut sum_y, mut sum_m, mut stuck) = (0.0, 0.0, 0.0, 0usize);
+        let (mut sum_dx, mut sum_dy, mut sum_dm) = (0.0, 0.0, 0.0);
         let mut xi = 1.0 + 0.5 * dxi;
         for i in 0..n {
             xi -= dxi;
@@ -364,6 +367,7 @@ impl BrushTyre {
                 }
                 sum_y += ty;
                 sum_m += xi * ty;
+                sum_dy += dty;
                 sum_dm += xi * dty;
                 continue;
             }
@@ -384,6 +388,8 @@ impl BrushTyre {
             sum_x += tx;
             sum_y += ty;
             sum_m += xi * ty;
+            sum_dx += dtx;
+            sum_dy += dty;
             sum_dm += xi * dty;
         }
         // the moment of the stress, linear across an adhering element (slope -c_py sigma_y):
@@ -395,6 +401,8 @@ impl BrushTyre {
             mz: -(sum_m * a * dx + correction),
             adhesion: stuck as f64 / n as f64,
             dmz_dsy: -(sum_dm * a * dx - cy * dx * dx * dx / 12.0 * stuck as f64),
+            dfx_dsy: sum_dx * dx,
+            dfy_dsy: -sum_dy * dx,
         }
     }
 
@@ -424,7 +432,7 @@ impl BrushTyre {
                 (op.kappa.signum() * 1e9, 0.0)
             }
         };
-        let solve = |alpha: f64| -> (Contact, f64) {
+        let solve = |alpha: f64, n: usize| -> (Contact, f64) {
             let (sx, sy) = slips(alpha);
             let vs = op.vx.abs() * (sx * sx + sy * sy).sqrt();
             let mu = q.friction * pressure_factor / (1.0 + q.friction_speed_decay_s_per_m * vs);
@@ -436,6 +444,8 @@ impl BrushTyre {
                         mz: 0.0,
                         adhesion: 1.0,
                         dmz_dsy: 0.0,
+                        dfx_dsy: 0.0,
+                        dfy_dsy: 0.0,
                     },
                     mu,
                 );
@@ -447,30 +457,48 @@ impl BrushTyre {
             } else {
                 0.0
             };
-            (self.contact(fz, a, ramp, mu, dmu, sx, sy), mu)
+            (self.contact(n, fz, a, ramp, mu, dmu, sx, sy), mu)
         };
-        // the carcass twists under Mz: g(alpha_e) = alpha_e - alpha + Mz(alpha_e) / c_psi = 0,
-        // Newton from the small-slip solution alpha / (1 + C (a/3) / c_psi) (exact in adhesion)
-        // with the elements' own d(Mz)/d(sigma_y) (friction law included): two or three element
-        // passes to 1e-9 rad (Fy to about 1e-8)
+        // the carcass twists under Mz: g(alpha_e) = alpha_e - alpha + Mz(alpha_e) / c_psi = 0.
+        // Newton from the small-slip solution alpha / (1 + C (a/3) / c_psi) (exact in
+        // adhesion) with the elements' own d(Mz)/d(sigma_y) (friction law included), first on a
+        // quarter of the elements (to 1e-7 rad of that contact), then one pass on all of them
+        // whose Newton step (of the order of the coarse contact's discretisation error, 1e-5
+        // rad) is applied to the forces to first order: the remainder is of the order of
+        // (step / alpha)^2, below 1e-7 of the forces. A step above 2e-5 rad goes on with full
+        // passes.
+        let n = q.elements;
         let (mut alpha_e, c, mu) = match q.carcass_torsional_stiffness_nm_per_rad {
             None => {
-                let (c, mu) = solve(op.alpha);
+                let (c, mu) = solve(op.alpha, n);
                 (op.alpha, c, mu)
             }
             Some(k_psi) => {
                 let c0 = 2.0 * q.tread_lateral_stiffness_n_per_m2 * a * a;
+                let dsy = |x: f64| if one_k.abs() > 1e-9 { (1.0 + x.tan().powi(2)) / one_k } else { 0.0 };
                 let mut x = op.alpha / (1.0 + c0 * a / (3.0 * k_psi));
-                let (mut c, mut mu) = solve(x);
+                let coarse = (n / 4).max(16).min(n);
                 for _ in 0..20 {
+                    let (c, _) = solve(x, coarse);
                     let g = x - op.alpha + c.mz / k_psi;
-                    if g.abs() <= 1e-9 {
+                    x -= g / (1.0 + c.dmz_dsy * dsy(x) / k_psi);
+                    if g.abs() <= 1e-7 {
                         break;
                     }
-                    let dsy = if one_k.abs() > 1e-9 { (1.0 + x.tan().powi(2)) / one_k } else { 0.0 };
-                    let dg = 1.0 + c.dmz_dsy * dsy / k_psi;
-                    x -= g / dg;
-                    (c, mu) = solve(x);
+                }
+                let (mut c, mut mu) = solve(x, n);
+                for _ in 0..20 {
+                    let ds = dsy(x);
+                    let step = -(x - op.alpha + c.mz / k_psi) / (1.0 + c.dmz_dsy * ds / k_psi);
+                    if step.abs() <= 2e-5 {
+                        c.fx += c.dfx_dsy * ds * step;
+                        c.fy += c.dfy_dsy * ds * step;
+                        c.mz += c.dmz_dsy * ds * step;
+                        x += step;
+                        break;
+                    }
+                    x += step;
+                    (c, mu) = solve(x, n);
                 }
                 (x, c, mu)
             }
@@ -717,6 +745,42 @@ mod tests {
         let big = t.state(&op(fz, 4f64.to_radians()));
         assert!((big.mx - fz * big.fy / c_cy).abs() < 1e-9 * big.mx.abs() && big.mx < 0.0);
         assert!(big.effective_alpha < 4f64.to_radians());
+        // the twist's fast solution (coarse Newton, one full pass, a first-order correction)
+        // against a brute-force one: bisection on g with the rigid carcass's full contact
+        let mut rigid = t.clone();
+        rigid.p.carcass_torsional_stiffness_nm_per_rad = None;
+        rigid.p.carcass_lateral_stiffness_n_per_m = None;
+        for (deg, kappa) in [(0.5, 0.0), (2.0, 0.0), (4.0, -0.03), (7.0, 0.05), (12.0, 0.0)] {
+            let o = OperatingPoint {
+                kappa,
+                vx: 20.0,
+                ..op(fz, f64::to_radians(deg))
+            };
+            let g = |x: f64| x - o.alpha + rigid.state(&OperatingPoint { alpha: x, ..o }).mz / k_psi;
+            let (mut lo, mut hi) = (0.0, o.alpha);
+            for _ in 0..100 {
+                let mid = 0.5 * (lo + hi);
+                if g(mid) > 0.0 {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            let want = rigid.state(&OperatingPoint {
+                alpha: 0.5 * (lo + hi),
+                ..o
+            });
+            let got = t.state(&o);
+            let peak = 0.8 * fz;
+            assert!((got.fy - want.fy).abs() < 1e-7 * peak, "{deg}: Fy {} vs {}", got.fy, want.fy);
+            assert!((got.fx - want.fx).abs() < 1e-7 * peak, "{deg}: Fx {} vs {}", got.fx, want.fx);
+            let mz_contact = got.mz + got.lateral_shift * got.fx;
+            assert!(
+                (mz_contact - want.mz).abs() < 1e-7 * peak * a,
+                "{deg}: Mz {mz_contact} vs {}",
+                want.mz
+            );
+        }
         // the twist is solved: alpha_e = alpha - Mz_contact / c_psi (Mz without the v Fx arm)
         for (deg, kappa) in [(1.0, 0.0), (4.0, 0.0), (8.0, 0.0), (4.0, -0.03)] {
             let o = OperatingPoint {
