@@ -138,7 +138,7 @@ pub fn peak_lateral(tyre: &dyn TireModel, fz: f64, inclination: f64, speed: f64)
 
 /// The peak steady-state lateral acceleration by seed 001's iteration: loads from (1)-(4) at
 /// the current Ay, each front wheel's peak lateral force at its load and inclination from the
-/// tyre model, Ay = (Fy_outer + Fy_inner) / (rho m) (5), until Ay changes by less than 1e-9
+/// tyre model, Ay = (Fy_outer + Fy_inner) / (rho m) (5), until Ay changes by less than 1e-7
 /// relative. Returns (Ay, loads, peak forces (outer, inner)).
 pub fn peak_ay_seed(
     c: &Chassis,
@@ -153,7 +153,7 @@ pub fn peak_ay_seed(
         let l = seed(c, h, ay);
         let (fo, fi) = (fy_peak(l.outer)?, fy_peak(l.inner.max(0.0))?);
         let next = (fo + fi) / (c.front_fraction * c.mass); // (5)
-        if (next - ay).abs() <= 1e-9 * next.abs() {
+        if (next - ay).abs() <= 1e-7 * next.abs() {
             return Ok((next, seed(c, h, next), (fo, fi)));
         }
         ay = next;
@@ -189,7 +189,7 @@ pub fn peak_ay_milliken(c: &Chassis, tyre: &dyn TireModel, inclination: f64, spe
         let cf = (fy_peak(f.outer)? + fy_peak(f.inner.max(0.0))?) / (c.front_fraction * c.mass);
         let cr = (fy_peak(r.outer)? + fy_peak(r.inner.max(0.0))?) / ((1.0 - c.front_fraction) * c.mass);
         let next = cf.min(cr);
-        if (next - ay).abs() <= 1e-9 * next.abs() {
+        if (next - ay).abs() <= 1e-7 * next.abs() {
             let (f, r, _) = milliken(c, next);
             return Ok(PeakAy {
                 ay: next,
