@@ -367,25 +367,23 @@ fn fit_writes_a_usable_tir_from_virtual_data() {
     // held-out validation, the user's nominal load, a seed
     let out2 = dir.join("fit2.tir").display().to_string();
     let json2 = dir.join("fit2.json").display().to_string();
-    kingpin()
-        .args([
-            "fit",
-            &corner,
-            "-o",
-            &out2,
-            "--stages",
-            "fy0",
-            "--holdout",
-            "3",
-            "--seed",
-            "5",
-            "--nominal-load",
-            "6000",
-            "--json",
-            &json2,
-        ])
-        .assert()
-        .success();
+    let held_fit = |out: &str| {
+        vec![
+            "fit".to_string(),
+            corner.clone(),
+            "-o".into(),
+            out.to_string(),
+            "--stages".into(),
+            "fy0".into(),
+            "--holdout".into(),
+            "3".into(),
+            "--seed".into(),
+            "5".into(),
+            "--nominal-load".into(),
+            "6000".into(),
+        ]
+    };
+    kingpin().args(held_fit(&out2)).args(["--json", &json2]).assert().success();
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json2).expect("json")).expect("parse");
     let last = &v["stages"].as_array().expect("stages").last().expect("stage")["report"];
     assert!(last["holdout_samples"].as_u64().expect("n") > 0, "{last}");
@@ -403,23 +401,7 @@ fn fit_writes_a_usable_tir_from_virtual_data() {
         .any(|l| l.starts_with("FNOMIN") && l.contains("6000")));
     // deterministic: the same inputs and seed give the same file, byte for byte
     let out3 = dir.join("fit3.tir").display().to_string();
-    kingpin()
-        .args([
-            "fit",
-            &corner,
-            "-o",
-            &out3,
-            "--stages",
-            "fy0",
-            "--holdout",
-            "3",
-            "--seed",
-            "5",
-            "--nominal-load",
-            "6000",
-        ])
-        .assert()
-        .success();
+    kingpin().args(held_fit(&out3)).assert().success();
     assert_eq!(
         std::fs::read(&out2).expect("fit2"),
         std::fs::read(&out3).expect("fit3"),

@@ -10,26 +10,28 @@ use kingpin_fit::mf::{fit_pure, pure_samples};
 use kingpin_fit::sweep::fit_sweeps;
 use kingpin_mf::{MfOptions, PureForce};
 
+/// Virtual runs of the truth: cornering at three loads and two cambers, drive/brake at the same
+/// and three slip angles.
+fn runs(truth: &kingpin_mf::MagicFormula) -> (common::Prepared, common::Prepared) {
+    let loads = vec![2500.0, 6752.0, 9000.0];
+    (
+        common::virtual_run(truth, &Protocol::cornering(loads.clone(), vec![260e3], vec![0.0, 0.05])),
+        common::virtual_run(
+            truth,
+            &Protocol::drive_brake(
+                loads,
+                vec![260e3],
+                vec![0.0, 0.05],
+                vec![0.0, -3f64.to_radians(), -6f64.to_radians()],
+            ),
+        ),
+    )
+}
+
 #[test]
 fn combined_fx_and_fy_stages_recover_the_truth() {
     let truth = common::mf61_sample();
-    let loads = vec![2500.0, 6752.0, 9000.0];
-    let corner = generate(&truth, &Protocol::cornering(loads.clone(), vec![260e3], vec![0.0, 0.05])).expect("run");
-    let brake = generate(
-        &truth,
-        &Protocol::drive_brake(
-            loads,
-            vec![260e3],
-            vec![0.0, 0.05],
-            vec![0.0, -3f64.to_radians(), -6f64.to_radians()],
-        ),
-    )
-    .expect("run");
-    let (sc, sb) = (
-        segment(&corner, &SegmentOptions::default()),
-        segment(&brake, &SegmentOptions::default()),
-    );
-    let (wc, wb) = (fit_sweeps(&corner, &sc, None, false), fit_sweeps(&brake, &sb, None, false));
+    let ((corner, sc, wc), (brake, sb, wb)) = runs(&truth);
     let template = common::template(0.3936);
     let fy0 = fit_pure(PureForce::Fy0, &corner, &sc, &wc, &template, true).expect("fy0");
     let fx0 = fit_pure(PureForce::Fx0, &brake, &sb, &wb, &fy0.model, false).expect("fx0");
@@ -91,17 +93,7 @@ fn my_stages_after_fx0_follow_the_truth() {
 #[test]
 fn combined_mz_stage_recovers_the_arm_of_fx() {
     let truth = common::mf61_sample();
-    let loads = vec![2500.0, 6752.0, 9000.0];
-    let (corner, sc, wc) = common::virtual_run(&truth, &Protocol::cornering(loads.clone(), vec![260e3], vec![0.0, 0.05]));
-    let (brake, sb, wb) = common::virtual_run(
-        &truth,
-        &Protocol::drive_brake(
-            loads,
-            vec![260e3],
-            vec![0.0, 0.05],
-            vec![0.0, -3f64.to_radians(), -6f64.to_radians()],
-        ),
-    );
+    let ((corner, sc, wc), (brake, sb, wb)) = runs(&truth);
     let template = common::template(0.3936);
     let fy0 = fit_pure(PureForce::Fy0, &corner, &sc, &wc, &template, true).expect("fy0");
     let mz0 = fit_pure(PureForce::Mz0, &corner, &sc, &wc, &fy0.model, false).expect("mz0");

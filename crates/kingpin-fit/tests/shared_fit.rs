@@ -4,10 +4,8 @@
 
 mod common;
 
-use kingpin_data::segment::{segment, SegmentOptions};
 use kingpin_data::ttc;
 use kingpin_fit::mf::{fit_fy0, lateral_samples};
-use kingpin_fit::sweep::fit_sweeps;
 use kingpin_mf::{MagicFormula, MfOptions, PureForce};
 use kingpin_tire::axes::Convention;
 use std::path::PathBuf;
@@ -104,18 +102,22 @@ fn synthetic_cornering_mz0_fit_is_within_three_percent_of_the_truth() {
     );
 }
 
+/// The truth and both synthetic runs, segmented, with their sweep curve fits.
+fn both_runs() -> (MagicFormula, common::Prepared, common::Prepared) {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/ttc-synthetic");
+    let truth = MagicFormula::from_file(dir.join("truth_fsae_10in.tir")).expect("truth");
+    let read = |f: &str| ttc::read_mat(dir.join(f), Convention::Sae).expect("mat");
+    (
+        truth,
+        common::prepare(read("synthetic_cornering.mat")),
+        common::prepare(read("synthetic_drivebrake.mat")),
+    )
+}
+
 #[test]
 fn synthetic_combined_fx_and_fy_fits_are_within_one_percent_of_the_truth() {
     use kingpin_fit::mf::{fit_pure, pure_samples};
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/ttc-synthetic");
-    let truth = MagicFormula::from_file(dir.join("truth_fsae_10in.tir")).expect("truth");
-    let corner = ttc::read_mat(dir.join("synthetic_cornering.mat"), Convention::Sae).expect("mat");
-    let brake = ttc::read_mat(dir.join("synthetic_drivebrake.mat"), Convention::Sae).expect("mat");
-    let (sc, sb) = (
-        segment(&corner, &SegmentOptions::default()),
-        segment(&brake, &SegmentOptions::default()),
-    );
-    let (wc, wb) = (fit_sweeps(&corner, &sc, None, false), fit_sweeps(&brake, &sb, None, false));
+    let (truth, (corner, sc, wc), (brake, sb, wb)) = both_runs();
     let template = common::template(0.2032);
     let fy0 = fit_pure(PureForce::Fy0, &corner, &sc, &wc, &template, true).expect("fy0");
     let fx0 = fit_pure(PureForce::Fx0, &brake, &sb, &wb, &fy0.model, false).expect("fx0");
@@ -156,15 +158,7 @@ fn synthetic_combined_fx_and_fy_fits_are_within_one_percent_of_the_truth() {
 #[test]
 fn synthetic_combined_mz_fit_is_within_three_percent_of_the_truth() {
     use kingpin_fit::mf::{fit_pure, pure_samples};
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/ttc-synthetic");
-    let truth = MagicFormula::from_file(dir.join("truth_fsae_10in.tir")).expect("truth");
-    let corner = ttc::read_mat(dir.join("synthetic_cornering.mat"), Convention::Sae).expect("mat");
-    let brake = ttc::read_mat(dir.join("synthetic_drivebrake.mat"), Convention::Sae).expect("mat");
-    let (sc, sb) = (
-        segment(&corner, &SegmentOptions::default()),
-        segment(&brake, &SegmentOptions::default()),
-    );
-    let (wc, wb) = (fit_sweeps(&corner, &sc, None, false), fit_sweeps(&brake, &sb, None, false));
+    let (truth, (corner, sc, wc), (brake, sb, wb)) = both_runs();
     let mut model = common::template(0.2032);
     let mut first = true;
     for (which, run, seg, sweeps) in [

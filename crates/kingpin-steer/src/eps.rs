@@ -318,19 +318,7 @@ pub fn eps_map(v: &Vehicle, tyre: &dyn TireModel, speeds: &[f64], angles: &[f64]
             let wheel = |st: &crate::kinematics::State, fz: f64, steer_rate: f64| -> Result<(KingpinMoment, [f64; 3]), KinematicsError> {
                 // the ISO-W slip angle: a wheel steered left of its path has alpha < 0
                 let alpha = -(st.steer - beta - lf * r / u);
-                let o = tyre
-                    .evaluate(&OperatingPoint {
-                        fz,
-                        kappa: 0.0,
-                        alpha,
-                        // ISO inclination: a positive rotation about x, the top towards -y; camber
-                        // is top-outboard positive on either side
-                        gamma: if st.wheel_centre[1] > 0.0 { -st.camber } else { st.camber },
-                        phit: 0.0,
-                        vx: u,
-                        p: 0.0,
-                    })
-                    .map_err(|e| KinematicsError::Geometry(e.to_string()))?;
+                let o = crate::manoeuvre::tyre_at(tyre, st, fz, alpha, u)?;
                 let km = crate::loads::wheel_moment(st, Vec3::new(o.fx, o.fy, o.fz), Vec3::new(o.mx, o.my, o.mz));
                 Ok((
                     km,

@@ -57,15 +57,21 @@ pub fn kingpin_moment(k: Vec3, g: Vec3, p: Vec3, f: Vec3, m: Vec3) -> KingpinMom
         part(Vec3::new(0.0, f.y, 0.0)),
         part(Vec3::new(0.0, 0.0, f.z)),
     );
-    let (mx, my, mz) = (k.x * m.x, k.y * m.y, k.z * m.z);
-    KingpinMoment {
-        total: fx + fy + fz + mx + my + mz,
-        fx,
-        fy,
-        fz,
-        mx,
-        my,
-        mz,
+    KingpinMoment::of_parts([fx, fy, fz], [k.x * m.x, k.y * m.y, k.z * m.z])
+}
+
+impl KingpinMoment {
+    /// The moment from its parts (force parts Fx, Fy, Fz; moment parts Mx, My, Mz).
+    fn of_parts([fx, fy, fz]: [f64; 3], [mx, my, mz]: [f64; 3]) -> KingpinMoment {
+        KingpinMoment {
+            total: fx + fy + fz + mx + my + mz,
+            fx,
+            fy,
+            fz,
+            mx,
+            my,
+            mz,
+        }
     }
 }
 
@@ -88,25 +94,18 @@ pub fn wheel_moment(st: &crate::kinematics::State, f_w: Vec3, m_w: Vec3) -> King
     let r = v(st.contact) - v(st.kingpin.ground_point);
     let force = |e: Vec3| k.dot(&r.cross(&wheel_to_vehicle(st.steer, e)));
     let moment = |e: Vec3| k.dot(&wheel_to_vehicle(st.steer, e));
-    let (fx, fy, fz) = (
-        force(Vec3::new(f_w.x, 0.0, 0.0)),
-        force(Vec3::new(0.0, f_w.y, 0.0)),
-        force(Vec3::new(0.0, 0.0, f_w.z)),
-    );
-    let (mx, my, mz) = (
-        moment(Vec3::new(m_w.x, 0.0, 0.0)),
-        moment(Vec3::new(0.0, m_w.y, 0.0)),
-        moment(Vec3::new(0.0, 0.0, m_w.z)),
-    );
-    KingpinMoment {
-        total: fx + fy + fz + mx + my + mz,
-        fx,
-        fy,
-        fz,
-        mx,
-        my,
-        mz,
-    }
+    KingpinMoment::of_parts(
+        [
+            force(Vec3::new(f_w.x, 0.0, 0.0)),
+            force(Vec3::new(0.0, f_w.y, 0.0)),
+            force(Vec3::new(0.0, 0.0, f_w.z)),
+        ],
+        [
+            moment(Vec3::new(m_w.x, 0.0, 0.0)),
+            moment(Vec3::new(0.0, m_w.y, 0.0)),
+            moment(Vec3::new(0.0, 0.0, m_w.z)),
+        ],
+    )
 }
 
 /// Seed 001 / Gillespie: caster moment Fy r tan(caster).

@@ -169,12 +169,15 @@ impl Corners {
     }
 }
 
-fn tyre_at(tyre: &dyn TireModel, st: &State, fz: f64, alpha: f64, u: f64) -> Result<TireOutput, KinematicsError> {
+/// The tyre's output at a solved corner position: load `fz`, ISO-W slip angle `alpha`, speed
+/// `u`, no slip ratio, the inclination from the position's camber.
+pub(crate) fn tyre_at(tyre: &dyn TireModel, st: &State, fz: f64, alpha: f64, u: f64) -> Result<TireOutput, KinematicsError> {
     tyre.evaluate(&OperatingPoint {
         fz,
         kappa: 0.0,
         alpha,
-        // ISO inclination from the camber (top outboard positive on either side)
+        // ISO inclination: a positive rotation about x, the top towards -y; camber is
+        // top-outboard positive on either side
         gamma: if st.wheel_centre[1] > 0.0 { -st.camber } else { st.camber },
         phit: 0.0,
         vx: u,
