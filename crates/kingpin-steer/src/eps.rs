@@ -350,17 +350,17 @@ pub fn eps_map(v: &Vehicle, tyre: &dyn TireModel, speeds: &[f64], angles: &[f64]
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn passenger() -> Vehicle {
+    pub(crate) fn passenger() -> Vehicle {
         let text =
             std::fs::read_to_string(std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/vehicles/passenger.toml"))
                 .expect("example");
         Vehicle::parse(&text, "passenger.toml").expect("vehicle")
     }
 
-    fn tyre() -> LinearTyre {
+    pub(crate) fn tyre() -> LinearTyre {
         LinearTyre {
             cornering_coefficient: 12.0,
             camber_coefficient: 0.0,

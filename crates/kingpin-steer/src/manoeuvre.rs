@@ -445,24 +445,8 @@ pub fn parking(v: &Vehicle, tyre: &dyn TireModel, angles: &[f64], mu: f64) -> Re
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::eps::tests::{passenger, tyre as linear};
     use crate::eps::LinearTyre;
-
-    fn passenger() -> Vehicle {
-        Vehicle::parse(include_str!("../../../examples/vehicles/passenger.toml"), "passenger.toml").expect("vehicle")
-    }
-
-    fn linear() -> LinearTyre {
-        LinearTyre {
-            cornering_coefficient: 12.0,
-            camber_coefficient: 0.0,
-            trail_zero: 0.03,
-            trail_zero_slip: 10f64.to_radians(),
-            rolling_resistance: 0.011,
-            friction: 1.0,
-            nominal_load: 4000.0,
-            radius: 0.3,
-        }
-    }
 
     /// The linear tyre with a contact patch (length 0.16 m, width 0.18 m), for parking.
     struct Patch(LinearTyre);
