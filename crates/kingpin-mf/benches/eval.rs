@@ -60,3 +60,31 @@ fn pure_slip_one_thread(b: divan::Bencher) {
         mf.evaluate_batch_serial(divan::black_box(&pts), &o, &mut out).expect("finite");
     });
 }
+
+/// The column (structure-of-arrays) API on the same points, all threads.
+#[divan::bench(sample_count = 20)]
+fn combined_columns_all_threads(b: divan::Bencher) {
+    let (mf, pts, _) = setup();
+    let o = MfOptions::default();
+    let cols: Vec<Vec<f64>> = (0..7)
+        .map(|k| {
+            pts.iter()
+                .map(|p| [p.fz, p.kappa, p.alpha, p.gamma, p.phit, p.vx, p.p][k])
+                .collect()
+        })
+        .collect();
+    let mut outs: Vec<Vec<f64>> = (0..30).map(|_| vec![0.0; POINTS]).collect();
+    b.counter(divan::counter::ItemsCount::new(POINTS)).bench_local(|| {
+        let mut views: Vec<&mut [f64]> = outs.iter_mut().map(|v| v.as_mut_slice()).collect();
+        let inputs = [
+            &cols[0][..],
+            &cols[1][..],
+            &cols[2][..],
+            &cols[3][..],
+            &cols[4][..],
+            &cols[5][..],
+            &cols[6][..],
+        ];
+        mf.evaluate_columns(divan::black_box(inputs), &o, &mut views).expect("finite");
+    });
+}

@@ -447,6 +447,51 @@ impl MagicFormula {
         Ok(())
     }
 
+    /// Evaluate points given as columns (structure of arrays) into output columns: `inputs`
+    /// holds Fz, kappa, alpha, gamma, phit, Vx, P (SI, ISO-W; P 0 for INFLPRES), each of the same
+    /// length n; `out` holds the 30 outputs in [`kingpin_tire::OUTPUT_NAMES`] order, each of
+    /// length n (a programming error otherwise: panics). In parallel over chunks of points, no
+    /// allocation per point. The first non-finite
+    /// input is an error naming its 1-based row and column.
+    pub fn evaluate_columns(&self, inputs: [&[f64]; 7], opts: &MfOptions, out: &mut [&mut [f64]]) -> Result<(), EvalError> {
+        const CHUNK: usize = 2048;
+        let n = inputs[0].len();
+        assert!(
+            out.len() == 30 && inputs.iter().all(|c| c.len() == n) && out.iter().all(|c| c.len() == n),
+            "evaluate_columns: 7 input and 30 output columns of one length"
+        );
+        let point = |i: usize| OperatingPoint {
+            fz: inputs[0][i],
+            kappa: inputs[1][i],
+            alpha: inputs[2][i],
+            gamma: inputs[3][i],
+            phit: inputs[4][i],
+            vx: inputs[5][i],
+            p: inputs[6][i],
+        };
+        for i in 0..n {
+            check_finite(&point(i), i + 1)?;
+        }
+        // every output column cut into the same chunks; each chunk of points fills its pieces
+        let mut chunks: Vec<Vec<&mut [f64]>> = (0..n.div_ceil(CHUNK)).map(|_| Vec::with_capacity(30)).collect();
+        for col in out.iter_mut() {
+            for (k, piece) in col.chunks_mut(CHUNK).enumerate() {
+                chunks[k].push(piece);
+            }
+        }
+        chunks.into_par_iter().enumerate().for_each(|(k, mut pieces)| {
+            let start = k * CHUNK;
+            let len = pieces.first().map_or(0, |c| c.len());
+            for j in 0..len {
+                let o = solver::evaluate(&self.params, self.version, opts, &point(start + j));
+                for (c, v) in pieces.iter_mut().zip(o.to_array()) {
+                    c[j] = v;
+                }
+            }
+        });
+        Ok(())
+    }
+
     /// Like [`Self::evaluate_batch`] on one thread.
     pub fn evaluate_batch_serial(&self, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) -> Result<(), EvalError> {
         assert_eq!(inputs.len(), out.len(), "evaluate_batch_serial: inputs and out differ in length");

@@ -492,3 +492,51 @@ fn combined_mz_is_evaluate_with_exact_derivatives_of_the_arm_coefficients() {
         }
     }
 }
+
+/// The column (structure-of-arrays) API gives the batch API's outputs, column by column, and
+/// names a non-finite input by its row and column.
+#[test]
+fn columns_equal_the_batch_api() {
+    let mf = mf61();
+    let n = 5000;
+    let col = |f: &dyn Fn(usize) -> f64| (0..n).map(f).collect::<Vec<f64>>();
+    let fz = col(&|i| 1000.0 + 9000.0 * ((i * 37) % 101) as f64 / 100.0);
+    let kappa = col(&|i| -0.3 + 0.6 * ((i * 13) % 97) as f64 / 96.0);
+    let alpha = col(&|i| -0.3 + 0.6 * ((i * 7) % 89) as f64 / 88.0);
+    let gamma = col(&|i| 0.05 * ((i % 5) as f64 - 2.0) / 2.0);
+    let phit = col(&|_| 0.0);
+    let vx = col(&|i| 1.0 + (i % 30) as f64);
+    let p = col(&|i| if i % 3 == 0 { 0.0 } else { 2.2e5 });
+    let o = MfOptions::default();
+    let mut outs: Vec<Vec<f64>> = (0..30).map(|_| vec![0.0; n]).collect();
+    {
+        let mut views: Vec<&mut [f64]> = outs.iter_mut().map(|v| v.as_mut_slice()).collect();
+        mf.evaluate_columns([&fz, &kappa, &alpha, &gamma, &phit, &vx, &p], &o, &mut views)
+            .expect("finite");
+    }
+    let pts: Vec<OperatingPoint> = (0..n)
+        .map(|i| OperatingPoint {
+            fz: fz[i],
+            kappa: kappa[i],
+            alpha: alpha[i],
+            gamma: gamma[i],
+            phit: phit[i],
+            vx: vx[i],
+            p: p[i],
+        })
+        .collect();
+    let mut batch = vec![kingpin_tire::TireOutput::default(); n];
+    mf.evaluate_batch(&pts, &o, &mut batch).expect("finite");
+    for (i, b) in batch.iter().enumerate() {
+        for (c, v) in b.to_array().iter().enumerate() {
+            assert!(outs[c][i] == *v || (outs[c][i].is_nan() && v.is_nan()), "row {i} column {c}");
+        }
+    }
+    let mut bad = alpha.clone();
+    bad[4321] = f64::NAN;
+    let mut views: Vec<&mut [f64]> = outs.iter_mut().map(|v| v.as_mut_slice()).collect();
+    let e = mf
+        .evaluate_columns([&fz, &kappa, &bad, &gamma, &phit, &vx, &p], &o, &mut views)
+        .expect_err("NaN");
+    assert_eq!(e.to_string(), "row 4322, column alpha: NaN is not a finite number");
+}

@@ -16,7 +16,6 @@ use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use rayon::prelude::*;
 use std::path::PathBuf;
 
 pyo3::create_exception!(
@@ -36,9 +35,6 @@ fn err(e: impl std::fmt::Display) -> PyErr {
 struct Tire {
     mf: MagicFormula,
 }
-
-/// Points evaluated per parallel task.
-const CHUNK: usize = 4096;
 
 #[pymethods]
 impl Tire {
@@ -101,8 +97,9 @@ impl Tire {
         )
     }
 
-    /// Evaluate on contiguous, equal-length float64 vectors (the Python layer broadcasts);
-    /// `vx` and `p` NaN where the file's LONGVL / nominal pressure is meant. `use_mode` is
+    /// Evaluate on contiguous, equal-length float64 vectors (the Python layer broadcasts and
+    /// fills in LONGVL and P = 0 for the defaults) through the column API
+    /// (`MagicFormula::evaluate_columns`). `use_mode` is
     /// MFeval's (111, 121, 211, ...), None for the CLI's default; `pure` drops the combined-slip
     /// weighting. Returns the 30 outputs by the CLI's column names. The GIL is released while
     /// the points are evaluated in parallel.
@@ -137,54 +134,16 @@ impl Tire {
         if ins.iter().any(|c| c.len() != n) {
             return Err(err("inputs must have the same length"));
         }
-        let (vx0, p0) = (self.mf.params.LONGVL, 0.0);
+        let inputs: [&[f64]; 7] = [ins[0], ins[1], ins[2], ins[3], ins[4], ins[5], ins[6]];
         let mf = &self.mf;
-        let result: Result<Vec<Vec<f64>>, String> = py.allow_threads(|| {
-            let mut outs: Vec<Vec<f64>> = (0..30).map(|_| vec![0.0; n]).collect();
-            // each column cut into the same chunks, the chunks handed out in parallel
-            let mut chunks: Vec<Vec<&mut [f64]>> = (0..n.div_ceil(CHUNK)).map(|_| Vec::with_capacity(30)).collect();
-            for col in outs.iter_mut() {
-                for (k, c) in col.chunks_mut(CHUNK).enumerate() {
-                    chunks[k].push(c);
-                }
-            }
-            chunks.into_par_iter().enumerate().try_for_each(|(k, mut cols)| {
-                let start = k * CHUNK;
-                let len = cols.first().map_or(0, |c| c.len());
-                let pts: Vec<OperatingPoint> = (start..start + len)
-                    .map(|i| OperatingPoint {
-                        fz: ins[0][i],
-                        kappa: ins[1][i],
-                        alpha: ins[2][i],
-                        gamma: ins[3][i],
-                        phit: ins[4][i],
-                        vx: if ins[5][i].is_nan() { vx0 } else { ins[5][i] },
-                        p: if ins[6][i].is_nan() { p0 } else { ins[6][i] },
-                    })
-                    .collect();
-                let mut out = vec![TireOutput::default(); len];
-                mf.evaluate_batch_serial(&pts, &opts, &mut out).map_err(|e| {
-                    // the library names the 1-based row within this chunk: make it the row of
-                    // the flattened input, as the CLI names the row of its table
-                    match e {
-                        kingpin_mf::EvalError::NonFinite { row, field, value } => kingpin_mf::EvalError::NonFinite {
-                            row: row + start,
-                            field,
-                            value,
-                        }
-                        .to_string(),
-                    }
-                })?;
-                for (j, o) in out.iter().enumerate() {
-                    for (c, v) in cols.iter_mut().zip(o.to_array()) {
-                        c[j] = v;
-                    }
-                }
-                Ok::<(), String>(())
-            })?;
-            Ok(outs)
-        });
-        let outs = result.map_err(err)?;
+        let outs = py
+            .allow_threads(|| {
+                let mut outs: Vec<Vec<f64>> = (0..30).map(|_| vec![0.0; n]).collect();
+                let mut views: Vec<&mut [f64]> = outs.iter_mut().map(|v| v.as_mut_slice()).collect();
+                mf.evaluate_columns(inputs, &opts, &mut views)?;
+                Ok::<_, kingpin_mf::EvalError>(outs)
+            })
+            .map_err(err)?;
         let d = PyDict::new(py);
         for (name, col) in OUTPUT_NAMES.iter().zip(outs) {
             d.set_item(*name, PyArray1::from_vec(py, col))?;

@@ -93,8 +93,8 @@ class Tire:
             _f64("alpha", alpha),
             _f64("gamma", gamma),
             _f64("phit", phit),
-            _f64("Vx", np.nan if Vx is None else Vx),
-            _f64("P", np.nan if P is None else P),
+            _f64("Vx", self._t.param("LONGVL") if Vx is None else Vx),
+            _f64("P", 0.0 if P is None else P),
         ]
         try:
             b = np.broadcast_arrays(*ins)
