@@ -309,10 +309,7 @@ fn doe_runs_the_seed_design_and_fits_the_surface() {
         ),
     ] {
         let text = text.replace("../../tests", &root().join("tests").display().to_string());
-        std::fs::write(&bad, text).expect("write");
-        let o = kingpin().args(["doe", bad.to_str().expect("bad")]).assert().code(2);
-        let err = String::from_utf8_lossy(&o.get_output().stderr).to_string();
-        assert!(err.contains(msg) && err.contains("bad.toml"), "{msg}: {err}");
+        common::refuses("doe", &bad, &text, msg);
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -480,10 +477,7 @@ fn steer_reports_geometry_ackermann_transfer_and_toe_need() {
             "colour",
         ),
     ] {
-        std::fs::write(&bad, t).expect("write");
-        let o = kingpin().args(["steer", bad.to_str().expect("bad")]).assert().code(2);
-        let err = String::from_utf8_lossy(&o.get_output().stderr).to_string();
-        assert!(err.contains(msg) && err.contains("bad.toml"), "{msg}: {err}");
+        common::refuses("steer", &bad, &t, msg);
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

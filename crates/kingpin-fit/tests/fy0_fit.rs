@@ -9,15 +9,20 @@ use kingpin_data::synth::{generate, Protocol};
 use kingpin_fit::mf::{fit_fy0, lateral_samples};
 use kingpin_mf::{MfOptions, PureForce};
 
-#[test]
-fn staged_fy0_fit_recovers_the_truth() {
-    let truth = common::mf61_sample();
+/// The MF 6.1 sample's cornering run at four loads, three pressures and three cambers.
+fn full_cornering(truth: &kingpin_mf::MagicFormula) -> common::Prepared {
     let p = Protocol::cornering(
         vec![2000.0, 4000.0, 6752.0, 9000.0],
         vec![220e3, 260e3, 300e3],
         vec![0.0, 0.035, 0.07],
     );
-    let (run, seg, sweeps) = common::virtual_run(&truth, &p);
+    common::virtual_run(truth, &p)
+}
+
+#[test]
+fn staged_fy0_fit_recovers_the_truth() {
+    let truth = common::mf61_sample();
+    let (run, seg, sweeps) = full_cornering(&truth);
     let template = common::template(0.3936);
     let t0 = std::time::Instant::now();
     let fit = fit_fy0(&run, &seg, &sweeps, &template).expect("fit");
@@ -65,12 +70,7 @@ fn staged_fy0_fit_recovers_the_truth() {
 fn staged_mz0_fit_after_fy0_recovers_the_truth() {
     use kingpin_fit::mf::{fit_mz0, pure_samples};
     let truth = common::mf61_sample();
-    let p = Protocol::cornering(
-        vec![2000.0, 4000.0, 6752.0, 9000.0],
-        vec![220e3, 260e3, 300e3],
-        vec![0.0, 0.035, 0.07],
-    );
-    let (run, seg, sweeps) = common::virtual_run(&truth, &p);
+    let (run, seg, sweeps) = full_cornering(&truth);
     let template = common::template(0.3936);
     let fy = fit_fy0(&run, &seg, &sweeps, &template).expect("fy0 fit");
     let fit = fit_mz0(&run, &seg, &sweeps, &fy.model).expect("mz0 fit");
@@ -223,12 +223,7 @@ fn multistart_keeps_the_best_of_seeded_starts() {
 fn staged_mx_fit_after_fy0_follows_the_truth() {
     use kingpin_fit::mf::{fit_pure, pure_samples};
     let truth = common::mf61_sample();
-    let p = Protocol::cornering(
-        vec![2000.0, 4000.0, 6752.0, 9000.0],
-        vec![220e3, 260e3, 300e3],
-        vec![0.0, 0.035, 0.07],
-    );
-    let (run, seg, sweeps) = common::virtual_run(&truth, &p);
+    let (run, seg, sweeps) = full_cornering(&truth);
     let template = common::template(0.3936);
     let fy = fit_fy0(&run, &seg, &sweeps, &template).expect("fy0 fit");
     let fit = fit_pure(PureForce::Mx, &run, &seg, &sweeps, &fy.model, false).expect("mx fit");

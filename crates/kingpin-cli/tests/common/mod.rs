@@ -20,3 +20,13 @@ pub fn kingpin() -> Command {
     c.current_dir(root()).env("COLUMNS", "100").env_remove("TERM");
     c
 }
+
+/// Write `text` to `file`, run `kingpin <command> <file>`, expect exit code 2 and a message
+/// that names the file and contains `msg`.
+pub fn refuses(command: &str, file: &std::path::Path, text: &str, msg: &str) {
+    std::fs::write(file, text).expect("write");
+    let o = kingpin().args([command, file.to_str().expect("path")]).assert().code(2);
+    let err = String::from_utf8_lossy(&o.get_output().stderr).to_string();
+    let name = file.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    assert!(err.contains(msg) && err.contains(&name), "{msg}: {err}");
+}
