@@ -50,7 +50,11 @@ fn tolerance(col: &str) -> f64 {
 
 /// Largest error per column, relative with an absolute floor.
 fn compare(tir: &str, csv: &str, mode: i64) -> Vec<(String, f64, usize)> {
-    let mf = MagicFormula::from_file(fixtures().join("tir").join(tir)).expect("load tir");
+    compare_file(&fixtures().join("tir").join(tir), csv, mode)
+}
+
+fn compare_file(tir: &std::path::Path, csv: &str, mode: i64) -> Vec<(String, f64, usize)> {
+    let mf = MagicFormula::from_file(tir).expect("load tir");
     let opts = MfOptions::from_use_mode(mode).expect("mode");
     let case = read_csv(csv);
     let fnomin = mf.params.FNOMIN;
@@ -97,7 +101,10 @@ fn compare(tir: &str, csv: &str, mode: i64) -> Vec<(String, f64, usize)> {
 }
 
 fn assert_parity(tir: &str, csv: &str, mode: i64) {
-    let worst = compare(tir, csv, mode);
+    assert_worst(compare(tir, csv, mode), csv);
+}
+
+fn assert_worst(worst: Vec<(String, f64, usize)>, csv: &str) {
     let mut failures = Vec::new();
     for (col, err, line) in &worst {
         // 12 printed digits limit what can be shown equal.
@@ -120,8 +127,10 @@ macro_rules! parity {
         /// The MF 6.1 / 6.2 reference CSVs were made from property files whose coefficients differ
         /// from the .tir files shipped beside them (at Fz = FNOMIN, p = NOMPRES the CSV has
         /// mux = 1.1632 and Cx = 391219.8116 where the file gives PDX1 = 1.173695 and
-        /// LONGITUDINAL_STIFFNESS = 407611.8), so no correct engine can match them. Run with
-        /// `--ignored` once the reference is regenerated from the shipped files.
+        /// LONGITUDINAL_STIFFNESS = 407611.8), so no correct engine can match them: they were made
+        /// from MFeval 4.3.1's own samples (see `mf61_against_mfevals_own_sample`, which passes
+        /// for MF 6.1). Run with `--ignored` once the reference is regenerated from the shipped
+        /// files, or the samples are shipped.
         #[test]
         #[ignore = "reference CSV made from a different .tir than the one shipped (see doc comment)"]
         fn $name() {
@@ -162,3 +171,21 @@ parity!(
     "MagicFormula52_Parameters_mode211.csv",
     211
 );
+
+/// The MF 6.1 reference CSVs against the property file they were made from: MFeval 4.3.1's own
+/// sample `MagicFormula61_Parameters.tir` (PDX1 = 1.1632, LONGITUDINAL_STIFFNESS = 391219.8116,
+/// as the CSVs' mux and Cx show), which is not the Simscape-vendored MFeval 4.0 example shipped
+/// in tests/fixtures. It is not in the repository (no copy with a licence file was found); put
+/// it in a folder named by `KINGPIN_MFEVAL_SAMPLES` and run with `--ignored`. Measured with a
+/// copy found in a public repository: every column within 1.4e-10 in all four modes.
+#[test]
+#[ignore = "needs MFeval 4.3.1's sample file in $KINGPIN_MFEVAL_SAMPLES (see doc comment)"]
+fn mf61_against_mfevals_own_sample() {
+    let dir = std::env::var("KINGPIN_MFEVAL_SAMPLES")
+        .expect("KINGPIN_MFEVAL_SAMPLES: the folder with MFeval 4.3.1's MagicFormula61_Parameters.tir");
+    let tir = std::path::Path::new(&dir).join("MagicFormula61_Parameters.tir");
+    for mode in [111, 121, 112, 211] {
+        let csv = format!("MagicFormula61_Parameters_mode{mode}.csv");
+        assert_worst(compare_file(&tir, &csv, mode), &csv);
+    }
+}
