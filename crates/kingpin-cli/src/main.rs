@@ -1,6 +1,9 @@
 //! `kingpin`: from tyre test data to a steering design. This binary holds only argument
 //! parsing, file I/O at the boundary and rendering; the work is in the library crates.
 
+// The doc comments are clap's help texts: their unit brackets ([deg], [N]) are not links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
 use kingpin_mf::check::{check, Severity};

@@ -114,7 +114,7 @@ fn run_sections(x: &mut [f64], sections: &[Biquad]) {
     }
 }
 
-/// Zero-phase low-pass: Butterworth of `order` at `fc` [Hz], forward and backward, over an
+/// Zero-phase low-pass: Butterworth of `order` at `fc` \[Hz\], forward and backward, over an
 /// odd-reflected extension of three cutoff periods at each end.
 pub fn filtfilt_lowpass(x: &[f64], order: usize, fc: f64, fs: f64) -> Vec<f64> {
     let n = x.len();

@@ -8,27 +8,27 @@ use serde::Serialize;
 /// A physical signal Kingpin knows. Stored in SI units and ISO-W signs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 pub enum Signal {
-    /// Elapsed time [s].
+    /// Elapsed time \[s\].
     Time,
     /// Road (forward) speed [m/s].
     Speed,
     /// Wheel rotational speed (magnitude) [rad/s].
     WheelSpeed,
-    /// Slip angle [rad].
+    /// Slip angle \[rad\].
     SlipAngle,
-    /// Inclination angle [rad].
+    /// Inclination angle \[rad\].
     Inclination,
-    /// Loaded radius [m].
+    /// Loaded radius \[m\].
     LoadedRadius,
-    /// Effective rolling radius [m].
+    /// Effective rolling radius \[m\].
     EffectiveRadius,
-    /// Inflation pressure [Pa].
+    /// Inflation pressure \[Pa\].
     Pressure,
-    /// Longitudinal force [N].
+    /// Longitudinal force \[N\].
     Fx,
-    /// Lateral force [N].
+    /// Lateral force \[N\].
     Fy,
-    /// Vertical force, positive in compression [N].
+    /// Vertical force, positive in compression \[N\].
     Fz,
     /// Overturning moment [N m].
     Mx,
@@ -42,7 +42,7 @@ pub enum Signal {
     SlipRatioLoaded,
     /// Turn slip [1/m].
     TurnSlip,
-    /// A temperature [degC] (road, tread, ambient).
+    /// A temperature \[degC\] (road, tread, ambient).
     Temperature,
 }
 
@@ -208,7 +208,7 @@ impl Run {
         self.channels.iter().find(|c| c.name.eq_ignore_ascii_case(name))
     }
 
-    /// Duration from the time channel [s].
+    /// Duration from the time channel \[s\].
     pub fn duration(&self) -> Option<f64> {
         let t = self.signal(Signal::Time)?;
         Some(t.last()? - t.first()?)

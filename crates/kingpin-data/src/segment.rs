@@ -30,21 +30,21 @@ use serde::Serialize;
 /// Tolerances and thresholds.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SegmentOptions {
-    /// Load tolerance: the larger of this absolute value [N] ...
+    /// Load tolerance: the larger of this absolute value \[N\] ...
     pub load_abs_n: f64,
     /// ... and this fraction of the load.
     pub load_rel: f64,
-    /// Pressure tolerance [Pa].
+    /// Pressure tolerance \[Pa\].
     pub pressure_pa: f64,
-    /// Inclination tolerance [rad].
+    /// Inclination tolerance \[rad\].
     pub inclination_rad: f64,
     /// Speed tolerance [m/s].
     pub speed_mps: f64,
-    /// Smoothing window for the settled test [s].
+    /// Smoothing window for the settled test \[s\].
     pub window_s: f64,
-    /// Shortest segment kept [s].
+    /// Shortest segment kept \[s\].
     pub min_duration_s: f64,
-    /// Smallest slip-angle span of a sweep [rad].
+    /// Smallest slip-angle span of a sweep \[rad\].
     pub min_sa_span: f64,
     /// Smallest slip-ratio span of a sweep [-].
     pub min_sr_span: f64,
@@ -106,15 +106,15 @@ pub struct Segment {
     pub kind: Kind,
     /// Swept variable.
     pub swept: Swept,
-    /// Load level [N] (ISO-W, positive).
+    /// Load level \[N\] (ISO-W, positive).
     pub load_n: f64,
-    /// Pressure level [Pa].
+    /// Pressure level \[Pa\].
     pub pressure_pa: f64,
-    /// Inclination level [rad] (ISO-W).
+    /// Inclination level \[rad\] (ISO-W).
     pub inclination_rad: f64,
     /// Speed level [m/s].
     pub speed_mps: f64,
-    /// Median slip angle of a slip-ratio sweep [rad] (ISO-W), or median slip ratio of a slip-angle
+    /// Median slip angle of a slip-ratio sweep \[rad\] (ISO-W), or median slip ratio of a slip-angle
     /// sweep.
     pub fixed_slip: f64,
 }
@@ -122,11 +122,11 @@ pub struct Segment {
 /// Distinct levels of each condition.
 #[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct Levels {
-    /// Loads [N].
+    /// Loads \[N\].
     pub load_n: Vec<f64>,
-    /// Pressures [Pa].
+    /// Pressures \[Pa\].
     pub pressure_pa: Vec<f64>,
-    /// Inclinations [rad].
+    /// Inclinations \[rad\].
     pub inclination_rad: Vec<f64>,
     /// Speeds [m/s].
     pub speed_mps: Vec<f64>,

@@ -15,20 +15,20 @@ use kingpin_tire::{OperatingPoint, TireModel};
 /// The swept variable and its range.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Sweep {
-    /// Slip-angle sweep to +-`max` [rad] at `rate` [rad/s].
+    /// Slip-angle sweep to +-`max` \[rad\] at `rate` [rad/s].
     SlipAngle {
-        /// Amplitude [rad].
+        /// Amplitude \[rad\].
         max: f64,
         /// Rate [rad/s].
         rate: f64,
     },
-    /// Slip-ratio sweep to +-`max` at `rate` [1/s], at each fixed slip angle [rad].
+    /// Slip-ratio sweep to +-`max` at `rate` [1/s], at each fixed slip angle \[rad\].
     SlipRatio {
         /// Amplitude [-].
         max: f64,
         /// Rate [1/s].
         rate: f64,
-        /// Fixed slip angles [rad].
+        /// Fixed slip angles \[rad\].
         slip_angles: Vec<f64>,
     },
 }
@@ -36,19 +36,19 @@ pub enum Sweep {
 /// Noise model (standard deviations), seeded.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Noise {
-    /// Force noise, absolute [N] ...
+    /// Force noise, absolute \[N\] ...
     pub force_n: f64,
     /// ... plus relative [-].
     pub force_rel: f64,
     /// Moment noise [N m].
     pub moment_nm: f64,
-    /// Slip-angle measurement noise [rad].
+    /// Slip-angle measurement noise \[rad\].
     pub slip_angle_rad: f64,
-    /// Inclination noise [rad].
+    /// Inclination noise \[rad\].
     pub inclination_rad: f64,
-    /// Pressure noise [Pa].
+    /// Pressure noise \[Pa\].
     pub pressure_pa: f64,
-    /// Slow load wander amplitude [N].
+    /// Slow load wander amplitude \[N\].
     pub load_wander_n: f64,
     /// Seed.
     pub seed: u64,
@@ -88,21 +88,21 @@ impl Noise {
 pub struct Protocol {
     /// Swept variable.
     pub sweep: Sweep,
-    /// Loads [N], innermost loop.
+    /// Loads \[N\], innermost loop.
     pub loads_n: Vec<f64>,
-    /// Pressures [Pa], outermost loop.
+    /// Pressures \[Pa\], outermost loop.
     pub pressures_pa: Vec<f64>,
-    /// Inclinations [rad].
+    /// Inclinations \[rad\].
     pub inclinations_rad: Vec<f64>,
     /// Road speed [m/s].
     pub speed_mps: f64,
-    /// Sample rate [Hz].
+    /// Sample rate \[Hz\].
     pub sample_rate_hz: f64,
-    /// Settle time at the start of each setting [s].
+    /// Settle time at the start of each setting \[s\].
     pub settle_s: f64,
-    /// Time jump between settings [s] (0: continuous, with ramps).
+    /// Time jump between settings \[s\] (0: continuous, with ramps).
     pub gap_s: f64,
-    /// Ramp time between settings when `gap_s` is 0 [s].
+    /// Ramp time between settings when `gap_s` is 0 \[s\].
     pub transition_s: f64,
     /// Force scaling of each warm-up sweep (their number is the length).
     pub warmup_grip: Vec<f64>,

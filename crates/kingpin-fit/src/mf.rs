@@ -379,13 +379,13 @@ pub struct PureFit {
 /// for slip-ratio sweeps, slip angle).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ConditionQuality {
-    /// Load level [N].
+    /// Load level \[N\].
     pub load_n: f64,
-    /// Inclination [rad].
+    /// Inclination \[rad\].
     pub inclination_rad: f64,
-    /// Pressure [Pa].
+    /// Pressure \[Pa\].
     pub pressure_pa: f64,
-    /// The fixed slip of the sweeps (slip angle [rad] of slip-ratio sweeps; 0 otherwise).
+    /// The fixed slip of the sweeps (slip angle \[rad\] of slip-ratio sweeps; 0 otherwise).
     pub fixed_slip: f64,
     /// Samples.
     pub samples: usize,
@@ -586,9 +586,9 @@ pub fn fit_pure_holdout(
 pub struct FitOptions {
     /// Set FNOMIN, NOMPRES (and INFLPRES), LONGVL from the data's levels (medians), LFZO = 1.
     pub set_nominal: bool,
-    /// With `set_nominal`: this FNOMIN [N] instead of the median load level.
+    /// With `set_nominal`: this FNOMIN \[N\] instead of the median load level.
     pub nominal_load: Option<f64>,
-    /// With `set_nominal`: this NOMPRES [Pa] instead of the median pressure level.
+    /// With `set_nominal`: this NOMPRES \[Pa\] instead of the median pressure level.
     pub nominal_pressure: Option<f64>,
     /// Hold out one sweep in k (see [`fit_pure_holdout`]).
     pub holdout_every: Option<usize>,
@@ -970,7 +970,7 @@ pub fn fit_fy0(run: &Run, seg: &Segmentation, sweeps: &[SweepFit], template: &Ma
     fit_pure(PureForce::Fy0, run, seg, sweeps, template, true)
 }
 
-/// The unloaded radius R0 [m] the data implies: the loaded radius RL extrapolated to zero load by
+/// The unloaded radius R0 \[m\] the data implies: the loaded radius RL extrapolated to zero load by
 /// a least-squares line RL = R0 - Fz / Cz through the samples at small slip and inclination
 /// (|alpha| < 1 deg, |kappa| < 0.01, |gamma| < 0.5 deg). None without a loaded-radius channel, with
 /// fewer than 20 such samples, or when the line is not physical (R0 outside 0.1 .. 1.5 m or a

@@ -32,13 +32,13 @@ pub struct StagedOptions {
     /// Families to fit by name (see [`FAMILIES`]); empty: every family the data supports. A
     /// family asked for by name that the data cannot support is an error.
     pub stages: Vec<String>,
-    /// Unloaded radius R0 [m]; None: the template's if `template_given`, else from the data.
+    /// Unloaded radius R0 \[m\]; None: the template's if `template_given`, else from the data.
     pub unloaded_radius: Option<f64>,
     /// The template is the user's (its R0 and coefficients count).
     pub template_given: bool,
-    /// FNOMIN [N] instead of the median load level.
+    /// FNOMIN \[N\] instead of the median load level.
     pub nominal_load: Option<f64>,
-    /// NOMPRES [Pa] instead of the median pressure level.
+    /// NOMPRES \[Pa\] instead of the median pressure level.
     pub nominal_pressure: Option<f64>,
     /// Validate each family on held-out sweeps: a second fit leaves about one sweep in k out.
     pub holdout: Option<usize>,

@@ -15,17 +15,17 @@ pub struct SweepFit {
     pub kind: Kind,
     /// Swept variable (slip angle: y = Fy; slip ratio: y = Fx).
     pub swept: Swept,
-    /// Load level [N].
+    /// Load level \[N\].
     pub load_n: f64,
-    /// Pressure level [Pa].
+    /// Pressure level \[Pa\].
     pub pressure_pa: f64,
-    /// Inclination level [rad].
+    /// Inclination level \[rad\].
     pub inclination_rad: f64,
     /// The Magic Formula curve.
     pub magic: MagicCurve,
     /// The polynomial of the requested order, if asked for.
     pub poly: Option<Poly>,
-    /// dy/dx of the curve at zero slip: cornering stiffness [N/rad] or slip stiffness [N].
+    /// dy/dx of the curve at zero slip: cornering stiffness [N/rad] or slip stiffness \[N\].
     pub stiffness_at_zero: f64,
     /// Largest |y| of the curve over the sweep's range and the slip where it occurs.
     pub peak: (f64, f64),
@@ -125,9 +125,9 @@ impl Curve {
 pub struct SweepTyre {
     /// Name (the source and the condition).
     pub name: String,
-    /// The condition's pressure [Pa] and inclination [rad].
+    /// The condition's pressure \[Pa\] and inclination \[rad\].
     pub pressure_pa: f64,
-    /// Inclination [rad].
+    /// Inclination \[rad\].
     pub inclination_rad: f64,
     lateral: Vec<LoadCurve>,
     longitudinal: Vec<LoadCurve>,
@@ -212,7 +212,7 @@ impl SweepTyre {
         })
     }
 
-    /// The measured load levels of the lateral sweeps [N].
+    /// The measured load levels of the lateral sweeps \[N\].
     pub fn loads(&self) -> Vec<f64> {
         self.lateral.iter().map(|l| l.0).collect()
     }

@@ -184,7 +184,7 @@ pub enum TirError {
         /// The value as written.
         value: String,
     },
-    /// An unknown unit in [UNITS].
+    /// An unknown unit in \[UNITS\].
     #[error("{file}:{line}: [UNITS] {key} = '{unit}' is not a unit Kingpin knows")]
     UnknownUnit {
         /// File.
@@ -718,7 +718,7 @@ impl MagicFormula {
         (e.v, e.d)
     }
 
-    /// Nominal load FNOMIN [N].
+    /// Nominal load FNOMIN \[N\].
     pub fn fnomin(&self) -> f64 {
         self.params.FNOMIN
     }

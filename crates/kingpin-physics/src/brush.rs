@@ -62,7 +62,7 @@ pub enum PressureShape {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RingParams {
-    /// Mass of the belt and tread (the ring) [kg].
+    /// Mass of the belt and tread (the ring) \[kg\].
     pub belt_mass_kg: f64,
     /// Residual (contact) vertical stiffness between belt and road [N/m]; the sidewall's
     /// radial stiffness follows from it and the tyre's vertical stiffness (springs in series).
@@ -88,11 +88,11 @@ fn zeta() -> f64 {
 pub struct BrushParams {
     /// Name.
     pub name: String,
-    /// Unloaded radius R [m].
+    /// Unloaded radius R \[m\].
     pub unloaded_radius_m: f64,
-    /// Nominal load [N].
+    /// Nominal load \[N\].
     pub nominal_load_n: f64,
-    /// Nominal inflation pressure [Pa].
+    /// Nominal inflation pressure \[Pa\].
     pub nominal_pressure_pa: f64,
     /// Vertical stiffness at zero gauge pressure (the structure's share) [N/m].
     pub vertical_stiffness_structure_n_per_m: f64,
@@ -104,9 +104,9 @@ pub struct BrushParams {
     /// Contact-length factor q_a [-] (1: the chord of the deflected circle).
     #[serde(default = "one")]
     pub contact_length_factor: f64,
-    /// Tread width w [m].
+    /// Tread width w \[m\].
     pub tread_width_m: f64,
-    /// Deflection over which the full width comes into contact, rho_w [m].
+    /// Deflection over which the full width comes into contact, rho_w \[m\].
     pub width_deflection_m: f64,
     /// Contact pressure distribution.
     #[serde(default)]
@@ -138,7 +138,7 @@ pub struct BrushParams {
     /// Fall of friction with contact pressure: exponent n_p [-] (0: none).
     #[serde(default)]
     pub friction_pressure_exponent: f64,
-    /// Reference contact pressure p_ref [Pa].
+    /// Reference contact pressure p_ref \[Pa\].
     #[serde(default = "pref")]
     pub friction_reference_pressure_pa: f64,
     /// Camber side slip per radian of inclination, c_gamma [-] (ISO-W sign).
@@ -165,25 +165,25 @@ fn elements() -> usize {
 /// What the brush model computes beyond the common tyre outputs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct BrushState {
-    /// Vertical deflection [m].
+    /// Vertical deflection \[m\].
     pub deflection: f64,
     /// Vertical stiffness [N/m].
     pub vertical_stiffness: f64,
-    /// Contact half-length a [m].
+    /// Contact half-length a \[m\].
     pub half_length: f64,
-    /// Contact width 2b [m].
+    /// Contact width 2b \[m\].
     pub width: f64,
     /// Contact area [m^2].
     pub area: f64,
-    /// Mean contact pressure [Pa].
+    /// Mean contact pressure \[Pa\].
     pub contact_pressure: f64,
     /// Friction coefficient used [-].
     pub friction: f64,
     /// Fraction of the contact length in adhesion [-].
     pub adhesion_fraction: f64,
-    /// The slip angle left after the carcass twist, alpha_e [rad].
+    /// The slip angle left after the carcass twist, alpha_e \[rad\].
     pub effective_alpha: f64,
-    /// Lateral shift of the contact line, v = Fy / c_cy [m].
+    /// Lateral shift of the contact line, v = Fy / c_cy \[m\].
     pub lateral_shift: f64,
     /// Forces and moments [N, N m].
     pub fx: f64,
@@ -193,7 +193,7 @@ pub struct BrushState {
     pub mx: f64,
     /// Aligning moment.
     pub mz: f64,
-    /// Pneumatic trail -Mz / Fy [m] (a/3 at zero slip, parabolic pressure, rigid carcass).
+    /// Pneumatic trail -Mz / Fy \[m\] (a/3 at zero slip, parabolic pressure, rigid carcass).
     pub trail: f64,
 }
 
@@ -526,7 +526,7 @@ impl BrushTyre {
         }
     }
 
-    /// Relaxation lengths (sigma_kappa, sigma_alpha) [m] at the state's contact half-length `a`:
+    /// Relaxation lengths (sigma_kappa, sigma_alpha) \[m\] at the state's contact half-length `a`:
     /// the string model's C_F / c_c, 0 for a rigid carcass.
     pub fn relaxation_lengths(&self, a: f64) -> (f64, f64) {
         let q = &self.p;
@@ -540,7 +540,7 @@ impl BrushTyre {
 }
 
 /// The lateral force after a slip-angle step from 0 to `op.alpha` at distance 0, at the
-/// travelled distances `s` [m]: the first-order (string model) response of the slip angle,
+/// travelled distances `s` \[m\]: the first-order (string model) response of the slip angle,
 /// alpha'(s) = alpha (1 - exp(-s / sigma_alpha)), through the steady-state force
 /// (Pacejka 2012 section 7.2, the non-lagging part left out). A rigid carcass responds at once.
 pub fn lateral_transient(t: &BrushTyre, op: &OperatingPoint, s: &[f64]) -> Vec<f64> {

@@ -13,13 +13,13 @@ use serde::Serialize;
 /// One footprint measurement.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Footprint {
-    /// Load [N].
+    /// Load \[N\].
     pub load: f64,
-    /// Pressure [Pa].
+    /// Pressure \[Pa\].
     pub pressure: f64,
-    /// Contact length [m].
+    /// Contact length \[m\].
     pub length: f64,
-    /// Contact width [m].
+    /// Contact width \[m\].
     pub width: f64,
     /// Contact area [m^2].
     pub area: f64,
@@ -79,15 +79,15 @@ pub fn vertical_stiffness(m: &dyn TireModel, pressures: &[f64]) -> Result<Vec<(f
 /// A cornering sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Cornering {
-    /// Load [N].
+    /// Load \[N\].
     pub load: f64,
-    /// Pressure [Pa].
+    /// Pressure \[Pa\].
     pub pressure: f64,
     /// Speed [m/s].
     pub speed: f64,
-    /// Slip angles [rad].
+    /// Slip angles \[rad\].
     pub alpha: Vec<f64>,
-    /// Lateral force [N] (ISO-W: negative for positive slip).
+    /// Lateral force \[N\] (ISO-W: negative for positive slip).
     pub fy: Vec<f64>,
     /// Aligning moment [N m].
     pub mz: Vec<f64>,
@@ -126,15 +126,15 @@ pub fn cornering(m: &dyn TireModel, loads: &[f64], pressures: &[f64], speeds: &[
 /// 11.1 rad/s).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Drum {
-    /// Drum radius [m].
+    /// Drum radius \[m\].
     pub radius: f64,
     /// Drum speed [rad/s].
     pub speed: f64,
-    /// Cleat height [m].
+    /// Cleat height \[m\].
     pub cleat_height: f64,
-    /// Cleat length along the drum surface [m].
+    /// Cleat length along the drum surface \[m\].
     pub cleat_length: f64,
-    /// Tyre load [N].
+    /// Tyre load \[N\].
     pub load: f64,
 }
 
@@ -154,15 +154,15 @@ impl Drum {
 /// The first vertical and longitudinal modes at one pressure.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Modal {
-    /// Pressure [Pa].
+    /// Pressure \[Pa\].
     pub pressure: f64,
-    /// First vertical mode from the spectrum of the hub's vertical force [Hz].
+    /// First vertical mode from the spectrum of the hub's vertical force \[Hz\].
     pub vertical_hz: f64,
-    /// First longitudinal (fore-aft) mode from the hub's longitudinal force [Hz].
+    /// First longitudinal (fore-aft) mode from the hub's longitudinal force \[Hz\].
     pub longitudinal_hz: f64,
-    /// The rigid ring's damped natural frequencies, vertical and longitudinal [Hz].
+    /// The rigid ring's damped natural frequencies, vertical and longitudinal \[Hz\].
     pub analytic_hz: (f64, f64),
-    /// Spectrum frequencies [Hz] and magnitudes of the hub forces (vertical, longitudinal)
+    /// Spectrum frequencies \[Hz\] and magnitudes of the hub forces (vertical, longitudinal)
     /// [N s] after the cleat has left the contact.
     pub spectrum: (Vec<f64>, Vec<f64>, Vec<f64>),
 }

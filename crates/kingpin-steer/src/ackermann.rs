@@ -74,19 +74,19 @@ pub fn percent(def: AckermannDefinition, l: f64, t: f64, inner: f64, outer: f64)
 /// Seed 001's toe requirement at one turn radius (equations (6)-(10)).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ToeNeed {
-    /// Turn radius [m].
+    /// Turn radius \[m\].
     pub radius: f64,
-    /// Ackermann angle l / R [rad] (equation (10)).
+    /// Ackermann angle l / R \[rad\] (equation (10)).
     pub ackermann_angle: f64,
-    /// Geometric slip angle of the outer (right, in a left turn) wheel, l/(R + t/2) + beta [rad].
+    /// Geometric slip angle of the outer (right, in a left turn) wheel, l/(R + t/2) + beta \[rad\].
     pub geometric_outer: f64,
-    /// Geometric slip angle of the inner wheel, l/(R - t/2) + beta [rad].
+    /// Geometric slip angle of the inner wheel, l/(R - t/2) + beta \[rad\].
     pub geometric_inner: f64,
-    /// Required steer of the outer wheel, alpha_G + alpha_ideal [rad] (equation (8), magnitudes).
+    /// Required steer of the outer wheel, alpha_G + alpha_ideal \[rad\] (equation (8), magnitudes).
     pub toe_outer: f64,
-    /// Required steer of the inner wheel [rad] (equation (9), magnitudes).
+    /// Required steer of the inner wheel \[rad\] (equation (9), magnitudes).
     pub toe_inner: f64,
-    /// Toe difference, outer minus inner [rad]: positive asks for anti-Ackermann.
+    /// Toe difference, outer minus inner \[rad\]: positive asks for anti-Ackermann.
     pub difference: f64,
 }
 

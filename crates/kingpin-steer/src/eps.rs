@@ -40,10 +40,10 @@ pub struct LinearTyre {
     /// Camber thrust per unit load [1/rad], ISO-W sign (Fy += this x Fz x gamma).
     #[serde(default)]
     pub camber_coefficient: f64,
-    /// Pneumatic trail at zero slip [m].
+    /// Pneumatic trail at zero slip \[m\].
     #[serde(default = "tp0")]
     pub trail_zero: f64,
-    /// Slip angle where the pneumatic trail reaches zero [rad].
+    /// Slip angle where the pneumatic trail reaches zero \[rad\].
     #[serde(default = "alpha0")]
     pub trail_zero_slip: f64,
     /// Rolling-resistance coefficient [-].
@@ -52,9 +52,9 @@ pub struct LinearTyre {
     /// Friction coefficient capping |Fx| and |Fy| at mu Fz [-].
     #[serde(default = "mu")]
     pub friction: f64,
-    /// Nominal load [N].
+    /// Nominal load \[N\].
     pub nominal_load: f64,
-    /// Unloaded radius [m].
+    /// Unloaded radius \[m\].
     pub radius: f64,
 }
 
@@ -161,9 +161,9 @@ pub enum Placement {
     #[default]
     Column,
     /// On the rack, through a ball screw (and belt): `lead` is the rack travel per motor
-    /// revolution [m].
+    /// revolution \[m\].
     Rack {
-        /// Rack travel per motor revolution [m].
+        /// Rack travel per motor revolution \[m\].
         lead: f64,
     },
 }
@@ -187,9 +187,9 @@ impl Boost {
         (d * t.signum(), (a - d) * t.signum())
     }
 
-    /// Motor torque [N m] and mechanical power [W] for an assist torque (at the steering wheel)
+    /// Motor torque [N m] and mechanical power \[W\] for an assist torque (at the steering wheel)
     /// and a steering-wheel rate [rad/s]; `rack_gain` is the rack travel per pinion revolution
-    /// [m]. Column: T_m = T_a / i. Rack: the assist as a rack force F = 2 pi T_a / c, then
+    /// \[m\]. Column: T_m = T_a / i. Rack: the assist as a rack force F = 2 pi T_a / c, then
     /// T_m = F lead / (2 pi) = T_a lead / c. The power is T_a omega either way (no losses).
     pub fn motor(&self, assist: f64, wheel_rate: f64, rack_gain: f64) -> (f64, f64) {
         let tm = match self.placement {
@@ -205,19 +205,19 @@ impl Boost {
 pub struct EpsPoint {
     /// Speed [m/s].
     pub speed: f64,
-    /// Steering-wheel angle [rad] (positive: a left turn).
+    /// Steering-wheel angle \[rad\] (positive: a left turn).
     pub steering_wheel: f64,
-    /// Road-wheel angles (left, right) [rad].
+    /// Road-wheel angles (left, right) \[rad\].
     pub road_wheel: (f64, f64),
-    /// Body slip angle [rad] and yaw rate [rad/s] of the bicycle model.
+    /// Body slip angle \[rad\] and yaw rate [rad/s] of the bicycle model.
     pub beta_r: (f64, f64),
     /// Lateral acceleration u r [m/s^2].
     pub ay: f64,
     /// Kingpin moments (left, right) by source.
     pub kingpin: (KingpinMoment, KingpinMoment),
-    /// Rack force [N] (the force the steering must supply, positive towards +y).
+    /// Rack force \[N\] (the force the steering must supply, positive towards +y).
     pub rack_force: f64,
-    /// Its parts from Fx, Fy (with Mz through the pneumatic trail), Fz [N].
+    /// Its parts from Fx, Fy (with Mz through the pneumatic trail), Fz \[N\].
     pub rack_parts: (f64, f64, f64),
     /// Resistant torque at the pinion [N m].
     pub pinion_torque: f64,

@@ -56,23 +56,23 @@ impl Axes {
 /// The static kingpin geometry of a corner.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct KingpinGeometry {
-    /// Castor angle [rad].
+    /// Castor angle \[rad\].
     pub castor: f64,
-    /// Kingpin inclination [rad].
+    /// Kingpin inclination \[rad\].
     pub kingpin_inclination: f64,
-    /// Castor trail at the ground [m].
+    /// Castor trail at the ground \[m\].
     pub castor_trail_ground: f64,
-    /// Castor offset at the hub [m].
+    /// Castor offset at the hub \[m\].
     pub castor_offset_hub: f64,
-    /// Mechanical trail normal to the axis [m].
+    /// Mechanical trail normal to the axis \[m\].
     pub mechanical_trail: f64,
-    /// Kingpin offset at the ground, the scrub radius [m].
+    /// Kingpin offset at the ground, the scrub radius \[m\].
     pub scrub_radius: f64,
-    /// Kingpin offset at the wheel centre [m].
+    /// Kingpin offset at the wheel centre \[m\].
     pub kingpin_offset_hub: f64,
     /// Unit steering axis (lower to upper ball joint), ISO.
     pub axis: [f64; 3],
-    /// Where the axis meets the ground, ISO [m].
+    /// Where the axis meets the ground, ISO \[m\].
     pub ground_point: [f64; 3],
 }
 

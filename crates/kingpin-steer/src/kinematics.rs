@@ -62,7 +62,7 @@ pub struct Corner {
     pub wheel_centre: [f64; 3],
     /// A second point on the wheel's spin axis (inboard of the wheel centre).
     pub spindle: [f64; 3],
-    /// Loaded radius: the wheel centre's height above the ground at the static position [m].
+    /// Loaded radius: the wheel centre's height above the ground at the static position \[m\].
     pub loaded_radius: f64,
     /// Rack axis direction (unit after normalising; default the vehicle's y axis).
     #[serde(default = "default_rack_axis")]
@@ -80,25 +80,25 @@ fn v(a: [f64; 3]) -> Vec3 {
 /// What is measured at one position.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct State {
-    /// Wheel travel: wheel centre height change from static [m] (up positive).
+    /// Wheel travel: wheel centre height change from static \[m\] (up positive).
     pub heave: f64,
-    /// Rack travel along the rack axis [m] (towards +y positive).
+    /// Rack travel along the rack axis \[m\] (towards +y positive).
     pub rack: f64,
-    /// Road-wheel steer angle: yaw of the wheel heading, ISO (positive to the left) [rad].
+    /// Road-wheel steer angle: yaw of the wheel heading, ISO (positive to the left) \[rad\].
     pub steer: f64,
-    /// Toe, positive toe-in [rad].
+    /// Toe, positive toe-in \[rad\].
     pub toe: f64,
-    /// Camber, positive with the top of the wheel outboard [rad].
+    /// Camber, positive with the top of the wheel outboard \[rad\].
     pub camber: f64,
     /// The kingpin quantities at this position.
     pub kingpin: KingpinGeometry,
-    /// Wheel centre [m].
+    /// Wheel centre \[m\].
     pub wheel_centre: [f64; 3],
-    /// Contact point [m].
+    /// Contact point \[m\].
     pub contact: [f64; 3],
-    /// Tie-rod outer point (on the steering arm) and inner point (on the rack) [m].
+    /// Tie-rod outer point (on the steering arm) and inner point (on the rack) \[m\].
     pub tie_rod: ([f64; 3], [f64; 3]),
-    /// Lower and upper wishbone angles from static, upright rotation about the axis [rad].
+    /// Lower and upper wishbone angles from static, upright rotation about the axis \[rad\].
     pub angles: [f64; 3],
 }
 

@@ -188,20 +188,20 @@ pub fn scrub_friction_torque(mu: f64, fz: f64, a: f64, b: f64, offset: f64) -> f
 /// A round shaft (steering column or universal-joint shaft).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Shaft {
-    /// Outer diameter [m].
+    /// Outer diameter \[m\].
     pub outer_diameter: f64,
-    /// Inner diameter [m] (0 for a solid shaft).
+    /// Inner diameter \[m\] (0 for a solid shaft).
     pub inner_diameter: f64,
-    /// Yield stress of the material [Pa] (mild steel: 245 MPa, seed 001).
+    /// Yield stress of the material \[Pa\] (mild steel: 245 MPa, seed 001).
     pub yield_stress: f64,
 }
 
 /// Torsion of a shaft under a torque.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ShaftStress {
-    /// Peak shear stress 16 T D / (pi (D^4 - d^4)) [Pa].
+    /// Peak shear stress 16 T D / (pi (D^4 - d^4)) \[Pa\].
     pub shear: f64,
-    /// Von Mises equivalent stress sqrt(3) tau [Pa].
+    /// Von Mises equivalent stress sqrt(3) tau \[Pa\].
     pub von_mises: f64,
     /// Factor of safety on the equivalent stress: yield / von Mises.
     pub safety_von_mises: f64,
@@ -226,21 +226,21 @@ pub fn shaft_stress(shaft: &Shaft, torque: f64) -> ShaftStress {
 /// Seed 001 Tables 4 to 7: inputs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SeedChainInputs {
-    /// Tyre radius r [m].
+    /// Tyre radius r \[m\].
     pub radius: f64,
-    /// Caster [rad].
+    /// Caster \[rad\].
     pub caster: f64,
-    /// Kingpin inclination [rad].
+    /// Kingpin inclination \[rad\].
     pub kpi: f64,
-    /// Lateral forces (outer, inner) [N].
+    /// Lateral forces (outer, inner) \[N\].
     pub fy: (f64, f64),
     /// Aligning moments (outer, inner) [N m].
     pub mz: (f64, f64),
-    /// Steering-arm moment arm [m].
+    /// Steering-arm moment arm \[m\].
     pub arm: f64,
-    /// Tie-rod force components along the tie rods (outer, inner) [N] (the seed gives them).
+    /// Tie-rod force components along the tie rods (outer, inner) \[N\] (the seed gives them).
     pub along_tie_rods: (f64, f64),
-    /// Distance from the tie rods to the steering column [m].
+    /// Distance from the tie rods to the steering column \[m\].
     pub column_arm: f64,
 }
 

@@ -45,15 +45,15 @@ use serde::Serialize;
 /// One wheel at one point of a manoeuvre.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct WheelLoads {
-    /// Road-wheel steer [rad] (ISO, left positive).
+    /// Road-wheel steer \[rad\] (ISO, left positive).
     pub steer: f64,
-    /// Wheel travel relative to the body [m] (up positive).
+    /// Wheel travel relative to the body \[m\] (up positive).
     pub heave: f64,
-    /// Vertical load [N].
+    /// Vertical load \[N\].
     pub fz: f64,
-    /// Slip angle (ISO-W) [rad].
+    /// Slip angle (ISO-W) \[rad\].
     pub alpha: f64,
-    /// Tyre forces in the wheel's W axes [N].
+    /// Tyre forces in the wheel's W axes \[N\].
     pub force: [f64; 3],
     /// Tyre moments in the wheel's W axes [N m].
     pub moment: [f64; 3],
@@ -63,7 +63,7 @@ pub struct WheelLoads {
     /// -Fy r tan(caster) (a lateral force behind the axis turns the wheel away from it) and the
     /// aligning moment about the axis Mz cos(sqrt(kpi^2 + caster^2)) [N m].
     pub scalar: (f64, f64),
-    /// Tie-rod force, tension positive [N].
+    /// Tie-rod force, tension positive \[N\].
     pub tie_rod: f64,
     /// The upright's rotation about the kingpin axis per rack travel with the ball joints held,
     /// d(psi)/d(rack) [rad/m] (the virtual-work ratio, [`Solver::axis_rate`]).
@@ -73,24 +73,24 @@ pub struct WheelLoads {
 /// One point of a manoeuvre: both front wheels, the rack, the column.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ChainPoint {
-    /// Turn radius [m] (infinite when parking).
+    /// Turn radius \[m\] (infinite when parking).
     pub radius: f64,
     /// Speed [m/s].
     pub speed: f64,
     /// Lateral acceleration [m/s^2].
     pub ay: f64,
-    /// Rack travel [m].
+    /// Rack travel \[m\].
     pub rack: f64,
-    /// Steering-wheel angle [rad].
+    /// Steering-wheel angle \[rad\].
     pub steering_wheel: f64,
-    /// Rear slip angle [rad].
+    /// Rear slip angle \[rad\].
     pub rear_alpha: f64,
-    /// Body roll out of the turn (Milliken's roll gradient) [rad]; the front wheels sit at
+    /// Body roll out of the turn (Milliken's roll gradient) \[rad\]; the front wheels sit at
     /// wheel travels -+ (t/2) sin(roll) (inner, outer).
     pub roll: f64,
     /// Left and right front wheel.
     pub wheels: (WheelLoads, WheelLoads),
-    /// Rack force the steering must supply (towards +y positive) [N].
+    /// Rack force the steering must supply (towards +y positive) \[N\].
     pub rack_force: f64,
     /// Pinion torque [N m].
     pub pinion_torque: f64,
@@ -332,7 +332,7 @@ pub fn turn_chain(v: &Vehicle, tyre: &dyn TireModel, radii: &[f64], pace: Pace) 
     Ok(out)
 }
 
-/// The steady turn at speed `u` [m/s] that a steering-wheel angle `sw` [rad, > 0, a left turn]
+/// The steady turn at speed `u` [m/s] that a steering-wheel angle `sw` \[rad, > 0, a left turn\]
 /// gives: the curvature 1 / R found by bisection so that [`turn_chain`]'s rack travel is the
 /// one `sw` sets (the steer sweep of a manoeuvre). An angle beyond what the tyres hold at that
 /// speed (the car at its limit; 99 % of Milliken's peak lateral acceleration) is an error.

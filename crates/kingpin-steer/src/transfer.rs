@@ -21,42 +21,42 @@ pub const G: f64 = 9.80665;
 /// What the load-transfer forms need of a vehicle.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Chassis {
-    /// Total mass with driver [kg].
+    /// Total mass with driver \[kg\].
     pub mass: f64,
     /// Fraction of the weight on the front axle [-].
     pub front_fraction: f64,
-    /// Wheelbase [m].
+    /// Wheelbase \[m\].
     pub wheelbase: f64,
-    /// Front track [m].
+    /// Front track \[m\].
     pub track_front: f64,
-    /// Rear track [m].
+    /// Rear track \[m\].
     pub track_rear: f64,
-    /// CG height above ground [m].
+    /// CG height above ground \[m\].
     pub cg_height: f64,
-    /// Front roll-centre height [m].
+    /// Front roll-centre height \[m\].
     pub roll_centre_front: f64,
-    /// Rear roll-centre height [m].
+    /// Rear roll-centre height \[m\].
     pub roll_centre_rear: f64,
     /// Front roll stiffness [N m/rad].
     pub roll_stiffness_front: f64,
     /// Rear roll stiffness [N m/rad].
     pub roll_stiffness_rear: f64,
-    /// Front unsprung mass, both wheels [kg] (0: none).
+    /// Front unsprung mass, both wheels \[kg\] (0: none).
     pub unsprung_front: f64,
-    /// Rear unsprung mass, both wheels [kg].
+    /// Rear unsprung mass, both wheels \[kg\].
     pub unsprung_rear: f64,
-    /// Height of the unsprung masses' centres [m].
+    /// Height of the unsprung masses' centres \[m\].
     pub unsprung_height: f64,
 }
 
 /// Wheel loads of one axle in a turn.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct AxleLoads {
-    /// Outer wheel load [N].
+    /// Outer wheel load \[N\].
     pub outer: f64,
-    /// Inner wheel load [N].
+    /// Inner wheel load \[N\].
     pub inner: f64,
-    /// Load transferred from inner to outer [N].
+    /// Load transferred from inner to outer \[N\].
     pub transfer: f64,
 }
 

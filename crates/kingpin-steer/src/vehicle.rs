@@ -87,19 +87,19 @@ fn default_unit() -> String {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MassSpec {
-    /// Total with driver [kg].
+    /// Total with driver \[kg\].
     pub total_kg: f64,
     /// Front weight fraction [-].
     pub front_fraction: f64,
-    /// CG height [m].
+    /// CG height \[m\].
     pub cg_height_m: f64,
-    /// Front unsprung mass [kg].
+    /// Front unsprung mass \[kg\].
     #[serde(default)]
     pub unsprung_front_kg: f64,
-    /// Rear unsprung mass [kg].
+    /// Rear unsprung mass \[kg\].
     #[serde(default)]
     pub unsprung_rear_kg: f64,
-    /// Unsprung CG height [m].
+    /// Unsprung CG height \[m\].
     #[serde(default)]
     pub unsprung_height_m: f64,
 }
@@ -108,11 +108,11 @@ pub struct MassSpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DimSpec {
-    /// Wheelbase [m].
+    /// Wheelbase \[m\].
     pub wheelbase_m: f64,
-    /// Front track [m].
+    /// Front track \[m\].
     pub track_front_m: f64,
-    /// Rear track [m].
+    /// Rear track \[m\].
     pub track_rear_m: f64,
 }
 
@@ -124,10 +124,10 @@ pub struct RollSpec {
     pub stiffness_front_nm_per_deg: f64,
     /// Rear roll stiffness [N m/deg].
     pub stiffness_rear_nm_per_deg: f64,
-    /// Front roll-centre height [m].
+    /// Front roll-centre height \[m\].
     #[serde(default)]
     pub centre_front_m: f64,
-    /// Rear roll-centre height [m].
+    /// Rear roll-centre height \[m\].
     #[serde(default)]
     pub centre_rear_m: f64,
 }
@@ -142,7 +142,7 @@ pub struct TyreSpec {
     /// nominal_load = 4000.0, radius = 0.3 }` (and optionally trail_zero, trail_zero_slip,
     /// rolling_resistance, friction, camber_coefficient).
     pub linear: Option<crate::eps::LinearTyre>,
-    /// Inclination of the front wheels for the tyre forces [deg].
+    /// Inclination of the front wheels for the tyre forces \[deg\].
     #[serde(default)]
     pub inclination_deg: f64,
 }
@@ -171,7 +171,7 @@ pub struct CornerSpec {
     pub wheel_centre: [f64; 3],
     /// A point on the spin axis inboard of the wheel centre.
     pub spindle: [f64; 3],
-    /// Loaded radius [m].
+    /// Loaded radius \[m\].
     pub loaded_radius_m: f64,
     /// Rack axis, ISO unit vector (default [0, 1, 0]).
     pub rack_axis: Option<[f64; 3]>,
@@ -181,9 +181,9 @@ pub struct CornerSpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SteeringSpec {
-    /// Rack travel each way [mm].
+    /// Rack travel each way \[mm\].
     pub rack_travel_mm: f64,
-    /// Rack travel per pinion revolution [mm].
+    /// Rack travel per pinion revolution \[mm\].
     pub rack_gain_mm_per_rev: f64,
     /// Column efficiency with the driver's power flowing to the road wheels [-] (default 0.9).
     #[serde(default = "eta_f")]
@@ -203,12 +203,12 @@ pub struct SteeringSpec {
 #[derive(Debug, Clone, Copy, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShaftSpec {
-    /// Outer diameter [mm].
+    /// Outer diameter \[mm\].
     pub outer_diameter_mm: f64,
-    /// Inner diameter [mm] (0: solid).
+    /// Inner diameter \[mm\] (0: solid).
     #[serde(default)]
     pub inner_diameter_mm: f64,
-    /// Yield stress [MPa] (default 245, mild steel as seed 001).
+    /// Yield stress \[MPa\] (default 245, mild steel as seed 001).
     #[serde(default = "yield_mpa")]
     pub yield_mpa: f64,
 }
@@ -238,31 +238,31 @@ fn yield_mpa() -> f64 {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AnalysisSpec {
-    /// Smallest turn radius [m].
+    /// Smallest turn radius \[m\].
     #[serde(default = "d8")]
     pub radius_min_m: f64,
-    /// Largest turn radius [m].
+    /// Largest turn radius \[m\].
     #[serde(default = "d14")]
     pub radius_max_m: f64,
     /// Radii.
     #[serde(default = "d13")]
     pub radius_steps: usize,
-    /// Bump travel each way [mm].
+    /// Bump travel each way \[mm\].
     #[serde(default = "d25")]
     pub bump_mm: f64,
-    /// Roll angle each way [deg].
+    /// Roll angle each way \[deg\].
     #[serde(default = "d2")]
     pub roll_deg: f64,
     /// The transfer form behind the loads of the toe need.
     #[serde(default)]
     pub transfer: TransferForm,
-    /// The lateral acceleration of the toe need [g] (default: the peak of the chosen form).
+    /// The lateral acceleration of the toe need \[g\] (default: the peak of the chosen form).
     #[serde(default)]
     pub lateral_acceleration_g: Option<f64>,
     /// Which hardpoint to move fore/aft to meet the need (default: none, static toe only).
     #[serde(default)]
     pub optimise: Option<ShiftPoint>,
-    /// Largest shift tried each way [mm].
+    /// Largest shift tried each way \[mm\].
     #[serde(default = "d20")]
     pub shift_range_mm: f64,
 }
@@ -375,9 +375,9 @@ pub struct Vehicle {
     pub chassis: Chassis,
     /// The left front corner.
     pub left: Corner,
-    /// Rack travel each way [m].
+    /// Rack travel each way \[m\].
     pub rack_travel: f64,
-    /// Rack travel per pinion revolution [m].
+    /// Rack travel per pinion revolution \[m\].
     pub rack_gain: f64,
     /// The column between pinion and steering wheel.
     pub column: Column,
@@ -387,7 +387,7 @@ pub struct Vehicle {
     pub tyre_file: Option<String>,
     /// The inline linear tyre, if the tyre is one.
     pub linear_tyre: Option<crate::eps::LinearTyre>,
-    /// Front inclination [rad].
+    /// Front inclination \[rad\].
     pub inclination: f64,
     /// The analysis ranges.
     pub analysis: AnalysisSpec,
@@ -546,17 +546,17 @@ impl Vehicle {
 /// One rack position of the Ackermann curve (a left turn: the left wheel is the inner one).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct AckermannPoint {
-    /// Rack travel [m].
+    /// Rack travel \[m\].
     pub rack: f64,
-    /// Pinion (steering-wheel) angle for that travel [rad].
+    /// Pinion (steering-wheel) angle for that travel \[rad\].
     pub pinion: f64,
-    /// Inner (left) road-wheel steer [rad].
+    /// Inner (left) road-wheel steer \[rad\].
     pub inner: f64,
-    /// Outer (right) road-wheel steer [rad].
+    /// Outer (right) road-wheel steer \[rad\].
     pub outer: f64,
-    /// The ideal inner angle for that outer angle [rad].
+    /// The ideal inner angle for that outer angle \[rad\].
     pub ideal_inner: f64,
-    /// Turn radius L / tan((inner + outer)/2) to the rear-axle mid-point [m].
+    /// Turn radius L / tan((inner + outer)/2) to the rear-axle mid-point \[m\].
     pub radius: f64,
     /// Steering ratios d(steer)/d(rack) of the inner and outer wheel [rad/m] (central
     /// differences along the sweep).
@@ -572,27 +572,27 @@ pub struct AckermannPoint {
 pub struct SteerReport {
     /// Static state of the left corner.
     pub static_left: State,
-    /// Static toe of the front wheels (positive toe-in) [rad].
+    /// Static toe of the front wheels (positive toe-in) \[rad\].
     pub static_toe: f64,
-    /// Bump steer: (heave [m], toe [rad], camber [rad]) of the left corner.
+    /// Bump steer: (heave \[m\], toe \[rad\], camber \[rad\]) of the left corner.
     pub bump: Vec<(f64, f64, f64)>,
-    /// Roll steer: (roll angle [rad], toe left [rad], toe right [rad]).
+    /// Roll steer: (roll angle \[rad\], toe left \[rad\], toe right \[rad\]).
     pub roll: Vec<(f64, f64, f64)>,
     /// The Ackermann curve over the rack travel (left turns).
     pub ackermann: Vec<AckermannPoint>,
     /// Steering ratio at the straight-ahead: pinion angle per mean road-wheel angle [-].
     pub steering_ratio: f64,
-    /// Load transfer (Milliken) at 1 g: front and rear axle transfer [N], roll gradient [rad/g].
+    /// Load transfer (Milliken) at 1 g: front and rear axle transfer \[N\], roll gradient [rad/g].
     pub transfer_1g: (f64, f64, f64),
     /// Peak lateral acceleration by seed 001's iteration [m/s^2], the front loads (outer,
-    /// inner) [N] and the peak forces (outer, inner) [N].
+    /// inner) \[N\] and the peak forces (outer, inner) \[N\].
     pub peak_ay: (f64, (f64, f64), (f64, f64)),
     /// The same by Milliken's transfer on both axles, with the limiting axle.
     pub peak_ay_milliken: PeakAy,
     /// The tyres' toe need over the radius range, and what the linkage gives there.
     pub toe: Vec<ToeRow>,
-    /// Static toe-in change that best meets the need (least squares over the radii) [rad], and
-    /// the remaining RMS mismatch of the toe difference [rad].
+    /// Static toe-in change that best meets the need (least squares over the radii) \[rad\], and
+    /// the remaining RMS mismatch of the toe difference \[rad\].
     pub best_toe_change: (f64, f64),
     /// What the toe need rests on.
     pub toe_basis: ToeBasis,
@@ -618,13 +618,13 @@ pub struct ToeBasis {
 pub struct ShiftResult {
     /// The point moved.
     pub point: ShiftPoint,
-    /// Its shift along ISO X (forward positive) [m].
+    /// Its shift along ISO X (forward positive) \[m\].
     pub shift: f64,
-    /// The static toe-in change that goes with it [rad].
+    /// The static toe-in change that goes with it \[rad\].
     pub toe_change: f64,
-    /// The remaining RMS mismatch of the toe difference [rad].
+    /// The remaining RMS mismatch of the toe difference \[rad\].
     pub rms: f64,
-    /// The same with the static toe change alone (no shift) [rad].
+    /// The same with the static toe change alone (no shift) \[rad\].
     pub rms_without: f64,
     /// Percent Ackermann by definition A at full rack with the shift (fraction).
     pub percent_a: f64,
@@ -635,12 +635,12 @@ pub struct ShiftResult {
 pub struct ToeRow {
     /// Seed 001's need.
     pub need: ToeNeed,
-    /// Wheel loads (outer, inner) [N].
+    /// Wheel loads (outer, inner) \[N\].
     pub loads: (f64, f64),
-    /// Ideal slip angles (outer, inner): slip of peak Fy at those loads [rad].
+    /// Ideal slip angles (outer, inner): slip of peak Fy at those loads \[rad\].
     pub ideal_slip: (f64, f64),
     /// The linkage's toe difference (outer minus inner steer) at the rack travel whose mean
-    /// steer meets the need's mean [rad].
+    /// steer meets the need's mean \[rad\].
     pub linkage_difference: f64,
 }
 

@@ -27,21 +27,21 @@ use serde::Serialize;
 /// What to sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Spec {
-    /// Vertical loads [N].
+    /// Vertical loads \[N\].
     pub loads: Vec<f64>,
-    /// Inflation pressure [Pa]; 0 means the model's own.
+    /// Inflation pressure \[Pa\]; 0 means the model's own.
     pub pressure: f64,
-    /// Inclination [rad].
+    /// Inclination \[rad\].
     pub inclination: f64,
     /// Forward speed [m/s].
     pub speed: f64,
-    /// Largest slip angle of the lateral sweeps [rad].
+    /// Largest slip angle of the lateral sweeps \[rad\].
     pub alpha_max: f64,
     /// Largest slip ratio of the longitudinal sweeps [-].
     pub kappa_max: f64,
     /// Points per sweep (each side of zero).
     pub points: usize,
-    /// Slip angles of the friction-ellipse curves [rad] (slip ratio swept at each).
+    /// Slip angles of the friction-ellipse curves \[rad\] (slip ratio swept at each).
     pub ellipse_alphas: Vec<f64>,
 }
 
@@ -79,17 +79,17 @@ impl Spec {
 /// A lateral sweep at one load (slip angle from -alpha_max to alpha_max, kappa = 0).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LateralCurve {
-    /// Load [N].
+    /// Load \[N\].
     pub load: f64,
-    /// Slip angles [rad].
+    /// Slip angles \[rad\].
     pub alpha: Vec<f64>,
-    /// Lateral force [N].
+    /// Lateral force \[N\].
     pub fy: Vec<f64>,
     /// Aligning moment [N m].
     pub mz: Vec<f64>,
     /// Overturning moment [N m].
     pub mx: Vec<f64>,
-    /// Pneumatic trail -Mz/Fy [m] (NaN where |Fy| < 1 % of the peak).
+    /// Pneumatic trail -Mz/Fy \[m\] (NaN where |Fy| < 1 % of the peak).
     pub trail: Vec<f64>,
     /// The model's residual aligning moment [N m] (0 where it has none).
     pub mzr: Vec<f64>,
@@ -102,41 +102,41 @@ pub struct LateralCurve {
 /// A longitudinal sweep at one load (slip ratio from -kappa_max to kappa_max, alpha = 0).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LongitudinalCurve {
-    /// Load [N].
+    /// Load \[N\].
     pub load: f64,
     /// Slip ratios [-].
     pub kappa: Vec<f64>,
-    /// Longitudinal force [N].
+    /// Longitudinal force \[N\].
     pub fx: Vec<f64>,
-    /// Instantaneous slip stiffness dFx/dkappa [N].
+    /// Instantaneous slip stiffness dFx/dkappa \[N\].
     pub dfx_dkappa: Vec<f64>,
 }
 
 /// Combined slip at one load: for each slip angle, Fx and Fy over the slip-ratio sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EllipseCurve {
-    /// Load [N].
+    /// Load \[N\].
     pub load: f64,
-    /// Slip angle of this curve [rad].
+    /// Slip angle of this curve \[rad\].
     pub alpha: f64,
     /// Slip ratios [-].
     pub kappa: Vec<f64>,
-    /// Longitudinal force [N].
+    /// Longitudinal force \[N\].
     pub fx: Vec<f64>,
-    /// Lateral force [N].
+    /// Lateral force \[N\].
     pub fy: Vec<f64>,
 }
 
 /// The key numbers at one load.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LoadSummary {
-    /// Load [N].
+    /// Load \[N\].
     pub load: f64,
-    /// Peak lateral force magnitude on the positive-slip side [N].
+    /// Peak lateral force magnitude on the positive-slip side \[N\].
     pub fy_peak: f64,
-    /// Slip angle of that peak [rad].
+    /// Slip angle of that peak \[rad\].
     pub alpha_fy_peak: f64,
-    /// Peak lateral force magnitude on the negative-slip side [N].
+    /// Peak lateral force magnitude on the negative-slip side \[N\].
     pub fy_peak_neg: f64,
     /// False when the lateral force still rises at alpha_max (the peak is the sweep's end).
     pub fy_peak_inside: bool,
@@ -150,21 +150,21 @@ pub struct LoadSummary {
     pub camber_stiffness: f64,
     /// Peak aligning moment on the positive-slip side [N m].
     pub mz_peak: f64,
-    /// Slip angle of that peak [rad].
+    /// Slip angle of that peak \[rad\].
     pub alpha_mz_peak: f64,
-    /// Pneumatic trail at zero slip angle [m] (the limit of -Mz/Fy, from the slopes).
+    /// Pneumatic trail at zero slip angle \[m\] (the limit of -Mz/Fy, from the slopes).
     pub trail_zero: f64,
     /// Seed 001's energy measure: the area under |Fy|(alpha) from 0 to the peak [N rad].
     pub energy_to_peak: f64,
-    /// Peak driving force [N].
+    /// Peak driving force \[N\].
     pub fx_peak: f64,
     /// Slip ratio of that peak [-].
     pub kappa_fx_peak: f64,
-    /// Peak braking force magnitude [N].
+    /// Peak braking force magnitude \[N\].
     pub fx_peak_brake: f64,
     /// Longitudinal friction coefficient fx_peak / Fz [-].
     pub mu_x: f64,
-    /// Slip stiffness at zero slip ratio, dFx/dkappa [N].
+    /// Slip stiffness at zero slip ratio, dFx/dkappa \[N\].
     pub slip_stiffness: f64,
 }
 
@@ -345,27 +345,27 @@ pub fn characteristics(model: &dyn TireModel, spec: &Spec) -> Result<Characteris
 /// geometry's mechanical (caster) trail.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Setup {
-    /// Vertical load [N].
+    /// Vertical load \[N\].
     pub load: f64,
-    /// Inclination [rad].
+    /// Inclination \[rad\].
     pub inclination: f64,
-    /// Inflation pressure [Pa] (0: the model's own).
+    /// Inflation pressure \[Pa\] (0: the model's own).
     pub pressure: f64,
     /// Forward speed [m/s].
     pub speed: f64,
-    /// Mechanical trail at the ground [m]: with the pneumatic trail it gives the steering moment.
+    /// Mechanical trail at the ground \[m\]: with the pneumatic trail it gives the steering moment.
     pub caster_trail: f64,
 }
 
 /// The responses of one set-up (positive-slip side, magnitudes as in [`LoadSummary`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Responses {
-    /// Peak lateral force on the positive-slip side [N] (in ISO-W a positive inclination adds
+    /// Peak lateral force on the positive-slip side \[N\] (in ISO-W a positive inclination adds
     /// camber thrust on this side).
     pub peak_fy: f64,
-    /// Peak lateral force magnitude on the negative-slip side [N].
+    /// Peak lateral force magnitude on the negative-slip side \[N\].
     pub peak_fy_neg: f64,
-    /// Slip angle of the peak lateral force [rad].
+    /// Slip angle of the peak lateral force \[rad\].
     pub alpha_fy_peak: f64,
     /// Lateral friction coefficient [-].
     pub mu_y: f64,
@@ -373,11 +373,11 @@ pub struct Responses {
     pub cornering_stiffness: f64,
     /// Peak aligning moment [N m].
     pub mz_peak: f64,
-    /// Slip angle of the peak aligning moment [rad].
+    /// Slip angle of the peak aligning moment \[rad\].
     pub alpha_mz_peak: f64,
     /// Peak steering moment Mz - t_c Fy (pneumatic plus mechanical trail times the force) [N m].
     pub steer_moment_peak: f64,
-    /// Slip angle of the peak steering moment [rad].
+    /// Slip angle of the peak steering moment \[rad\].
     pub alpha_steer_peak: f64,
     /// alpha of the steering-moment peak over alpha of the lateral-force peak: seed 001's caster
     /// rule wants it just under 1 (the moment falls off just before the force saturates).

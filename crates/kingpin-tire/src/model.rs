@@ -32,15 +32,15 @@ pub trait TireModel: Send + Sync {
     /// Evaluate the full output set at one operating point.
     fn evaluate(&self, op: &OperatingPoint) -> Result<TireOutput, ModelError>;
 
-    /// The nominal (rated) vertical load [N].
+    /// The nominal (rated) vertical load \[N\].
     fn nominal_load(&self) -> f64;
 
-    /// The nominal inflation pressure [Pa], if the model has one.
+    /// The nominal inflation pressure \[Pa\], if the model has one.
     fn nominal_pressure(&self) -> Option<f64> {
         None
     }
 
-    /// The unloaded radius [m].
+    /// The unloaded radius \[m\].
     fn unloaded_radius(&self) -> f64;
 
     /// A short human-readable name.
@@ -68,19 +68,19 @@ pub trait TireModel: Send + Sync {
 /// An input of a steady-state tyre model, as a variable to differentiate with respect to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Input {
-    /// Vertical load [N].
+    /// Vertical load \[N\].
     Fz,
     /// Longitudinal slip [-].
     Kappa,
-    /// Slip angle [rad].
+    /// Slip angle \[rad\].
     Alpha,
-    /// Inclination angle [rad].
+    /// Inclination angle \[rad\].
     Gamma,
     /// Turn slip [1/m].
     Phit,
     /// Forward speed [m/s].
     Vx,
-    /// Inflation pressure [Pa].
+    /// Inflation pressure \[Pa\].
     P,
 }
 

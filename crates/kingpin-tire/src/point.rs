@@ -15,19 +15,19 @@ use serde::{Deserialize, Serialize};
 /// | `p` | inflation pressure; `0` means "the model's own nominal inflation pressure" | Pa |
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct OperatingPoint {
-    /// Vertical load [N].
+    /// Vertical load \[N\].
     pub fz: f64,
     /// Longitudinal slip [-].
     pub kappa: f64,
-    /// Slip angle [rad].
+    /// Slip angle \[rad\].
     pub alpha: f64,
-    /// Inclination angle [rad].
+    /// Inclination angle \[rad\].
     pub gamma: f64,
     /// Turn slip [1/m].
     pub phit: f64,
     /// Forward speed [m/s].
     pub vx: f64,
-    /// Inflation pressure [Pa]; 0 selects the model's inflation pressure.
+    /// Inflation pressure \[Pa\]; 0 selects the model's inflation pressure.
     pub p: f64,
 }
 
@@ -66,37 +66,37 @@ pub const OUTPUT_NAMES: [&str; 30] = [
 /// low-speed reduction of kappa, turn slip scaled by `cos(alpha)`, pressure substituted).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct TireOutput {
-    /// Longitudinal force [N].
+    /// Longitudinal force \[N\].
     pub fx: f64,
-    /// Lateral force [N].
+    /// Lateral force \[N\].
     pub fy: f64,
-    /// Vertical force [N].
+    /// Vertical force \[N\].
     pub fz: f64,
-    /// Overturning moment [Nm].
+    /// Overturning moment \[Nm\].
     pub mx: f64,
-    /// Rolling resistance moment [Nm].
+    /// Rolling resistance moment \[Nm\].
     pub my: f64,
-    /// Self-aligning moment [Nm].
+    /// Self-aligning moment \[Nm\].
     pub mz: f64,
     /// Longitudinal slip used [-].
     pub kappa: f64,
-    /// Slip angle used [rad].
+    /// Slip angle used \[rad\].
     pub alpha: f64,
-    /// Inclination angle used [rad].
+    /// Inclination angle used \[rad\].
     pub gamma: f64,
     /// Turn slip used [1/m].
     pub phit: f64,
     /// Forward speed [m/s].
     pub vx: f64,
-    /// Inflation pressure used [Pa].
+    /// Inflation pressure used \[Pa\].
     pub p: f64,
-    /// Effective rolling radius [m].
+    /// Effective rolling radius \[m\].
     pub re: f64,
-    /// Vertical tyre deflection [m].
+    /// Vertical tyre deflection \[m\].
     pub rho: f64,
-    /// Contact patch length 2a [m].
+    /// Contact patch length 2a \[m\].
     pub contact_length: f64,
-    /// Pneumatic trail [m].
+    /// Pneumatic trail \[m\].
     pub trail: f64,
     /// Longitudinal friction coefficient [-].
     pub mux: f64,
@@ -104,11 +104,11 @@ pub struct TireOutput {
     pub muy: f64,
     /// Wheel angular speed [rad/s].
     pub omega: f64,
-    /// Loaded radius [m].
+    /// Loaded radius \[m\].
     pub rl: f64,
-    /// Contact patch width 2b [m].
+    /// Contact patch width 2b \[m\].
     pub contact_width: f64,
-    /// Residual aligning moment [Nm].
+    /// Residual aligning moment \[Nm\].
     pub mzr: f64,
     /// Longitudinal carcass stiffness [N/m].
     pub cx: f64,
@@ -118,13 +118,13 @@ pub struct TireOutput {
     pub cz: f64,
     /// Cornering stiffness at zero slip, dFy0/dalpha [N/rad].
     pub kya: f64,
-    /// Longitudinal relaxation length [m].
+    /// Longitudinal relaxation length \[m\].
     pub sigmax: f64,
-    /// Lateral relaxation length [m].
+    /// Lateral relaxation length \[m\].
     pub sigmay: f64,
     /// Instantaneous cornering stiffness dFy/dalpha at this point [N/rad].
     pub ikya: f64,
-    /// Longitudinal slip stiffness at zero slip, dFx0/dkappa [N].
+    /// Longitudinal slip stiffness at zero slip, dFx0/dkappa \[N\].
     pub kxk: f64,
 }
 

@@ -174,7 +174,7 @@ impl Dim {
     }
 }
 
-/// A set of base units, as given by the [UNITS] block of a property file.
+/// A set of base units, as given by the \[UNITS\] block of a property file.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct UnitSystem {
     /// SI factor of the length unit.
