@@ -108,6 +108,12 @@ pub struct Protocol {
     pub warmup_grip: Vec<f64>,
     /// Repeat the first setting at the end with this force scaling.
     pub repeat_grip: Option<f64>,
+    /// Grip drift over the run: forces and aligning moment scaled by (1 + this x t) [1/s]
+    /// (wear and heat of a real test; 0: none).
+    pub grip_drift_per_s: f64,
+    /// Uneven load levels: each setting's actual load is its nominal times (1 + this x N(0, 1))
+    /// (a seeded normal per setting; 0: exact levels).
+    pub level_error: f64,
     /// Noise.
     pub noise: Noise,
 }
@@ -130,6 +136,8 @@ impl Protocol {
             transition_s: 2.0,
             warmup_grip: vec![0.86, 0.93, 0.98],
             repeat_grip: Some(0.97),
+            grip_drift_per_s: 0.0,
+            level_error: 0.0,
             noise: Noise::ttc_like(42),
         }
     }
@@ -144,6 +152,8 @@ impl Protocol {
             },
             warmup_grip: vec![0.90, 0.97],
             repeat_grip: None,
+            grip_drift_per_s: 0.0,
+            level_error: 0.0,
             ..Self::cornering(loads_n, pressures_pa, inclinations_rad)
         }
     }
@@ -197,6 +207,13 @@ pub fn generate(model: &dyn TireModel, p: &Protocol) -> Result<Run, kingpin_tire
     if let Some(g) = p.repeat_grip {
         all.push((first.0, first.1, first.2, first.3, g));
     }
+    if p.level_error != 0.0 {
+        // (a generator of its own: the measurement noise stays the same sequence)
+        let mut lr = Rng(p.noise.seed.max(1) ^ 0x9E37_79B9_7F4A_7C15, None);
+        for s in &mut all {
+            s.0 *= 1.0 + p.level_error * lr.normal();
+        }
+    }
     let dt = 1.0 / p.sample_rate_hz;
     let (amp, rate) = match &p.sweep {
         Sweep::SlipAngle { max, rate } | Sweep::SlipRatio { max, rate, .. } => (*max, *rate),
@@ -240,7 +257,7 @@ pub fn generate(model: &dyn TireModel, p: &Protocol) -> Result<Run, kingpin_tire
             p: s.1,
         };
         let o = model.evaluate(&op)?;
-        let g = s.4;
+        let g = s.4 * (1.0 + p.grip_drift_per_s * t);
         let fnoise = |f: f64, r: &mut Rng| f + r.normal() * (nz.force_n + nz.force_rel * f.abs());
         let row = [
             t,

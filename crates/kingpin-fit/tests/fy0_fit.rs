@@ -259,3 +259,46 @@ fn the_unloaded_radius_comes_from_the_loaded_radius_of_the_data() {
     bare.channels.retain(|c| c.signal != Some(kingpin_data::Signal::LoadedRadius));
     assert_eq!(unloaded_radius_from_data(&[&bare]), None);
 }
+
+/// A run with what real TTC data has beyond noise: the grip drifting by -3 % over the run (wear
+/// and heat) and load levels off their nominal values by 4 % (one sigma, a different error per
+/// sweep). The segmentation still finds one sweep per setting, and the staged fit still
+/// converges to the truth within what the drift itself moves the forces (1.5 % either side of
+/// the run's middle), at R^2 >= 0.99. Nothing is tuned to it: the same default options.
+#[test]
+fn staged_fy0_fit_survives_drift_and_uneven_levels() {
+    let truth = common::mf61_sample();
+    let mut p = Protocol::cornering(vec![2000.0, 4000.0, 6752.0, 9000.0], vec![220e3, 300e3], vec![0.0, 0.05]);
+    let clean = generate(&truth, &p).expect("run");
+    let duration = clean.duration().expect("time");
+    p.grip_drift_per_s = -0.03 / duration;
+    p.level_error = 0.04;
+    let (run, seg, sweeps) = common::virtual_run(&truth, &p);
+    let clean_seg = segment(&clean, &SegmentOptions::default());
+    assert_eq!(seg.segments.len(), clean_seg.segments.len(), "one segment per setting");
+    let fit = fit_fy0(&run, &seg, &sweeps, &common::template(0.3936)).expect("fit");
+    common::print_stages(&fit.stages, "N");
+    let last = fit.stages.last().expect("stages");
+    assert!(last.quality.r2 >= 0.99, "R^2 {}", last.quality.r2);
+    assert!(last.solver.termination.converged(), "{:?}", last.solver.termination);
+    // against the truth at mid-run grip (0.985), over the data's operating points
+    let o = MfOptions {
+        combined: false,
+        ..MfOptions::default()
+    };
+    let samples = lateral_samples(&run, &seg, 5);
+    let (mut se, mut peak, mut n) = (0.0, 0.0f64, 0.0);
+    for (_, s) in &samples {
+        let want = 0.985 * truth.pure_force(PureForce::Fy0, &s.op, &o, None).0;
+        let got = fit.model.pure_force(PureForce::Fy0, &s.op, &o, None).0;
+        se += (got - want).powi(2);
+        peak = peak.max(want.abs());
+        n += 1.0;
+    }
+    let rms = (se / n).sqrt();
+    eprintln!(
+        "drift and uneven levels: RMS to the mid-run truth {rms:.1} N = {:.2} % of peak",
+        100.0 * rms / peak
+    );
+    assert!(rms <= 0.015 * peak, "{rms} vs {peak}");
+}
