@@ -275,7 +275,6 @@ fn fit_poly(a: &FitArgs) -> Result<i32> {
 }
 
 pub fn fit(a: FitArgs) -> Result<i32> {
-    use kingpin_data::segment::Kind;
     use kingpin_fit::mf::StageReport;
     use kingpin_mf::MagicFormula;
     let fittyp = match a.model {
@@ -305,11 +304,7 @@ pub fn fit(a: FitArgs) -> Result<i32> {
         let run = read(f, &a.input)?;
         let mut seg = segment(&run, &SegmentOptions::default());
         if a.include_warmup {
-            for s in &mut seg.segments {
-                if s.kind == Kind::Warmup {
-                    s.kind = Kind::Sweep;
-                }
-            }
+            seg.include_warmups();
         }
         eprintln!(
             "{}: {} samples, {} sweeps (read and segmented in {:.1} s)",

@@ -183,9 +183,7 @@ pub fn run(a: EpsArgs) -> Result<i32> {
         .collect();
     // parking: scrub friction and jacking about the kingpin axes at standstill, static loads,
     // from straight ahead to full lock, with the contact patch of the vehicle's tyre
-    let per_rad = v.rack_gain / (2.0 * std::f64::consts::PI);
-    let lock = v.rack_travel / per_rad;
-    let park_angles: Vec<f64> = (0..=10).map(|k| lock * k as f64 / 10.0).collect();
+    let park_angles = kingpin_steer::manoeuvre::lock_angles(&v, 10);
     let parking = kingpin_steer::manoeuvre::parking(&v, mf.as_ref(), &park_angles, a.parking_friction);
     let parking_json = match &parking {
         Ok(points) => {

@@ -447,7 +447,7 @@ pub(crate) struct Loads {
 }
 
 fn steering_loads(a: &SteerArgs, v: &Vehicle, tyre: &dyn kingpin_tire::TireModel, r: &SteerReport) -> Result<Loads> {
-    use kingpin_steer::manoeuvre::{parking, turn_chain, Pace};
+    use kingpin_steer::manoeuvre::{lock_angles, parking, turn_each, Pace};
     let pace = match (a.speed_kph, v.analysis.lateral_acceleration_g) {
         (Some(kph), _) => {
             if !(kph.is_finite() && kph > 0.5) {
@@ -477,9 +477,10 @@ fn steering_loads(a: &SteerArgs, v: &Vehicle, tyre: &dyn kingpin_tire::TireModel
             "steer"
         }
         _ => {
-            for radius in r.toe.iter().map(|t| t.need.radius) {
-                match turn_chain(v, tyre, &[radius], pace) {
-                    Ok(p) => turns.extend(p),
+            let radii: Vec<f64> = r.toe.iter().map(|t| t.need.radius).collect();
+            for (radius, point) in turn_each(v, tyre, &radii, pace)? {
+                match point {
+                    Ok(p) => turns.push(p),
                     Err(e) => skipped.push((radius, e.to_string())),
                 }
             }
@@ -492,10 +493,7 @@ fn steering_loads(a: &SteerArgs, v: &Vehicle, tyre: &dyn kingpin_tire::TireModel
             skipped.first().map_or(String::new(), |s| s.1.clone())
         );
     }
-    let per_rad = v.rack_gain / (2.0 * std::f64::consts::PI);
-    let lock = v.rack_travel / per_rad;
-    let angles: Vec<f64> = (0..=20).map(|k| lock * k as f64 / 20.0).collect();
-    let (parking, parking_error) = match parking(v, tyre, &angles, a.parking_friction) {
+    let (parking, parking_error) = match parking(v, tyre, &lock_angles(v, 20), a.parking_friction) {
         Ok(p) => (Some(p), None),
         Err(e) => (None, Some(e.to_string())),
     };

@@ -143,6 +143,17 @@ pub struct Segmentation {
     pub holds: usize,
 }
 
+impl Segmentation {
+    /// Count the warm-up sweeps as ordinary sweeps (`kingpin fit --include-warmup`).
+    pub fn include_warmups(&mut self) {
+        for s in &mut self.segments {
+            if s.kind == Kind::Warmup {
+                s.kind = Kind::Sweep;
+            }
+        }
+    }
+}
+
 fn median(v: &mut [f64]) -> f64 {
     if v.is_empty() {
         return f64::NAN;

@@ -220,3 +220,19 @@ fn cold_tread_warm_ups_at_other_conditions_are_flagged() {
     let kinds_off: Vec<Kind> = segment(&run, &SegmentOptions::default()).segments.iter().map(|s| s.kind).collect();
     assert!(kinds_off[..3].iter().any(|k| *k != Kind::Warmup), "{kinds_off:?}");
 }
+
+/// `include_warmups` turns the warm-up sweeps into ordinary ones and changes nothing else.
+#[test]
+fn warmups_can_be_included() {
+    let run = generate(&tyre(), &Protocol::cornering(vec![3000.0, 6000.0], vec![260e3], vec![0.0])).expect("run");
+    let seg = segment(&run, &SegmentOptions::default());
+    let warm = seg.segments.iter().filter(|s| s.kind == Kind::Warmup).count();
+    assert_eq!(warm, 3, "the protocol's three warm-ups");
+    let mut all = seg.clone();
+    all.include_warmups();
+    assert!(all.segments.iter().all(|s| s.kind != Kind::Warmup));
+    assert_eq!(all.segments.len(), seg.segments.len());
+    for (a, b) in all.segments.iter().zip(&seg.segments) {
+        assert_eq!((a.start, a.end), (b.start, b.end));
+    }
+}

@@ -301,11 +301,7 @@ fn fit_files(
             let run = kingpin_data::io::read(p, None, None).map_err(|e| e.to_string())?;
             let mut seg = kingpin_data::segment::segment(&run, &kingpin_data::segment::SegmentOptions::default());
             if include_warmup {
-                for s in &mut seg.segments {
-                    if s.kind == kingpin_data::segment::Kind::Warmup {
-                        s.kind = kingpin_data::segment::Kind::Sweep;
-                    }
-                }
+                seg.include_warmups();
             }
             runs.push((p.display().to_string(), run, seg));
         }

@@ -256,80 +256,93 @@ pub enum Pace {
 /// Steady-state left turns at `radii` (see the module docs). A radius whose acceleration the
 /// tyres cannot carry, or whose steer the rack cannot reach, is an error naming it.
 pub fn turn_chain(v: &Vehicle, tyre: &dyn TireModel, radii: &[f64], pace: Pace) -> Result<Vec<ChainPoint>, KinematicsError> {
+    let mut corners = Corners::new(v)?;
+    radii.iter().map(|r| turn(v, tyre, &mut corners, *r, pace)).collect()
+}
+
+/// [`turn_chain`] that goes on past the radii the car cannot drive so: each radius with its
+/// point or the reason. Only a linkage that does not assemble fails the whole call.
+pub fn turn_each(
+    v: &Vehicle,
+    tyre: &dyn TireModel,
+    radii: &[f64],
+    pace: Pace,
+) -> Result<Vec<(f64, Result<ChainPoint, KinematicsError>)>, KinematicsError> {
+    let mut corners = Corners::new(v)?;
+    Ok(radii.iter().map(|r| (*r, turn(v, tyre, &mut corners, *r, pace))).collect())
+}
+
+/// One steady turn of [`turn_chain`], on the corners' solvers.
+fn turn(v: &Vehicle, tyre: &dyn TireModel, corners: &mut Corners, radius: f64, pace: Pace) -> Result<ChainPoint, KinematicsError> {
     let c = &v.chassis;
     let (l, t) = (c.wheelbase, c.track_front);
-    let mut corners = Corners::new(v)?;
-    let mut out = Vec::with_capacity(radii.len());
-    for &radius in radii {
-        let (u, ay) = match pace {
-            Pace::Speed(u) => (u, u * u / radius),
-            Pace::LateralAcceleration(ay) => ((ay * radius).sqrt(), ay),
-        };
-        let r = u / radius;
-        let (front, rear, roll_gradient) = milliken(c, ay);
-        // the body rolls out of the turn: the outer (right) wheel travels up relative to it
-        let roll = roll_gradient.abs() * ay / G;
-        let bump = 0.5 * t * roll.sin();
-        let heave = (-bump, bump);
-        let unreachable = |why: String| KinematicsError::Unreachable {
-            what: "turn radius",
-            value: radius,
-            why,
-        };
-        // rear slip: the rear axle carries (1 - rho) m Ay (ISO: negative slip, force to the left)
-        let need_r = (1.0 - c.front_fraction) * c.mass * ay;
-        let lat = |fz: f64, a: f64| -> Result<f64, KinematicsError> {
-            let o = tyre
-                .evaluate(&OperatingPoint {
-                    fz: fz.max(0.0),
-                    kappa: 0.0,
-                    alpha: a,
-                    gamma: 0.0,
-                    phit: 0.0,
-                    vx: u,
-                    p: 0.0,
-                })
-                .map_err(model_err)?;
-            Ok(o.fy)
-        };
-        let mut rear_gap = |a: f64| -> Result<f64, KinematicsError> { Ok(lat(rear.outer, a)? + lat(rear.inner, a)? - need_r) };
-        let a_peak = -crate::transfer::peak_lateral(tyre, rear.outer, 0.0, u).map_err(model_err)?.0;
-        let rear_alpha = first_root(0.0, a_peak.min(-1e-6), 20, &mut rear_gap)?
-            .ok_or_else(|| unreachable(format!("the rear tyres cannot carry {ay:.3} m/s^2")))?;
-        // front: the rack travel whose wheel forces carry rho m Ay on the body y axis
-        let need_f = c.front_fraction * c.mass * ay;
-        let path = |y: f64| ((u * rear_alpha.sin() + r * l) / (u * rear_alpha.cos() - r * y)).atan();
-        // a left turn: the left wheel is the inner one
-        let (fz_l, fz_r) = (front.inner, front.outer);
-        let dir = corners.dir;
-        let mut front_force = |x: f64| -> Result<f64, KinematicsError> {
-            let (sl, sr, _, _) = corners.at(x, heave)?;
-            let (al, ar) = (path(0.5 * t) - sl.steer, path(-0.5 * t) - sr.steer);
-            let (ol, or) = (tyre_at(tyre, &sl, fz_l, al, u)?, tyre_at(tyre, &sr, fz_r, ar, u)?);
-            let body_y = |o: &TireOutput, d: f64| o.fx * d.sin() + o.fy * d.cos();
-            Ok(body_y(&ol, sl.steer) + body_y(&or, sr.steer) - need_f)
-        };
-        let x = first_root(0.0, dir * v.rack_travel, 60, &mut front_force)?.ok_or_else(|| {
-            unreachable(format!(
-                "the front tyres need more steer than the rack travel gives at {ay:.3} m/s^2"
-            ))
-        })?;
-        let (sl, sr, dl, dr) = corners.at(x, heave)?;
+    let (u, ay) = match pace {
+        Pace::Speed(u) => (u, u * u / radius),
+        Pace::LateralAcceleration(ay) => ((ay * radius).sqrt(), ay),
+    };
+    let r = u / radius;
+    let (front, rear, roll_gradient) = milliken(c, ay);
+    // the body rolls out of the turn: the outer (right) wheel travels up relative to it
+    let roll = roll_gradient.abs() * ay / G;
+    let bump = 0.5 * t * roll.sin();
+    let heave = (-bump, bump);
+    let unreachable = |why: String| KinematicsError::Unreachable {
+        what: "turn radius",
+        value: radius,
+        why,
+    };
+    // rear slip: the rear axle carries (1 - rho) m Ay (ISO: negative slip, force to the left)
+    let need_r = (1.0 - c.front_fraction) * c.mass * ay;
+    let lat = |fz: f64, a: f64| -> Result<f64, KinematicsError> {
+        let o = tyre
+            .evaluate(&OperatingPoint {
+                fz: fz.max(0.0),
+                kappa: 0.0,
+                alpha: a,
+                gamma: 0.0,
+                phit: 0.0,
+                vx: u,
+                p: 0.0,
+            })
+            .map_err(model_err)?;
+        Ok(o.fy)
+    };
+    let mut rear_gap = |a: f64| -> Result<f64, KinematicsError> { Ok(lat(rear.outer, a)? + lat(rear.inner, a)? - need_r) };
+    let a_peak = -crate::transfer::peak_lateral(tyre, rear.outer, 0.0, u).map_err(model_err)?.0;
+    let rear_alpha = first_root(0.0, a_peak.min(-1e-6), 20, &mut rear_gap)?
+        .ok_or_else(|| unreachable(format!("the rear tyres cannot carry {ay:.3} m/s^2")))?;
+    // front: the rack travel whose wheel forces carry rho m Ay on the body y axis
+    let need_f = c.front_fraction * c.mass * ay;
+    let path = |y: f64| ((u * rear_alpha.sin() + r * l) / (u * rear_alpha.cos() - r * y)).atan();
+    // a left turn: the left wheel is the inner one
+    let (fz_l, fz_r) = (front.inner, front.outer);
+    let dir = corners.dir;
+    let mut front_force = |x: f64| -> Result<f64, KinematicsError> {
+        let (sl, sr, _, _) = corners.at(x, heave)?;
         let (al, ar) = (path(0.5 * t) - sl.steer, path(-0.5 * t) - sr.steer);
         let (ol, or) = (tyre_at(tyre, &sl, fz_l, al, u)?, tyre_at(tyre, &sr, fz_r, ar, u)?);
-        out.push(close(
-            v,
-            dir,
-            radius,
-            u,
-            ay,
-            x,
-            (rear_alpha, roll),
-            wheel_loads(&sl, &ol, fz_l, al, dl),
-            wheel_loads(&sr, &or, fz_r, ar, dr),
-        ));
-    }
-    Ok(out)
+        let body_y = |o: &TireOutput, d: f64| o.fx * d.sin() + o.fy * d.cos();
+        Ok(body_y(&ol, sl.steer) + body_y(&or, sr.steer) - need_f)
+    };
+    let x = first_root(0.0, dir * v.rack_travel, 60, &mut front_force)?.ok_or_else(|| {
+        unreachable(format!(
+            "the front tyres need more steer than the rack travel gives at {ay:.3} m/s^2"
+        ))
+    })?;
+    let (sl, sr, dl, dr) = corners.at(x, heave)?;
+    let (al, ar) = (path(0.5 * t) - sl.steer, path(-0.5 * t) - sr.steer);
+    let (ol, or) = (tyre_at(tyre, &sl, fz_l, al, u)?, tyre_at(tyre, &sr, fz_r, ar, u)?);
+    Ok(close(
+        v,
+        dir,
+        radius,
+        u,
+        ay,
+        x,
+        (rear_alpha, roll),
+        wheel_loads(&sl, &ol, fz_l, al, dl),
+        wheel_loads(&sr, &or, fz_r, ar, dr),
+    ))
 }
 
 /// The steady turn at speed `u` [m/s] that a steering-wheel angle `sw` \[rad, > 0, a left turn\]
@@ -341,12 +354,8 @@ pub fn steer_point(v: &Vehicle, tyre: &dyn TireModel, u: f64, sw: f64) -> Result
     let target = sw.abs() * per_rad;
     let peak = crate::transfer::peak_ay_milliken(&v.chassis, tyre, v.inclination, u).map_err(model_err)?;
     let kappa_hi = 0.99 * peak.ay / (u * u);
-    let at = |kappa: f64| -> Result<ChainPoint, KinematicsError> {
-        turn_chain(v, tyre, &[1.0 / kappa], Pace::Speed(u))?
-            .into_iter()
-            .next()
-            .ok_or_else(|| KinematicsError::Geometry("no point".into()))
-    };
+    let mut corners = Corners::new(v)?;
+    let mut at = |kappa: f64| turn(v, tyre, &mut corners, 1.0 / kappa, Pace::Speed(u));
     let hi = at(kappa_hi)?;
     if hi.rack.abs() < target {
         return Err(KinematicsError::Unreachable {
@@ -376,6 +385,13 @@ pub fn steer_point(v: &Vehicle, tyre: &dyn TireModel, u: f64, sw: f64) -> Result
         }
     }
     Ok(best)
+}
+
+/// `n + 1` steering-wheel angles from straight ahead to full lock (the rack's full travel)
+/// \[rad\].
+pub fn lock_angles(v: &Vehicle, n: usize) -> Vec<f64> {
+    let lock = v.rack_travel / (v.rack_gain / (2.0 * std::f64::consts::PI));
+    (0..=n).map(|k| lock * k as f64 / n.max(1) as f64).collect()
 }
 
 /// Parking (see the module docs) at steering-wheel angles `angles` [rad, >= 0, a left turn],
