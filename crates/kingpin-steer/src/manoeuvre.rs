@@ -260,14 +260,12 @@ pub fn turn_chain(v: &Vehicle, tyre: &dyn TireModel, radii: &[f64], pace: Pace) 
     radii.iter().map(|r| turn(v, tyre, &mut corners, *r, pace)).collect()
 }
 
+/// A radius and its turn, or why it cannot be driven so.
+pub type RadiusPoint = (f64, Result<ChainPoint, KinematicsError>);
+
 /// [`turn_chain`] that goes on past the radii the car cannot drive so: each radius with its
 /// point or the reason. Only a linkage that does not assemble fails the whole call.
-pub fn turn_each(
-    v: &Vehicle,
-    tyre: &dyn TireModel,
-    radii: &[f64],
-    pace: Pace,
-) -> Result<Vec<(f64, Result<ChainPoint, KinematicsError>)>, KinematicsError> {
+pub fn turn_each(v: &Vehicle, tyre: &dyn TireModel, radii: &[f64], pace: Pace) -> Result<Vec<RadiusPoint>, KinematicsError> {
     let mut corners = Corners::new(v)?;
     Ok(radii.iter().map(|r| (*r, turn(v, tyre, &mut corners, *r, pace))).collect())
 }
