@@ -88,3 +88,14 @@ fn combined_columns_all_threads(b: divan::Bencher) {
         mf.evaluate_columns(divan::black_box(inputs), &o, &mut views).expect("finite");
     });
 }
+
+/// The eight-lane kernel (AVX2) and one point at a time (baseline).
+#[divan::bench(args = ["avx2", "baseline"], sample_count = 10)]
+fn combined_one_thread_kernel(b: divan::Bencher, kernel: &str) {
+    let (mf, pts, mut out) = setup();
+    let o = MfOptions::default();
+    b.counter(divan::counter::ItemsCount::new(POINTS)).bench_local(|| {
+        // false (nothing measured but the check) where this CPU lacks the kernel's instructions
+        mf.evaluate_batch_on(kernel, divan::black_box(&pts), &o, &mut out)
+    });
+}

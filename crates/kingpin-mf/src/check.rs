@@ -230,7 +230,7 @@ pub fn check(mf: &MagicFormula) -> CheckReport {
                     vx: m.LONGVL,
                     p,
                 };
-                let pre = parse_inputs(m, &o, &op);
+                let pre = parse_inputs(m, &o, &crate::solver::Inputs::from(&op));
                 let x = fx0::<f64>(m, &o, &pre, 0.0, false, None);
                 note(x.cx > 0.0, "Cx > 0 (PCX1 LCX)", 0, x.cx, &at, nominal);
                 note(x.dx != 0.0, "Dx != 0 (mux Fz, PDX1..)", 0, x.dx, &at, nominal);

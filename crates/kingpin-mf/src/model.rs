@@ -1,7 +1,10 @@
 //! [`MagicFormula`]: a property file given meaning.
 
 use crate::params::{self, MfParams, ALIASES, PARAMS};
-use crate::solver;
+use crate::{batch, solver};
+
+/// Points per parallel task of the batch APIs.
+const BLOCK: usize = 1024;
 use crate::tir::{self, Block, Entry, Item, TirDocument, Value};
 use kingpin_tire::units::{self, Dimension, UnitSystem};
 use kingpin_tire::{ModelError, OperatingPoint, TireModel, TireOutput};
@@ -434,27 +437,28 @@ impl MagicFormula {
         solver::evaluate(&self.params, self.version, opts, op)
     }
 
-    /// Evaluate many points in parallel into `out` (same length as `inputs`). No allocation
-    /// per point. The first non-finite input is an error naming its 1-based row.
+    /// Evaluate many points in parallel into `out` (same length as `inputs`), eight at a time
+    /// with the CPU's vector instructions (AVX2; one at a time without), within a few ulp of
+    /// [`Self::evaluate`].
+    /// No allocation per point. The first non-finite input is an error naming its 1-based row.
     pub fn evaluate_batch(&self, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) -> Result<(), EvalError> {
         assert_eq!(inputs.len(), out.len(), "evaluate_batch: inputs and out differ in length");
         for (i, op) in inputs.iter().enumerate() {
             check_finite(op, i + 1)?;
         }
-        out.par_iter_mut().with_min_len(256).zip(inputs.par_iter()).for_each(|(o, op)| {
-            *o = solver::evaluate(&self.params, self.version, opts, op);
-        });
+        out.par_chunks_mut(BLOCK)
+            .zip(inputs.par_chunks(BLOCK))
+            .for_each(|(o, i)| self.eval_points(batch::Isa::detect_cached(), i, opts, o));
         Ok(())
     }
 
     /// Evaluate points given as columns (structure of arrays) into output columns: `inputs`
     /// holds Fz, kappa, alpha, gamma, phit, Vx, P (SI, ISO-W; P 0 for INFLPRES), each of the same
     /// length n; `out` holds the 30 outputs in [`kingpin_tire::OUTPUT_NAMES`] order, each of
-    /// length n (a programming error otherwise: panics). In parallel over chunks of points, no
-    /// allocation per point. The first non-finite
-    /// input is an error naming its 1-based row and column.
+    /// length n (a programming error otherwise: panics). In parallel over chunks of points,
+    /// eight at a time as [`Self::evaluate_batch`], no allocation per point. The first
+    /// non-finite input is an error naming its 1-based row and column.
     pub fn evaluate_columns(&self, inputs: [&[f64]; 7], opts: &MfOptions, out: &mut [&mut [f64]]) -> Result<(), EvalError> {
-        const CHUNK: usize = 2048;
         let n = inputs[0].len();
         assert!(
             out.len() == 30 && inputs.iter().all(|c| c.len() == n) && out.iter().all(|c| c.len() == n),
@@ -473,21 +477,34 @@ impl MagicFormula {
             check_finite(&point(i), i + 1)?;
         }
         // every output column cut into the same chunks; each chunk of points fills its pieces
-        let mut chunks: Vec<Vec<&mut [f64]>> = (0..n.div_ceil(CHUNK)).map(|_| Vec::with_capacity(30)).collect();
+        let mut chunks: Vec<Vec<&mut [f64]>> = (0..n.div_ceil(BLOCK)).map(|_| Vec::with_capacity(30)).collect();
         for col in out.iter_mut() {
-            for (k, piece) in col.chunks_mut(CHUNK).enumerate() {
+            for (k, piece) in col.chunks_mut(BLOCK).enumerate() {
                 chunks[k].push(piece);
             }
         }
+        let isa = batch::Isa::detect_cached();
         chunks.into_par_iter().enumerate().for_each(|(k, mut pieces)| {
-            let start = k * CHUNK;
+            let start = k * BLOCK;
             let len = pieces.first().map_or(0, |c| c.len());
-            for j in 0..len {
-                let o = solver::evaluate(&self.params, self.version, opts, &point(start + j));
-                for (c, v) in pieces.iter_mut().zip(o.to_array()) {
-                    c[j] = v;
+            let load = |j: usize| {
+                let i = start + j;
+                [
+                    inputs[0][i],
+                    inputs[1][i],
+                    inputs[2][i],
+                    inputs[3][i],
+                    inputs[4][i],
+                    inputs[5][i],
+                    inputs[6][i],
+                ]
+            };
+            let mut store = |i: usize, j: usize, row: &[f64; 30]| {
+                for (c, v) in pieces.iter_mut().zip(row) {
+                    c[i + j] = *v;
                 }
-            }
+            };
+            batch::evaluate_with(isa, &self.params, self.version, opts, len, &load, &mut store);
         });
         Ok(())
     }
@@ -495,11 +512,36 @@ impl MagicFormula {
     /// Like [`Self::evaluate_batch`] on one thread.
     pub fn evaluate_batch_serial(&self, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) -> Result<(), EvalError> {
         assert_eq!(inputs.len(), out.len(), "evaluate_batch_serial: inputs and out differ in length");
-        for (i, (op, o)) in inputs.iter().zip(out.iter_mut()).enumerate() {
+        for (i, op) in inputs.iter().enumerate() {
             check_finite(op, i + 1)?;
-            *o = solver::evaluate(&self.params, self.version, opts, op);
         }
+        self.eval_points(batch::Isa::detect_cached(), inputs, opts, out);
         Ok(())
+    }
+
+    /// Points (checked finite) through the eight-point kernel compiled for `isa`.
+    fn eval_points(&self, isa: batch::Isa, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) {
+        let load = |i: usize| {
+            let p = &inputs[i];
+            [p.fz, p.kappa, p.alpha, p.gamma, p.phit, p.vx, p.p]
+        };
+        let mut store = |i: usize, j: usize, row: &[f64; 30]| out[i + j] = TireOutput::from_array(row);
+        batch::evaluate_with(isa, &self.params, self.version, opts, inputs.len(), &load, &mut store);
+    }
+
+    /// [`Self::evaluate_batch_serial`] on a chosen kernel (for tests and benchmarks): `avx2`
+    /// (eight lanes) or `baseline` (one point at a time); false when this CPU cannot run it.
+    #[doc(hidden)]
+    pub fn evaluate_batch_on(&self, kernel: &str, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) -> bool {
+        let isa = match kernel {
+            "avx2" => batch::Isa::Avx2,
+            _ => batch::Isa::Baseline,
+        };
+        if !isa.available() || inputs.len() != out.len() {
+            return false;
+        }
+        self.eval_points(isa, inputs, opts, out);
+        true
     }
 
     /// Write the tyre as an MF 6.1/6.2 property file in SI units and standard block order.
@@ -657,7 +699,7 @@ impl MagicFormula {
     /// SSZ4 held. No turn slip. Inputs must be finite.
     pub fn pure_force(&self, which: PureForce, op: &OperatingPoint, opts: &MfOptions, wrt: Option<params::ParamId>) -> (f64, f64) {
         let o = MfOptions { turn_slip: false, ..*opts };
-        let pre = solver::parse_inputs(&self.params, &o, op);
+        let pre = solver::parse_inputs(&self.params, &o, &solver::Inputs::from(op));
         let g_star = if o.alpha_star { pre.gamma.sin() } else { pre.gamma };
         let held = self.held(which, &o, op, &pre, g_star);
         let d = self.quantity(which, &o, &pre, g_star, &held, wrt);
@@ -675,7 +717,7 @@ impl MagicFormula {
         grad: &mut [f64],
     ) -> f64 {
         let o = MfOptions { turn_slip: false, ..*opts };
-        let pre = solver::parse_inputs(&self.params, &o, op);
+        let pre = solver::parse_inputs(&self.params, &o, &solver::Inputs::from(op));
         let g_star = if o.alpha_star { pre.gamma.sin() } else { pre.gamma };
         let held = self.held(which, &o, op, &pre, g_star);
         let mut value = f64::NAN;
@@ -702,7 +744,7 @@ impl MagicFormula {
             alpha_star: false,
         };
         let m = &self.params;
-        let pre = solver::parse_inputs(m, &o, op);
+        let pre = solver::parse_inputs(m, &o, &solver::Inputs::from(op));
         let e = match which {
             PureForce::Fy0 => solver::fy0::<Dual>(m, &o, self.version, &pre, Dual { v: pre.alpha, d: 0.0 }, pre.gamma, false, wrt).ey,
             PureForce::Fx0 => solver::fx0::<Dual>(m, &o, &pre, 0.0, false, wrt).ex,

@@ -37,78 +37,127 @@
 //!   -Inf; we clamp the argument to 1 (zeta7 = 0, so Mzr = Dr).
 //! * **Q_FZ2 = 0**: the deflection of MF 6.1 solves the linear equation instead of dividing 0/0.
 
+//!
+//! ## One point or eight
+//! Every function is generic over the real type `R` ([`Real`]: `f64` for one point,
+//! [`F64x8`] for eight) and the scalar `S` over it (`R` itself, or [`Dual`] for derivatives).
+//! Data-dependent branches are selects, so each lane of an eight-point evaluation runs the
+//! operations of the one-point evaluation of that point; only the elementary functions differ
+//! (libm for one point, `kingpin_tire::math` for lanes), by a few ulp (tested against each other
+//! and against MFeval). What has no vector form (the MF 6.2 loaded-radius root, `acos` in turn
+//! slip) runs lane by lane.
+
 use crate::params::{MfParams, ParamId};
 use crate::{MfOptions, MfVersion};
-use kingpin_tire::scalar::{sign, sign_nz, Dual, Scalar};
+use kingpin_tire::lanes::F64x8;
+use kingpin_tire::scalar::{Dual, Mask, Real, Scalar};
 use kingpin_tire::{OperatingPoint, TireOutput};
 use std::f64::consts::PI;
 
 const EPS: f64 = 1e-6; // epsilon of (4.E6a), MFeval's epsilonx/k/y/v
 
+/// The seven inputs of one point (`f64`) or eight (`F64x8`).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Inputs<R> {
+    pub fz: R,
+    pub kappa: R,
+    pub alpha: R,
+    pub gamma: R,
+    pub phit: R,
+    pub vx: R,
+    pub p: R,
+}
+
+impl From<&OperatingPoint> for Inputs<f64> {
+    fn from(op: &OperatingPoint) -> Self {
+        Inputs {
+            fz: op.fz,
+            kappa: op.kappa,
+            alpha: op.alpha,
+            gamma: op.gamma,
+            phit: op.phit,
+            vx: op.vx,
+            p: op.p,
+        }
+    }
+}
+
 /// Inputs after MFeval's `parseInputs`.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Pre {
-    pub fz: f64,
-    kappa: f64,
-    pub alpha: f64,
-    pub gamma: f64,
-    phit: f64,
-    p: f64,
-    ufz: f64,
-    ukappa: f64,
-    ukappa_low: f64,
-    ualpha: f64,
-    vcx: f64,
-    fz_low: f64,
-    low_speed: bool,
-    rs: f64, // reductionSmooth
-    dfz: f64,
-    dpi: f64,
+pub(crate) struct Pre<R = f64> {
+    pub fz: R,
+    kappa: R,
+    pub alpha: R,
+    pub gamma: R,
+    phit: R,
+    p: R,
+    ufz: R,
+    ukappa: R,
+    ukappa_low: R,
+    ualpha: R,
+    vcx: R,
+    fz_low: R,
+    /// reductionSmooth: 1 above VXLOW (so multiplying by it is exact there)
+    rs: R,
+    dfz: R,
+    dpi: R,
     fz0p: f64,
-    omega: f64,
-    re: f64,
-    romega: f64,
-    epsilong: f64,
+    omega: R,
+    re: R,
+    romega: R,
+    epsilong: R,
+}
+
+#[inline(always)]
+fn c<R: Real>(v: f64) -> R {
+    R::c(v)
 }
 
 /// Radii from the effective-rolling-radius iteration.
 #[derive(Debug, Clone, Copy)]
-struct Radius {
-    re: f64,
-    romega: f64,
-    omega: f64,
+struct Radius<R> {
+    re: R,
+    romega: R,
+    omega: R,
 }
 
-fn rolling_radius(m: &MfParams, vcx: f64, ufz: f64, ukappa: f64, dpi: f64) -> Radius {
+#[inline(always)]
+fn rolling_radius<R: Real>(m: &MfParams, vcx: R, ufz: R, ukappa: R, dpi: R) -> Radius<R> {
     let r0 = m.UNLOADED_RADIUS;
     let fz0 = m.FNOMIN;
-    let cz = m.VERTICAL_STIFFNESS * (1.0 + m.PFZ1 * dpi); // Paper (5)
-    let defl = (fz0 / cz) * (m.DREFF * (m.BREFF * (ufz / fz0)).atan() + m.FREFF * (ufz / fz0));
+    let cz = (dpi * m.PFZ1 + 1.0) * m.VERTICAL_STIFFNESS; // Paper (5)
+    let defl = (((ufz / fz0) * m.BREFF).atan() * m.DREFF + (ufz / fz0) * m.FREFF) * (c::<R>(fz0) / cz);
     // Re = Romega(omega) - defl with omega = (1 + kappa) Vx / Re (Book 2.5) and
     // Romega = R0 (Q_RE0 + Q_V1 (omega R0 / V0)^2) (Paper 1): with c = (1 + kappa) Vx R0 / V0,
     // g(Re) = Re - R0 Q_RE0 - R0 Q_V1 c^2 / Re^2 + defl = 0. MFeval iterates the fixed point
     // from 0.965 R0; Newton from the Q_V1 = 0 solution reaches the same root in two or three steps.
-    let c = (ukappa * vcx + vcx) * r0 / m.LONGVL;
-    let k = r0 * m.Q_V1 * c * c;
-    let mut re = r0 * m.Q_RE0 - defl;
-    if k != 0.0 {
+    let cc = (ukappa * vcx + vcx) * r0 / m.LONGVL;
+    let k = cc * cc * (r0 * m.Q_V1);
+    let mut re = -defl + r0 * m.Q_RE0;
+    let newton = !k.is_eq(c(0.0));
+    if newton.any() {
+        let mut done = !newton;
         for _ in 0..8 {
             let g = re - r0 * m.Q_RE0 - k / (re * re) + defl;
-            let dg = 1.0 + 2.0 * k / (re * re * re);
+            let dg = k * 2.0 / (re * re * re) + 1.0;
             let step = g / dg;
-            re -= step;
-            if !(step.abs() > 1e-15 * re.abs()) {
+            let next = re - step;
+            re = R::select(done, re, next);
+            done = done | !step.abs().is_gt(next.abs() * 1e-15);
+            if done.all() {
                 break;
             }
         }
     }
     let omega = (ukappa * vcx + vcx) / re;
-    let romega = r0 * (m.Q_RE0 + m.Q_V1 * (omega * r0 / m.LONGVL).powi(2));
+    let romega = (omega * r0 / m.LONGVL).sq() * m.Q_V1 * r0 + r0 * m.Q_RE0;
     Radius { re, romega, omega }
 }
 
-pub(crate) fn parse_inputs(m: &MfParams, o: &MfOptions, op: &OperatingPoint) -> Pre {
-    let mut fz = op.fz.max(0.0);
+#[inline(always)]
+pub(crate) fn parse_inputs<R: Real>(m: &MfParams, o: &MfOptions, op: &Inputs<R>) -> Pre<R> {
+    let zero = c::<R>(0.0);
+    let mut fz = op.fz.max_(zero);
     let ufz = fz;
     let mut kappa = op.kappa;
     let ukappa = kappa;
@@ -118,39 +167,35 @@ pub(crate) fn parse_inputs(m: &MfParams, o: &MfOptions, op: &OperatingPoint) -> 
     let mut gamma = op.gamma;
     let mut phit = op.phit;
     let vcx = op.vx;
-    let mut p = if op.p != 0.0 { op.p } else { m.INFLPRES };
+    let mut p = R::select(op.p.is_eq(zero), c(m.INFLPRES), op.p);
     let mut fz_low = fz;
-    let mut low_speed = false;
-    let mut rs = 1.0;
+    let mut rs = c::<R>(1.0);
     if o.limits {
-        if phit != 0.0 {
-            phit *= alpha.cos(); // empirically discovered (MFeval)
+        let turning = !phit.is_eq(zero);
+        if turning.any() {
+            phit = R::select(turning, phit * alpha.cos(), phit); // empirically discovered (MFeval)
         }
         let vxlow = m.VXLOW;
-        low_speed = vcx.abs() <= vxlow;
-        let mut red_lin = 1.0;
-        if low_speed {
-            let wvlow = 0.5 * (1.0 + (PI * (vcx / vxlow)).cos());
-            rs = 1.0 - wvlow;
-            red_lin = (vcx / vxlow).abs();
-            ukappa_low *= red_lin;
-            phit *= red_lin;
+        let low_speed = vcx.abs().is_le(c(vxlow));
+        let mut red_lin = c::<R>(1.0);
+        if low_speed.any() {
+            let wvlow = ((vcx / vxlow) * PI).cos() * 0.5 + 0.5;
+            rs = R::select(low_speed, -wvlow + 1.0, rs);
+            red_lin = R::select(low_speed, (vcx / vxlow).abs(), red_lin);
         }
-        if vcx < 0.0 {
-            phit = -phit;
-        }
+        // times 1 where the speed is not low: exact
+        ukappa_low = ukappa_low * red_lin;
+        phit = phit * red_lin;
+        phit = R::select(vcx.is_lt(zero), -phit, phit);
         // |Vx| + |tan(alpha) Vx| < VXLOW needs |Vx| < VXLOW: skip the tangent otherwise.
-        let speed_sum = if vcx.abs() < vxlow {
-            vcx.abs() + (alpha.tan() * vcx).abs()
+        let slow = vcx.abs().is_lt(c(vxlow));
+        let speed_sum = if slow.any() {
+            R::select(slow, vcx.abs() + (alpha.tan() * vcx).abs(), c(vxlow))
         } else {
-            vxlow
+            c(vxlow)
         };
-        if low_speed {
-            kappa *= red_lin;
-        }
-        if speed_sum < vxlow {
-            alpha *= speed_sum / vxlow;
-        }
+        kappa = kappa * red_lin;
+        alpha = R::select(speed_sum.is_lt(c(vxlow)), alpha * (speed_sum / vxlow), alpha);
         alpha = saturate(alpha, m.ALPMIN, m.ALPMAX);
         gamma = saturate(gamma, m.CAMMIN, m.CAMMAX);
         fz = saturate(fz, f64::NEG_INFINITY, m.FZMAX);
@@ -158,17 +203,15 @@ pub(crate) fn parse_inputs(m: &MfParams, o: &MfOptions, op: &OperatingPoint) -> 
         p = saturate(p, m.PRESMIN, m.PRESMAX);
         kappa = saturate(kappa, m.KPUMIN, m.KPUMAX);
     }
-    if vcx == 0.0 {
-        ualpha = 0.0;
-    }
+    ualpha = R::select(vcx.is_eq(zero), zero, ualpha);
     let dpi = (p - m.NOMPRES) / m.NOMPRES; // Book (4.E2b)
     let fz0p = m.LFZO * m.FNOMIN; // Book (4.E1)
     let dfz = (fz - fz0p) / fz0p; // Book (4.E2a)
     let rad = rolling_radius(m, vcx, ufz, ukappa, dpi);
     let epsilong = if o.turn_slip {
-        m.PECP1 * (1.0 + m.PECP2 * dfz) // Book (4.90)
+        (dfz * m.PECP2 + 1.0) * m.PECP1 // Book (4.90)
     } else {
-        0.0
+        zero
     };
     Pre {
         fz,
@@ -183,7 +226,6 @@ pub(crate) fn parse_inputs(m: &MfParams, o: &MfOptions, op: &OperatingPoint) -> 
         ualpha,
         vcx,
         fz_low,
-        low_speed,
         rs,
         dfz,
         dpi,
@@ -198,39 +240,48 @@ pub(crate) fn parse_inputs(m: &MfParams, o: &MfOptions, op: &OperatingPoint) -> 
 /// MFeval's saturation: below `lo` gives `lo`, then above `hi` gives `hi` (so an empty range
 /// gives `hi`, where `f64::clamp` would panic).
 #[inline(always)]
-fn saturate(v: f64, lo: f64, hi: f64) -> f64 {
-    let v = if v < lo { lo } else { v };
-    if v > hi {
-        hi
-    } else {
-        v
-    }
+fn saturate<R: Real>(v: R, lo: f64, hi: f64) -> R {
+    let v = R::select(v.is_lt(c(lo)), c(lo), v);
+    R::select(v.is_gt(c(hi)), c(hi), v)
 }
 
 /// Spin phi from turn slip, Book (4.75, 4.76) as MFeval writes them; a function of alpha.
 /// With limits on, the turn slip used is phit cos(alpha) (MFeval); the factor is carried as a
 /// function of alpha so that the derivative dFy/dalpha sees it (its value is unchanged).
-fn spin<S: Scalar>(m: &MfParams, o: &MfOptions, pre: &Pre, alpha: S) -> S {
+#[inline(always)]
+fn spin<S: Scalar>(m: &MfParams, o: &MfOptions, pre: &Pre<S::Real>, alpha: S) -> S {
     let vcx = pre.vcx;
-    let ca = alpha.re().cos();
-    let phit = if o.limits && ca != 0.0 {
-        alpha.cos() * (pre.phit / ca)
+    let phit = if o.limits {
+        let ca = alpha.re().cos();
+        let nz = !ca.is_eq(c(0.0));
+        S::select(nz, alpha.cos() * (pre.phit / ca), S::lift(pre.phit))
     } else {
-        S::c(pre.phit)
+        S::lift(pre.phit)
     };
     let vsy = -(alpha.tan() * vcx.abs());
     let v = (vsy * vsy + vcx * vcx).sqrt();
-    let vcp = if vcx.abs() < m.VXLOW { S::c(m.VXLOW * sign_nz(vcx)) } else { v };
+    let vcp = S::select(vcx.abs().is_lt(c(m.VXLOW)), S::lift(vcx.sign_nz() * m.VXLOW), v);
     let psi_dot = -(vcp * phit);
-    (psi_dot - S::c((1.0 - pre.epsilong) * pre.omega * pre.gamma.sin())) / vcp
+    (psi_dot - S::lift((-pre.epsilong + 1.0) * pre.omega * pre.gamma.sin())) / vcp
 }
 
 /// alpha* of Book (4.E3), or alpha itself.
-pub(crate) fn alpha_star<S: Scalar>(o: &MfOptions, pre: &Pre, alpha: S) -> S {
+#[inline(always)]
+pub(crate) fn alpha_star<S: Scalar>(o: &MfOptions, pre: &Pre<S::Real>, alpha: S) -> S {
     if o.alpha_star {
-        alpha.tan() * sign(pre.vcx)
+        alpha.tan() * pre.vcx.sign()
     } else {
         alpha
+    }
+}
+
+/// gamma* of Book (4.E4): sin(gamma) with alpha* on, gamma otherwise.
+#[inline(always)]
+pub(crate) fn gamma_star<R: Real>(o: &MfOptions, pre: &Pre<R>) -> R {
+    if o.alpha_star {
+        pre.gamma.sin()
+    } else {
+        pre.gamma
     }
 }
 
@@ -249,9 +300,10 @@ pub(crate) struct Fy0<S> {
     pub zeta2: S,
 }
 
-impl Fy0<Dual> {
+impl<R: Real> Fy0<Dual<R>> {
     /// The value parts.
-    fn re(&self) -> Fy0<f64> {
+    #[inline(always)]
+    fn re(&self) -> Fy0<R> {
         Fy0 {
             fy0: self.fy0.v,
             muy: self.muy.v,
@@ -277,16 +329,33 @@ fn par<S: Scalar>(m: &MfParams, seed: Option<ParamId>, id: ParamId) -> S {
     }
 }
 
+/// `v` limited to 1 from above when limits are on (MFeval's curvature limits).
+#[inline(always)]
+fn limit_one<S: Scalar>(o: &MfOptions, v: S) -> S {
+    if o.limits {
+        S::select(v.re().is_gt(c(1.0)), S::c(1.0), v)
+    } else {
+        v
+    }
+}
+
+/// `x + EPS sign_nz(x)`: a denominator kept away from zero, (4.E39) and alike.
+#[inline(always)]
+fn guard<S: Scalar>(x: S) -> S {
+    x + x.re().sign_nz() * EPS
+}
+
 /// Pure lateral force Fy0, Book (4.E19 - 4.E30) with turn slip (4.77 - 4.89). `seed` names a
 /// lateral coefficient (PCY1 .. PPY5) to differentiate with respect to; turn-slip coefficients and
 /// scaling factors are not seeded.
+#[inline(always)]
 pub(crate) fn fy0<S: Scalar>(
     m: &MfParams,
     o: &MfOptions,
     ver: MfVersion,
-    pre: &Pre,
+    pre: &Pre<S::Real>,
     alpha: S,
-    gamma_star: f64,
+    gamma_star: S::Real,
     ts: bool,
     seed: Option<ParamId>,
 ) -> Fy0<S> {
@@ -302,7 +371,7 @@ pub(crate) fn fy0<S: Scalar>(
     let (zeta2, zeta3, phi) = if ts {
         let phi = spin(m, o, pre, alpha);
         let zeta3 = (phi * phi * (m.PKYP1 * r0 * r0)).cos_atan(); // (4.79)
-        let byp = (alpha.tan() * m.PDYP3).cos_atan() * (m.PDYP1 * (1.0 + m.PDYP2 * dfz)); // (4.78)
+        let byp = (alpha.tan() * m.PDYP3).cos_atan() * (dfz * m.PDYP2 + 1.0) * m.PDYP1; // (4.78)
         let rphi = phi.abs() * r0;
         let zeta2 = (byp * (rphi + rphi.sqrt() * m.PDYP4)).cos_atan(); // (4.77)
         (zeta2, zeta3, phi)
@@ -310,7 +379,7 @@ pub(crate) fn fy0<S: Scalar>(
         (S::c(1.0), S::c(1.0), S::c(0.0))
     };
     let g = gamma_star;
-    let load = S::c(fz / fz0p);
+    let load = S::lift(fz / fz0p);
     // (4.E25)
     let kya = zeta3
         * (q(P::PKY1)
@@ -331,53 +400,48 @@ pub(crate) fn fy0<S: Scalar>(
         let kya0 = zeta3
             * (q(P::PKY1) * fz0p * (q(P::PPY1) * dpi + 1.0) * (q(P::PKY4) * (load / (q(P::PKY2) * (q(P::PPY2) * dpi + 1.0))).atan()).sin())
             * m.LKY;
-        let kya_p = kya + EPS * sign_nz(kya.re()); // (4.E39)
-        let kyao_p = kya0 + EPS * sign_nz(kya0.re());
+        let kya_p = guard(kya); // (4.E39)
+        let kyao_p = guard(kya0);
         let chyp = m.PHYP1; // (4.85)
-        let dhyp = (m.PHYP2 + m.PHYP3 * dfz) * sign(pre.vcx); // (4.86)
+        let dhyp = (dfz * m.PHYP3 + m.PHYP2) * pre.vcx.sign(); // (4.86)
         let mut ehyp = m.PHYP4; // (4.87)
         if o.limits && ehyp > 1.0 {
             ehyp = 1.0;
         }
-        let kyrp0 = kyg0 / (1.0 - pre.epsilong); // (4.89)
-        let bhyp = kyrp0 / (kyao_p * (chyp * dhyp)); // (4.88)
+        let kyrp0 = kyg0 / (-pre.epsilong + 1.0); // (4.89)
+        let bhyp = kyrp0 / (kyao_p * (dhyp * chyp)); // (4.88)
         let x = bhyp * phi * r0;
-        let shyp = (((x - (x - x.atan()) * ehyp).atan() * chyp).sin() * dhyp) * sign(pre.vcx); // (4.80)
+        let shyp = (((x - (x - x.atan()) * ehyp).atan() * chyp).sin() * dhyp) * pre.vcx.sign(); // (4.80)
         (0.0, shyp - svyg / kya_p + 1.0) // (4.83), (4.84)
     } else {
         (1.0, S::c(1.0))
     };
-    let kya_safe = kya + EPS * sign_nz(kya.re());
-    let mut shy = if ver == MfVersion::Mf52 {
+    let kya_safe = guard(kya);
+    let shy = if ver == MfVersion::Mf52 {
         (q(P::PHY1) + q(P::PHY2) * dfz) * m.LHY + q(P::PHY3) * (g * m.LKYC)
     } else {
         ((kyg0 * g - svyg) / kya_safe) * zeta0 + zeta4 - 1.0 + (q(P::PHY1) + q(P::PHY2) * dfz) * m.LHY
         // (4.E27)
     };
-    let mut svy = zeta2 * ((q(P::PVY1) + q(P::PVY2) * dfz) * (fz * m.LVY * lmuy)) + svyg; // (4.E29)
-    if pre.low_speed {
-        svy = svy * pre.rs;
-        shy = shy * pre.rs;
-    }
+    let svy = zeta2 * ((q(P::PVY1) + q(P::PVY2) * dfz) * (fz * m.LVY * lmuy)) + svyg; // (4.E29)
+                                                                                      // low-speed reduction (rs = 1 above VXLOW)
+    let svy = svy * pre.rs;
+    let shy = shy * pre.rs;
     let alphay = a_star + shy; // (4.E20)
     let cy = q(P::PCY1) * m.LCY; // (4.E21)
-    let mut muy =
+    let muy =
         (q(P::PDY1) + q(P::PDY2) * dfz) * (q(P::PPY3) * dpi + q(P::PPY4) * (dpi * dpi) + 1.0) * (q(P::PDY3) * (-(g * g)) + 1.0) * lmuy; // (4.E23)
     let dy = zeta2 * (muy * fz); // (4.E22)
-    let s_ay = sign_nz(alphay.re());
-    let mut ey = (q(P::PEY1) + q(P::PEY2) * dfz) * (q(P::PEY5) * (g * g) + 1.0 - (q(P::PEY3) + q(P::PEY4) * g) * s_ay) * m.LEY; // (4.E24)
-    if o.limits && ey.re() > 1.0 {
-        ey = S::c(1.0);
-    }
-    let by = kya / (dy * cy + EPS * sign_nz(dy.re())); // (4.E26)
+    let s_ay = alphay.re().sign_nz();
+    let ey = (q(P::PEY1) + q(P::PEY2) * dfz) * (q(P::PEY5) * (g * g) + 1.0 - (q(P::PEY3) + q(P::PEY4) * g) * s_ay) * m.LEY; // (4.E24)
+    let ey = limit_one(o, ey);
+    let by = kya / guard(dy * cy); // (4.E26)
     let x = by * alphay;
     let mut fy0 = dy * ((x - (x - x.atan()) * ey).atan() * cy).sin() + svy; // (4.E19)
-    if o.alpha_star && pre.vcx < 0.0 {
-        fy0 = -fy0;
+    if o.alpha_star {
+        fy0 = S::select(pre.vcx.is_lt(c(0.0)), -fy0, fy0);
     }
-    if fz == 0.0 {
-        muy = S::c(0.0);
-    }
+    let muy = S::select(fz.is_eq(c(0.0)), S::c(0.0), muy);
     Fy0 {
         fy0,
         muy,
@@ -394,20 +458,18 @@ pub(crate) fn fy0<S: Scalar>(
 
 /// Byk, Cyk, Eyk of the combined-slip lateral weighting, Book (4.E62 - 4.E64).
 /// `seed` names a combined-slip coefficient (RBY1 .. RVY6) to differentiate with respect to.
+#[inline(always)]
 pub(crate) fn combined_y_factors<S: Scalar>(
     m: &MfParams,
     o: &MfOptions,
-    pre: &Pre,
+    pre: &Pre<S::Real>,
     a_star: S,
-    gamma_star: f64,
+    gamma_star: S::Real,
     seed: Option<ParamId>,
 ) -> (S, S, S) {
     use ParamId as P;
     let q = |id: ParamId| -> S { par(m, seed, id) };
-    let mut eyk = q(P::REY1) + q(P::REY2) * pre.dfz; // (4.E64)
-    if o.limits && eyk.re() > 1.0 {
-        eyk = S::c(1.0);
-    }
+    let eyk = limit_one(o, q(P::REY1) + q(P::REY2) * pre.dfz); // (4.E64)
     let cyk = q(P::RCY1); // (4.E63)
     let byk = ((a_star - q(P::RBY3)) * q(P::RBY2)).cos_atan() * ((q(P::RBY1) + q(P::RBY4) * (gamma_star * gamma_star)) * m.LYKA); // (4.E62)
     (byk, cyk, eyk)
@@ -415,27 +477,40 @@ pub(crate) fn combined_y_factors<S: Scalar>(
 
 /// Bxa, Cxa, Exa of the combined-slip longitudinal weighting, Book (4.E54 - 4.E56).
 /// `seed` names a combined-slip coefficient (RBX1 .. RHX1) to differentiate with respect to.
-pub(crate) fn combined_x_factors<S: Scalar>(m: &MfParams, o: &MfOptions, pre: &Pre, gamma_star: f64, seed: Option<ParamId>) -> (S, S, S) {
+#[inline(always)]
+pub(crate) fn combined_x_factors<S: Scalar>(
+    m: &MfParams,
+    o: &MfOptions,
+    pre: &Pre<S::Real>,
+    gamma_star: S::Real,
+    seed: Option<ParamId>,
+) -> (S, S, S) {
     use ParamId as P;
     let q = |id: ParamId| -> S { par(m, seed, id) };
     let cxa = q(P::RCX1); // (4.E55)
-    let mut exa = q(P::REX1) + q(P::REX2) * pre.dfz; // (4.E56)
-    if o.limits && exa.re() > 1.0 {
-        exa = S::c(1.0);
-    }
+    let exa = limit_one(o, q(P::REX1) + q(P::REX2) * pre.dfz); // (4.E56)
     let bxa = (q(P::RBX1) + q(P::RBX3) * (gamma_star * gamma_star)) * (q(P::RBX2) * pre.kappa).cos_atan() * m.LXAL; // (4.E54)
     (bxa, cxa, exa)
+}
+
+/// The weighting cos(C atan(B x - E (B x - atan(B x)))) of the combined-slip forces, (4.E51),
+/// (4.E59) and their values at the shift, (4.E52), (4.E60).
+#[inline(always)]
+fn weight<S: Scalar>(b: S, cc: S, e: S, x: S) -> S {
+    let bx = b * x;
+    (cc * (bx - e * (bx - bx.atan())).atan()).cos()
 }
 
 /// Combined-slip lateral force, Book (4.E58 - 4.E67). Returns (Fy, Gyk, SVyk).
 /// `seed`: as [`combined_y_factors`].
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub(crate) fn fy_combined<S: Scalar>(
     m: &MfParams,
     o: &MfOptions,
-    pre: &Pre,
+    pre: &Pre<S::Real>,
     a_star: S,
-    gamma_star: f64,
+    gamma_star: S::Real,
     f: &Fy0<S>,
     zeta2: S,
     seed: Option<ParamId>,
@@ -445,17 +520,13 @@ pub(crate) fn fy_combined<S: Scalar>(
     let dfz = pre.dfz;
     let kappa = pre.kappa;
     let dvyk = zeta2 * ((a_star * q(P::RVY4)).cos_atan() * (f.muy * ((q(P::RVY1) + q(P::RVY2) * dfz + q(P::RVY3) * gamma_star) * pre.fz))); // (4.E67)
-    let mut svyk = dvyk * ((q(P::RVY5) * (q(P::RVY6) * kappa).atan()).sin() * m.LVYKA); // (4.E66)
+    let svyk = dvyk * ((q(P::RVY5) * (q(P::RVY6) * kappa).atan()).sin() * m.LVYKA); // (4.E66)
     let shyk = q(P::RHY1) + q(P::RHY2) * dfz; // (4.E65)
     let (byk, cyk, eyk) = combined_y_factors(m, o, pre, a_star, gamma_star, seed);
     let kappas = shyk + kappa; // (4.E61)
-    let x0 = byk * shyk;
-    let gyk0 = ((x0 - (x0 - x0.atan()) * eyk).atan() * cyk).cos(); // (4.E60)
-    let x = byk * kappas;
-    let gyk = ((x - (x - x.atan()) * eyk).atan() * cyk).cos() / gyk0; // (4.E59)
-    if pre.low_speed {
-        svyk = svyk * pre.rs;
-    }
+    let gyk0 = weight(byk, cyk, eyk, shyk); // (4.E60)
+    let gyk = weight(byk, cyk, eyk, kappas) / gyk0; // (4.E59)
+    let svyk = svyk * pre.rs;
     (gyk * f.fy0 + svyk, gyk, svyk) // (4.E58)
 }
 
@@ -472,7 +543,8 @@ pub(crate) struct Fx0<S> {
 
 /// Pure longitudinal force, Book (4.E9 - 4.E18). `seed` names a longitudinal coefficient
 /// (PCX1 .. PPX4) to differentiate with respect to.
-pub(crate) fn fx0<S: Scalar>(m: &MfParams, o: &MfOptions, pre: &Pre, phi: f64, ts: bool, seed: Option<ParamId>) -> Fx0<S> {
+#[inline(always)]
+pub(crate) fn fx0<S: Scalar>(m: &MfParams, o: &MfOptions, pre: &Pre<S::Real>, phi: S::Real, ts: bool, seed: Option<ParamId>) -> Fx0<S> {
     use ParamId as P;
     let q = |id: ParamId| -> S { par(m, seed, id) };
     let dfz = pre.dfz;
@@ -481,74 +553,66 @@ pub(crate) fn fx0<S: Scalar>(m: &MfParams, o: &MfOptions, pre: &Pre, phi: f64, t
     let kappa = pre.kappa;
     let gamma = pre.gamma;
     let zeta1 = if ts {
-        let bxp = m.PDXP1 * (1.0 + m.PDXP2 * dfz) * (m.PDXP3 * kappa).cos_atan(); // (4.106)
+        let bxp = (dfz * m.PDXP2 + 1.0) * m.PDXP1 * (kappa * m.PDXP3).cos_atan(); // (4.106)
         (bxp * m.UNLOADED_RADIUS * phi).cos_atan() // (4.105)
     } else {
-        1.0
+        c(1.0)
     };
     let cx = q(P::PCX1) * m.LCX; // (4.E11)
-    let mut mux = (q(P::PDX1) + q(P::PDX2) * dfz)
+    let mux = (q(P::PDX1) + q(P::PDX2) * dfz)
         * (q(P::PPX3) * dpi + q(P::PPX4) * (dpi * dpi) + 1.0)
         * (q(P::PDX3) * (-(gamma * gamma)) + 1.0)
         * m.LMUX; // (4.E13)
-    if fz == 0.0 {
-        mux = S::c(0.0);
-    }
+    let mux = S::select(fz.is_eq(c(0.0)), S::c(0.0), mux);
     let dx = mux * (fz * zeta1); // (4.E12)
     let kxk =
         (q(P::PKX1) + q(P::PKX2) * dfz) * (q(P::PKX3) * dfz).exp() * (q(P::PPX1) * dpi + q(P::PPX2) * (dpi * dpi) + 1.0) * (fz * m.LKX); // (4.E15)
-    let bx = kxk / (cx * dx + EPS * sign_nz(dx.re())); // (4.E16)
-    let mut shx = (q(P::PHX1) + q(P::PHX2) * dfz) * m.LHX; // (4.E17)
-    let mut svx = (q(P::PVX1) + q(P::PVX2) * dfz) * (fz * m.LVX * m.LMUX * zeta1); // (4.E18)
-    if pre.low_speed {
-        svx = svx * pre.rs;
-        shx = shx * pre.rs;
-    }
+    let bx = kxk / guard(cx * dx); // (4.E16)
+    let shx = (q(P::PHX1) + q(P::PHX2) * dfz) * m.LHX; // (4.E17)
+    let svx = (q(P::PVX1) + q(P::PVX2) * dfz) * (fz * m.LVX * m.LMUX * zeta1); // (4.E18)
+    let svx = svx * pre.rs;
+    let shx = shx * pre.rs;
     let kappax = shx + kappa; // (4.E10)
-    let mut ex = (q(P::PEX1) + q(P::PEX2) * dfz + q(P::PEX3) * (dfz * dfz)) * (q(P::PEX4) * (-sign(kappax.re())) + 1.0) * m.LEX; // (4.E14)
-    if o.limits && ex.re() > 1.0 {
-        ex = S::c(1.0);
-    }
+    let ex = (q(P::PEX1) + q(P::PEX2) * dfz + q(P::PEX3) * (dfz * dfz)) * (q(P::PEX4) * (-kappax.re().sign()) + 1.0) * m.LEX; // (4.E14)
+    let ex = limit_one(o, ex);
     let x = bx * kappax;
-    let mut fx0 = dx * ((x - ex * (x - x.atan())).atan() * cx).sin() + svx; // (4.E9)
-    if pre.vcx < 0.0 {
-        fx0 = -fx0;
-    }
+    let fx0 = dx * ((x - ex * (x - x.atan())).atan() * cx).sin() + svx; // (4.E9)
+    let fx0 = S::select(pre.vcx.is_lt(c(0.0)), -fx0, fx0);
     Fx0 { fx0, mux, kxk, cx, dx, ex }
 }
 
 /// Combined-slip longitudinal force, Book (4.E50 - 4.E57).
 /// `seed`: as [`combined_x_factors`].
+#[inline(always)]
 pub(crate) fn fx_combined<S: Scalar>(
     m: &MfParams,
     o: &MfOptions,
-    pre: &Pre,
-    a_star: f64,
-    gamma_star: f64,
-    fx0: f64,
+    pre: &Pre<S::Real>,
+    a_star: S::Real,
+    gamma_star: S::Real,
+    fx0: S::Real,
     seed: Option<ParamId>,
 ) -> S {
     let (bxa, cxa, exa) = combined_x_factors::<S>(m, o, pre, gamma_star, seed);
     let shxa = par::<S>(m, seed, ParamId::RHX1); // (4.E57)
     let alphas = shxa + a_star; // (4.E53)
-    let x0 = bxa * shxa;
-    let gxa0 = (cxa * (x0 - exa * (x0 - x0.atan())).atan()).cos(); // (4.E52)
-    let x = bxa * alphas;
-    let gxa = (cxa * (x - exa * (x - x.atan())).atan()).cos() / gxa0; // (4.E51)
+    let gxa0 = weight(bxa, cxa, exa, shxa); // (4.E52)
+    let gxa = weight(bxa, cxa, exa, alphas) / gxa0; // (4.E51)
     gxa * fx0 // (4.E50)
 }
 
 /// Dt, Bt, Ct, Et of the pneumatic trail, Paper (A60, A58), Book (4.E41, 4.E44), with the
 /// derivative with respect to `seed` when `S` is a dual number.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub(crate) fn trail_factors<S: Scalar>(
     m: &MfParams,
     o: &MfOptions,
-    pre: &Pre,
-    fz_m: f64,
-    g_star: f64,
+    pre: &Pre<S::Real>,
+    fz_m: S::Real,
+    g_star: S::Real,
     alphat: S,
-    zeta5: f64,
+    zeta5: S::Real,
     seed: Option<ParamId>,
 ) -> (S, S, S, S) {
     use ParamId as P;
@@ -562,16 +626,14 @@ pub(crate) fn trail_factors<S: Scalar>(
         * (q(P::QBZ4) * gamma + q(P::QBZ5) * gamma.abs() + 1.0)
         * (m.LKY / m.LMUY); // (A58)
     let ct = q(P::QCZ1); // (4.E41)
-    let mut et = (q(P::QEZ1) + q(P::QEZ2) * dfz + q(P::QEZ3) * (dfz * dfz))
+    let et = (q(P::QEZ1) + q(P::QEZ2) * dfz + q(P::QEZ3) * (dfz * dfz))
         * ((q(P::QEZ4) + q(P::QEZ5) * g_star) * (bt * ct * alphat).atan() * (2.0 / PI) + 1.0); // (4.E44)
-    if o.limits && et.re() > 1.0 {
-        et = S::c(1.0);
-    }
-    (dt, bt, ct, et)
+    (dt, bt, ct, limit_one(o, et))
 }
 
 /// SHt of the trail, Book (4.E35).
-fn trail_shift<S: Scalar>(m: &MfParams, pre: &Pre, g_star: f64, seed: Option<ParamId>) -> S {
+#[inline(always)]
+fn trail_shift<S: Scalar>(m: &MfParams, pre: &Pre<S::Real>, g_star: S::Real, seed: Option<ParamId>) -> S {
     use ParamId as P;
     let q = |id: ParamId| -> S { par(m, seed, id) };
     let dfz = pre.dfz;
@@ -580,21 +642,23 @@ fn trail_shift<S: Scalar>(m: &MfParams, pre: &Pre, g_star: f64, seed: Option<Par
 
 /// The pneumatic trail t of Book (4.E73) at the equivalent trail slip `x_alpha` (before the
 /// LFZO factor and the low-speed reduction).
-fn trail<S: Scalar>(dt: S, bt: S, ct: S, et: S, x_alpha: S, cos_alpha_prime: f64) -> S {
+#[inline(always)]
+fn trail<S: Scalar>(dt: S, bt: S, ct: S, et: S, x_alpha: S, cos_alpha_prime: S::Real) -> S {
     let xt = bt * x_alpha;
     dt * (ct * (xt - et * (xt - xt.atan())).atan()).cos() * cos_alpha_prime
 }
 
 /// Dr and Br of the residual torque, Book (4.E47, 4.E45); `by_cy` = By Cy of the lateral force.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn residual_factors<S: Scalar>(
     m: &MfParams,
-    pre: &Pre,
-    fz_m: f64,
-    g_star: f64,
-    a_star: f64,
-    by_cy: f64,
-    zetas: [f64; 4],
+    pre: &Pre<S::Real>,
+    fz_m: S::Real,
+    g_star: S::Real,
+    a_star: S::Real,
+    by_cy: S::Real,
+    zetas: [S::Real; 4],
     seed: Option<ParamId>,
 ) -> (S, S) {
     use ParamId as P;
@@ -602,34 +666,32 @@ fn residual_factors<S: Scalar>(
     let [zeta0, zeta2, zeta6, zeta8] = zetas;
     let (dfz, dpi) = (pre.dfz, pre.dpi);
     let lmuy = m.LMUY;
-    let dr = ((q(P::QDZ6) + q(P::QDZ7) * dfz) * (m.LRES * zeta2)
+    let dr = ((q(P::QDZ6) + q(P::QDZ7) * dfz) * (zeta2 * m.LRES)
         + ((q(P::QDZ8) + q(P::QDZ9) * dfz) * (q(P::PPZ2) * dpi + 1.0) + (q(P::QDZ10) + q(P::QDZ11) * dfz) * g_star.abs())
             * (g_star * m.LKZC * zeta0))
-        * (fz_m * m.UNLOADED_RADIUS * lmuy * sign(pre.vcx) * a_star.cos())
+        * (fz_m * m.UNLOADED_RADIUS * lmuy * pre.vcx.sign() * a_star.cos())
         + (zeta8 - 1.0); // (4.E47)
     let br = (q(P::QBZ9) * (m.LKY / lmuy) + q(P::QBZ10) * by_cy) * zeta6; // (4.E45)
     (dr, br)
 }
 
 /// The load that enters the aligning moment (Fz limited to its low bound when limits are on).
-fn mz_load(o: &MfOptions, pre: &Pre) -> f64 {
+#[inline(always)]
+fn mz_load<R: Real>(o: &MfOptions, pre: &Pre<R>) -> R {
     if o.limits {
-        if pre.fz <= 0.0 {
-            0.0
-        } else {
-            pre.fz_low
-        }
+        R::select(pre.fz.is_le(c(0.0)), c(0.0), pre.fz_low)
     } else {
         pre.fz
     }
 }
 
 /// cos(alpha') of (4.E6) with Vc' of (4.E6a): alpha' = acos(Vx / Vc'), so this is Vx / Vc'.
-fn cos_alpha_prime(pre: &Pre) -> f64 {
+#[inline(always)]
+fn cos_alpha_prime<R: Real>(pre: &Pre<R>) -> R {
     let vcx = pre.vcx;
     let vsy = pre.alpha.tan() * vcx.abs();
     let vc = (vcx * vcx + vsy * vsy).sqrt();
-    vcx / (vc + EPS * sign_nz(vc))
+    vcx / guard(vc)
 }
 
 /// What the pure aligning moment takes from the lateral force (constants while the aligning
@@ -651,9 +713,9 @@ pub(crate) struct Mz0Inputs {
 /// The lateral-force side of [`mz0`].
 pub(crate) fn mz0_inputs(m: &MfParams, o: &MfOptions, ver: MfVersion, pre: &Pre) -> Mz0Inputs {
     let a_star = alpha_star(o, pre, pre.alpha);
-    let g_star = if o.alpha_star { pre.gamma.sin() } else { pre.gamma };
+    let g_star = gamma_star(o, pre);
     let lat = fy0::<f64>(m, o, ver, pre, pre.alpha, g_star, false, None);
-    let kya_p = lat.kya + EPS * sign_nz(lat.kya); // (4.E39)
+    let kya_p = guard(lat.kya); // (4.E39)
     let shf = lat.shy + lat.svy / kya_p; // (4.E38)
     let fy = if ver == MfVersion::Mf52 || g_star == 0.0 {
         lat.fy0
@@ -675,24 +737,23 @@ pub(crate) fn mz0_inputs(m: &MfParams, o: &MfOptions, ver: MfVersion, pre: &Pre)
 /// Book (4.E31 - 4.E49) with the departures listed above; the Fy0 coefficients are constants
 /// here (`inp`) and the derivative is with respect to `seed` (an aligning-moment coefficient).
 /// Returns (Mz0, Et).
-pub(crate) fn mz0<S: Scalar>(m: &MfParams, o: &MfOptions, pre: &Pre, inp: &Mz0Inputs, seed: Option<ParamId>) -> (S, S) {
+pub(crate) fn mz0<S: Scalar<Real = f64>>(m: &MfParams, o: &MfOptions, pre: &Pre, inp: &Mz0Inputs, seed: Option<ParamId>) -> (S, S) {
     let sht = trail_shift::<S>(m, pre, inp.g_star, seed);
     let alphat = sht + inp.a_star; // (4.E34)
     let (dt, bt, ct, et) = trail_factors::<S>(m, o, pre, inp.fz_m, inp.g_star, alphat, 1.0, seed);
     let (dr, br) = residual_factors::<S>(m, pre, inp.fz_m, inp.g_star, inp.a_star, inp.by_cy, [1.0; 4], seed);
-    let mut t = trail(dt, bt, ct, et, alphat, inp.cos_alpha_prime) * m.LFZO;
-    let mut mzr = dr * (br * inp.alphar).atan().cos(); // (4.E75), Cr = 1 without turn slip
-    if pre.low_speed {
-        t = t * pre.rs;
-        mzr = mzr * pre.rs;
-    }
+    let t = trail(dt, bt, ct, et, alphat, inp.cos_alpha_prime) * m.LFZO;
+    let mzr = dr * (br * inp.alphar).atan().cos(); // (4.E75), Cr = 1 without turn slip
+    let t = t * pre.rs;
+    let mzr = mzr * pre.rs;
     (-(t * inp.fy) + mzr, et)
 }
 
 /// The moment of the longitudinal force about the contact centre in combined slip, s Fx, with
 /// the arm s = R0 (SSZ1 + SSZ2 Fy / Fz0 + (SSZ3 + SSZ4 dfz) gamma) LS of Paper (A56) (Book
 /// 4.E76 with gamma, not gamma*, as MFeval). `seed` names SSZ1 .. SSZ4.
-pub(crate) fn mz_fx_moment<S: Scalar>(m: &MfParams, pre: &Pre, fx: f64, fy: f64, seed: Option<ParamId>) -> S {
+#[inline(always)]
+pub(crate) fn mz_fx_moment<S: Scalar>(m: &MfParams, pre: &Pre<S::Real>, fx: S::Real, fy: S::Real, seed: Option<ParamId>) -> S {
     use ParamId as P;
     let q = |id: ParamId| -> S { par(m, seed, id) };
     let arm = (q(P::SSZ1) + q(P::SSZ2) * (fy / m.FNOMIN) + (q(P::SSZ3) + q(P::SSZ4) * pre.dfz) * pre.gamma) * (m.UNLOADED_RADIUS * m.LS);
@@ -701,13 +762,12 @@ pub(crate) fn mz_fx_moment<S: Scalar>(m: &MfParams, pre: &Pre, fx: f64, fy: f64,
 
 /// Overturning moment, Draft (49).
 /// `seed` names an overturning-moment coefficient (QSX1 .. QSX14, PPMX1).
-pub(crate) fn mx<S: Scalar>(m: &MfParams, pre: &Pre, fy: f64, seed: Option<ParamId>) -> S {
+#[inline(always)]
+pub(crate) fn mx<S: Scalar>(m: &MfParams, pre: &Pre<S::Real>, fy: S::Real, seed: Option<ParamId>) -> S {
     use ParamId as P;
     let q = |id: ParamId| -> S { par(m, seed, id) };
-    let mut fz = pre.fz;
-    if fz < m.FZMIN {
-        fz *= (fz / m.FZMIN).powi(2); // empirically discovered (MFeval)
-    }
+    let fz = pre.fz;
+    let fz = <S::Real>::select(fz.is_lt(c(m.FZMIN)), fz * (fz / m.FZMIN).sq(), fz); // empirically discovered (MFeval)
     let gamma = pre.gamma;
     let fz0 = m.FNOMIN;
     let r0 = m.UNLOADED_RADIUS;
@@ -716,69 +776,67 @@ pub(crate) fn mx<S: Scalar>(m: &MfParams, pre: &Pre, fy: f64, seed: Option<Param
         + q(P::QSX3) * (fy / fz0)
         + q(P::QSX4) * (q(P::QSX5) * (x6 * x6).atan()).cos() * (q(P::QSX7) * gamma + q(P::QSX8) * (q(P::QSX9) * (fy / fz0)).atan()).sin()
         + q(P::QSX10) * (q(P::QSX11) * (fz / fz0)).atan() * gamma;
-    inner * (r0 * fz * m.LMX) + (q(P::QSX13) + q(P::QSX14) * gamma.abs()) * (r0 * fy * m.LMX)
+    inner * (fz * r0 * m.LMX) + (q(P::QSX13) + q(P::QSX14) * gamma.abs()) * (fy * r0 * m.LMX)
 }
 
 /// Rolling resistance moment, Paper (A48) (MF 6.x) or the MF 5.2 manual.
 /// `seed` names a rolling-resistance coefficient (QSY1 .. QSY8) to differentiate with respect to.
-pub(crate) fn my<S: Scalar>(m: &MfParams, ver: MfVersion, pre: &Pre, fx: f64, seed: Option<ParamId>) -> S {
+#[inline(always)]
+pub(crate) fn my<S: Scalar>(m: &MfParams, ver: MfVersion, pre: &Pre<S::Real>, fx: S::Real, seed: Option<ParamId>) -> S {
     use ParamId as P;
     let q = |id: ParamId| -> S { par(m, seed, id) };
-    let mut fz = pre.ufz;
-    if fz < m.FZMIN {
-        fz *= fz / m.FZMIN; // empirically discovered (MFeval)
-    }
+    let fz = pre.ufz;
+    let fz = <S::Real>::select(fz.is_lt(c(m.FZMIN)), fz * (fz / m.FZMIN), fz); // empirically discovered (MFeval)
     let vcx = pre.vcx;
     let kappa = pre.ukappa;
     let gamma = pre.gamma;
     let fz0 = m.FNOMIN;
     let r0 = m.UNLOADED_RADIUS;
     let v0 = m.LONGVL;
-    let base = q(P::QSY1) + q(P::QSY2) * (fx / fz0) + q(P::QSY3) * (vcx / v0).abs() + q(P::QSY4) * (vcx / v0).powi(4);
-    let mut my = if ver == MfVersion::Mf52 {
-        base * (-r0 * fz * m.LMY)
+    let base = q(P::QSY1) + q(P::QSY2) * (fx / fz0) + q(P::QSY3) * (vcx / v0).abs() + q(P::QSY4) * (vcx / v0).sq().sq();
+    let my = if ver == MfVersion::Mf52 {
+        base * (fz * (-r0) * m.LMY)
     } else {
         (base + (q(P::QSY5) + q(P::QSY6) * (fz / fz0)) * (gamma * gamma))
-            * S::c(fz / fz0).powf(q(P::QSY7))
-            * S::c(pre.p / m.NOMPRES).powf(q(P::QSY8))
+            * S::lift(fz / fz0).powf(q(P::QSY7))
+            * S::lift(pre.p / m.NOMPRES).powf(q(P::QSY8))
             * (-r0 * fz0 * m.LMY)
     };
-    if vcx < 0.0 {
-        my = -my;
-    }
+    let zero = c::<S::Real>(0.0);
+    let my = S::select(vcx.is_lt(zero), -my, my);
     // Low-speed model (empirically discovered, MFeval)
-    let high = m.VXLOW / vcx.abs() - 1.0;
-    let low = -1.0 - m.VXLOW - high;
-    if kappa >= low && kappa <= high {
-        let reduction = (PI / 2.0) * (kappa + 1.0) / (high + 1.0);
-        my = my * reduction.sin();
-    }
-    if kappa < low {
-        my = -my;
-    }
-    if vcx == 0.0 {
-        my = S::c(0.0);
-    }
-    my
+    let high = c::<S::Real>(m.VXLOW) / vcx.abs() - 1.0;
+    let low = -high - 1.0 - m.VXLOW;
+    let mid = kappa.is_ge(low) & kappa.is_le(high);
+    let my = if mid.any() {
+        let reduction = (kappa + 1.0) / (high + 1.0) * (PI / 2.0);
+        S::select(mid, my * reduction.sin(), my)
+    } else {
+        my
+    };
+    let my = S::select(kappa.is_lt(low), -my, my);
+    S::select(vcx.is_eq(zero), S::c(0.0), my)
 }
 
 /// Vertical deflection and loaded radius, MF 6.1 (Book A3.3 solved for rho).
-fn rho_rl_61(m: &MfParams, pre: &Pre, fx: f64, fy: f64, romega: f64) -> (f64, f64, f64) {
+#[inline(always)]
+fn rho_rl_61<R: Real>(m: &MfParams, pre: &Pre<R>, fx: R, fy: R, romega: R) -> (R, R, R) {
     let fz = pre.fz_low;
     let fz0 = m.FNOMIN;
     let r0 = m.UNLOADED_RADIUS;
     let qfz1 = ((m.VERTICAL_STIFFNESS * r0 / fz0).powi(2) - 4.0 * m.Q_FZ2).sqrt(); // Paper (4)
-    let speed = m.Q_V2 * (r0 / m.LONGVL) * pre.omega.abs();
-    let ext = (1.0 + speed - (m.Q_FCX * fx / fz0).powi(2) - (m.Q_FCY * fy / fz0).powi(2)) * (1.0 + m.PFZ1 * pre.dpi) * fz0;
-    let (a, b, c) = (m.Q_FZ2, qfz1, -(fz / ext));
+    let speed = pre.omega.abs() * (m.Q_V2 * (r0 / m.LONGVL));
+    let ext = (speed + 1.0 - (fx * m.Q_FCX / fz0).sq() - (fy * m.Q_FCY / fz0).sq()) * (pre.dpi * m.PFZ1 + 1.0) * fz0;
+    let (a, b, cc) = (m.Q_FZ2, qfz1, -(fz / ext));
     let x = if a == 0.0 {
-        -c / b
+        -cc / b
     } else {
-        (-b + (b * b - 4.0 * a * c).sqrt()) / (2.0 * a)
+        ((cc * (-4.0 * a) + b * b).sqrt() - b) / (2.0 * a)
     };
-    let rho_fr = (x * r0).max(0.0);
-    let rl = (romega - rho_fr).max(0.0);
-    let rho = if fz == 0.0 { 1e-6 } else { rho_fr };
+    let zero = c::<R>(0.0);
+    let rho_fr = (x * r0).max_(zero);
+    let rl = (romega - rho_fr).max_(zero);
+    let rho = R::select(fz.is_eq(zero), c(1e-6), rho_fr);
     (rho, rl, fz / rho)
 }
 
@@ -806,10 +864,10 @@ fn fz62(m: &MfParams, gamma: f64, omega: f64, romega: f64, dpi: f64, rl: f64, fx
     (fz, rho)
 }
 
-/// Loaded radius by the MF 6.2 equation: the root of Fz62(Rl) = Fz (Illinois regula falsi).
-fn rho_rl_62(m: &MfParams, pre: &Pre, fx: f64, fy: f64, romega: f64) -> (f64, f64, f64) {
-    let target = pre.fz;
-    let f = |rl: f64| fz62(m, pre.gamma, pre.omega, romega, pre.dpi, rl, fx, fy).0 - target;
+/// Loaded radius by the MF 6.2 equation for one point: the root of Fz62(Rl) = Fz (Illinois
+/// regula falsi). Returns (rho, Rl, Cz).
+fn rho_rl_62_one(m: &MfParams, target: f64, gamma: f64, omega: f64, dpi: f64, fx: f64, fy: f64, romega: f64) -> (f64, f64, f64) {
+    let f = |rl: f64| fz62(m, gamma, omega, romega, dpi, rl, fx, fy).0 - target;
     let mut rl = romega;
     if target > 0.0 {
         // Bracket: f decreases with Rl; f(romega) <= 0 unless camber terms add deflection.
@@ -866,24 +924,43 @@ fn rho_rl_62(m: &MfParams, pre: &Pre, fx: f64, fy: f64, romega: f64) -> (f64, f6
             }
         }
     }
-    let (_, mut rho) = fz62(m, pre.gamma, pre.omega, romega, pre.dpi, rl, fx, fy);
+    let (_, mut rho) = fz62(m, gamma, omega, romega, dpi, rl, fx, fy);
     if target == 0.0 {
         rho = 1e-6;
     }
     (rho, rl, target / rho)
 }
 
+/// [`rho_rl_62_one`] lane by lane.
+fn rho_rl_62<R: Real>(m: &MfParams, pre: &Pre<R>, fx: R, fy: R, romega: R) -> (R, R, R) {
+    let mut out = [[0.0; 3]; 8];
+    for (i, o) in out.iter_mut().enumerate().take(R::LANES) {
+        let (a, b, cz) = rho_rl_62_one(
+            m,
+            pre.fz.lane(i),
+            pre.gamma.lane(i),
+            pre.omega.lane(i),
+            pre.dpi.lane(i),
+            fx.lane(i),
+            fy.lane(i),
+            romega.lane(i),
+        );
+        *o = [a, b, cz];
+    }
+    (R::from_fn(|i| out[i][0]), R::from_fn(|i| out[i][1]), R::from_fn(|i| out[i][2]))
+}
+
 /// Contact patch half length and half width, Paper (9, 10) or the MF 5.2 manual.
-fn contact_patch(m: &MfParams, ver: MfVersion, pre: &Pre) -> (f64, f64) {
-    let mut fz = pre.ufz;
+#[inline(always)]
+fn contact_patch<R: Real>(m: &MfParams, ver: MfVersion, pre: &Pre<R>) -> (R, R) {
+    let fz = pre.ufz;
     let r0 = m.UNLOADED_RADIUS;
     let w = m.WIDTH;
-    let ncz = m.VERTICAL_STIFFNESS * (1.0 + m.PFZ1 * pre.dpi);
+    let ncz = (pre.dpi * m.PFZ1 + 1.0) * m.VERTICAL_STIFFNESS;
     let fz0 = m.FNOMIN;
-    let rl = r0 - fz / ncz;
-    if rl - (m.RIM_RADIUS + m.BOTTOM_OFFST) < 0.0 {
-        fz = (r0 - m.RIM_RADIUS - m.BOTTOM_OFFST) * ncz; // bottoming (MFeval)
-    }
+    let rl = -(fz / ncz) + r0;
+    let bottom = (rl - (m.RIM_RADIUS + m.BOTTOM_OFFST)).is_lt(c(0.0));
+    let fz = R::select(bottom, ncz * (r0 - m.RIM_RADIUS - m.BOTTOM_OFFST), fz); // bottoming (MFeval)
     if ver == MfVersion::Mf52 {
         let (mut qa1, mut qa2) = (m.Q_A1, m.Q_A2);
         if qa1 == 0.0 && qa2 == 0.0 {
@@ -891,29 +968,30 @@ fn contact_patch(m: &MfParams, ver: MfVersion, pre: &Pre) -> (f64, f64) {
             qa1 = -0.0388 * y.powi(3) + 0.2509 * y.powi(2) + -0.6283 * y + 0.6279;
             qa2 = 1.693 * qa1 * qa1;
         }
-        (r0 * (qa2 * (fz / fz0) + qa1 * (fz / fz0).sqrt()), w / 2.0)
+        (((fz / fz0) * qa2 + (fz / fz0).sqrt() * qa1) * r0, c(w / 2.0))
     } else {
         let q = fz / (ncz * r0);
-        (r0 * (m.Q_RA2 * q + m.Q_RA1 * q.sqrt()), w * (m.Q_RB2 * q + m.Q_RB1 * q.cbrt()))
+        ((q * m.Q_RA2 + q.sqrt() * m.Q_RA1) * r0, (q * m.Q_RB2 + q.cbrt() * m.Q_RB1) * w)
     }
 }
 
 /// Carcass stiffness and relaxation lengths, Paper (17 - 19) or the MF 5.2 manual.
-fn relax(m: &MfParams, ver: MfVersion, pre: &Pre, kxk: f64, kya: f64) -> (f64, f64, f64, f64) {
+#[inline(always)]
+fn relax<R: Real>(m: &MfParams, ver: MfVersion, pre: &Pre<R>, kxk: R, kya: R) -> (R, R, R, R) {
     let dfz = pre.dfz;
     let dpi = pre.dpi;
-    let cx = m.LONGITUDINAL_STIFFNESS * (1.0 + m.PCFX1 * dfz + m.PCFX2 * dfz * dfz) * (1.0 + m.PCFX3 * dpi);
-    let cy = m.LATERAL_STIFFNESS * (1.0 + m.PCFY1 * dfz + m.PCFY2 * dfz * dfz) * (1.0 + m.PCFY3 * dpi);
+    let cx = (dfz * m.PCFX1 + dfz * dfz * m.PCFX2 + 1.0) * m.LONGITUDINAL_STIFFNESS * (dpi * m.PCFX3 + 1.0);
+    let cy = (dfz * m.PCFY1 + dfz * dfz * m.PCFY2 + 1.0) * m.LATERAL_STIFFNESS * (dpi * m.PCFY3 + 1.0);
     let r0 = m.UNLOADED_RADIUS;
     if ver == MfVersion::Mf52 {
-        let sx = (m.PTX1 + m.PTX2 * dfz) * (-m.PTX3 * dfz).exp() * m.LSGKP * r0 * pre.fz / m.FNOMIN;
-        let syg = 1.0 - m.PKY3 * pre.gamma.abs();
+        let sx = (dfz * m.PTX2 + m.PTX1) * (dfz * (-m.PTX3)).exp() * m.LSGKP * r0 * pre.fz / m.FNOMIN;
+        let syg = -(pre.gamma.abs() * m.PKY3) + 1.0;
         let ptyfzn = m.PTY2 * pre.fz0p;
         // PTY2 = 0 (absent): Fz / 0 -> sin(2 atan(inf)) = 0; MFeval gives NaN at Fz = 0.
         let sy = if ptyfzn == 0.0 {
-            0.0
+            c(0.0)
         } else {
-            m.PTY1 * (2.0 * (pre.fz / ptyfzn).atan()).sin() * syg * r0 * m.LFZO * m.LSGAL
+            ((pre.fz / ptyfzn).atan() * 2.0).sin() * m.PTY1 * syg * r0 * m.LFZO * m.LSGAL
         };
         (cx, cy, sx, sy)
     } else {
@@ -921,74 +999,93 @@ fn relax(m: &MfParams, ver: MfVersion, pre: &Pre, kxk: f64, kya: f64) -> (f64, f
     }
 }
 
-/// Evaluate one operating point. Inputs are assumed finite (checked by the caller).
+/// The 30 outputs of one point or eight, in [`TireOutput`]'s order.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Outputs<R> {
+    pub v: [R; 30],
+}
+
+/// Evaluate one point. Inputs are assumed finite (checked by the caller).
 pub(crate) fn evaluate(m: &MfParams, ver: MfVersion, o: &MfOptions, op: &OperatingPoint) -> TireOutput {
-    let pre = parse_inputs(m, o, op);
+    TireOutput::from_array(&evaluate_lanes::<f64>(m, ver, o, &Inputs::from(op)).v)
+}
+
+/// Evaluate eight points (the kernel of the batch APIs).
+#[inline(always)]
+pub(crate) fn evaluate_x8(m: &MfParams, ver: MfVersion, o: &MfOptions, inp: &Inputs<F64x8>) -> Outputs<F64x8> {
+    evaluate_lanes::<F64x8>(m, ver, o, inp)
+}
+
+/// Evaluate one point or eight. Inputs are assumed finite (checked by the caller).
+#[inline(always)]
+pub(crate) fn evaluate_lanes<R: Real>(m: &MfParams, ver: MfVersion, o: &MfOptions, inp: &Inputs<R>) -> Outputs<R>
+where
+    Dual<R>: Scalar<Real = R>,
+{
+    let pre = parse_inputs(m, o, inp);
     let ts = o.turn_slip;
     let r0 = m.UNLOADED_RADIUS;
-    let phi = if ts { spin(m, o, &pre, pre.alpha) } else { 0.0 };
+    let zero = c::<R>(0.0);
+    let phi = if ts { spin(m, o, &pre, pre.alpha) } else { zero };
 
     // Basic quantities, Book (4.E1 - 4.E8)
     let a_star = alpha_star(o, &pre, pre.alpha);
-    let g_star = if o.alpha_star { pre.gamma.sin() } else { pre.gamma };
+    let g_star = gamma_star(o, &pre);
     let vcx = pre.vcx;
     let cos_alpha_prime = cos_alpha_prime(&pre);
 
-    let Fx0 { fx0, mux, kxk, .. } = fx0::<f64>(m, o, &pre, phi, ts, None);
+    let Fx0 { fx0, mux, kxk, .. } = fx0::<R>(m, o, &pre, phi, ts, None);
     // The lateral chain runs once, on dual numbers: values and the exact dFy/dalpha together.
     let alpha_d = Dual::var(pre.alpha);
-    let latd = fy0::<Dual>(m, o, ver, &pre, alpha_d, g_star, ts, None);
+    let latd = fy0::<Dual<R>>(m, o, ver, &pre, alpha_d, g_star, ts, None);
     let lat = latd.re();
 
     // Aligning moment coefficients (calculateMz0)
     let dfz = pre.dfz;
     let fz_m = mz_load(o, &pre);
-    let sht = trail_shift::<f64>(m, &pre, g_star, None); // (4.E35)
-    let kya_p = lat.kya + EPS * sign_nz(lat.kya); // (4.E39)
+    let sht = trail_shift::<R>(m, &pre, g_star, None); // (4.E35)
+    let kya_p = guard(lat.kya); // (4.E39)
     let shf = lat.shy + lat.svy / kya_p; // (4.E38)
     let alphar = a_star + shf; // (4.E37)
     let alphat = a_star + sht; // (4.E34)
-    let zeta5 = if ts { (m.QDTP1 * r0 * phi).cos_atan() } else { 1.0 }; // (4.91)
+    let zeta5 = if ts { (phi * (m.QDTP1 * r0)).cos_atan() } else { c(1.0) }; // (4.91)
     let gamma = pre.gamma;
-    let (dt, bt, ct, et) = trail_factors::<f64>(m, o, &pre, fz_m, g_star, alphat, zeta5, None);
+    let (dt, bt, ct, et) = trail_factors::<R>(m, o, &pre, fz_m, g_star, alphat, zeta5, None);
 
     let (fx_c, fy_c, gyk, svyk_main, ikya) = if o.combined {
-        let fx = fx_combined::<f64>(m, o, &pre, a_star, g_star, fx0, None);
+        let fx = fx_combined::<R>(m, o, &pre, a_star, g_star, fx0, None);
         let (fy, gyk, svyk) = fy_combined(m, o, &pre, alpha_star(o, &pre, alpha_d), g_star, &latd, latd.zeta2, None);
         (fx, fy.v, gyk.v, svyk.v, fy.d)
     } else {
-        (fx0, latd.fy0.v, 1.0, 0.0, latd.fy0.d)
+        (fx0, latd.fy0.v, c(1.0), zero, latd.fy0.d)
     };
     let zeta2 = lat.zeta2;
 
+    let one = c::<R>(1.0);
     let (zeta0, zeta2_mz, zeta6, zeta7, zeta8) = if ts {
-        let zeta6 = (m.QBRP1 * r0 * phi).cos_atan(); // (4.102)
+        let zeta6 = (phi * (m.QBRP1 * r0)).cos_atan(); // (4.102)
         let phit = pre.phit;
-        let mut mzp_inf = m.QCRP1 * lat.muy.abs() * r0 * fz_m * (fz_m / pre.fz0p).sqrt() * m.LMP; // (4.95)
-        if mzp_inf < 0.0 {
-            mzp_inf = 1e-6;
-        }
+        let mzp_inf = lat.muy.abs() * m.QCRP1 * r0 * fz_m * (fz_m / pre.fz0p).sqrt() * m.LMP; // (4.95)
+        let mzp_inf = R::select(mzp_inf.is_lt(zero), c(1e-6), mzp_inf);
         let cdrp = m.QDRP1; // (4.96)
         let ddrp = mzp_inf / (0.5 * PI * cdrp).sin(); // (4.94)
-        let kzgr0 = fz_m * r0 * (m.QDZ8 * m.QDZ9 * dfz + (m.QDZ10 + m.QDZ11 * dfz * gamma.abs())) * m.LKZC; // (4.99) as MFeval
-        let bdrp = kzgr0 / (cdrp * ddrp * (1.0 - pre.epsilong)); // Manual
-        let drp = ddrp * (cdrp * (bdrp * r0 * phit).atan()).sin(); // Manual
+        let kzgr0 = fz_m * r0 * (dfz * (m.QDZ8 * m.QDZ9) + (dfz * gamma.abs() * m.QDZ11 + m.QDZ10)) * m.LKZC; // (4.99) as MFeval
+        let bdrp = kzgr0 / (ddrp * cdrp * (-pre.epsilong + 1.0)); // Manual
+        let drp = ddrp * ((bdrp * r0 * phit).atan() * cdrp).sin(); // Manual
                                                                    // Gyk of the combined Fy at the same inputs (pure-slip option: 1)
-        let mzp90 = mzp_inf * (2.0 / PI) * (m.QCRP2 * r0 * phit.abs()).atan() * gyk; // (4.103)
-        let ratio = if drp != 0.0 {
-            mzp90 / drp.abs()
-        } else {
-            // limit phit -> 0 of Mzp90/|Drp|
-            mzp_inf * (2.0 / PI) * m.QCRP2 * gyk * (1.0 - pre.epsilong) / kzgr0.abs()
-        };
+        let mzp90 = mzp_inf * (2.0 / PI) * (phit.abs() * (m.QCRP2 * r0)).atan() * gyk; // (4.103)
+                                                                                       // limit phit -> 0 of Mzp90/|Drp|
+        let limit = mzp_inf * (2.0 / PI) * m.QCRP2 * gyk * (-pre.epsilong + 1.0) / kzgr0.abs();
+        let ratio = R::select(drp.is_eq(zero), limit, mzp90 / drp.abs());
         // MFeval goes complex (and returns +-Inf or NaN) where the ratio exceeds 1, e.g. when
         // Kzgr0 = 0; we clamp the argument so that zeta7 = 0 there.
-        let zeta7 = (2.0 / PI) * ratio.clamp(-1.0, 1.0).acos(); // Manual
-        (0.0, zeta2, zeta6, zeta7, 1.0 + drp)
+        let clamped = R::select(ratio.is_lt(c(-1.0)), c(-1.0), R::select(ratio.is_gt(one), one, ratio));
+        let zeta7 = clamped.map(f64::acos) * (2.0 / PI); // Manual
+        (zero, zeta2, zeta6, zeta7, drp + 1.0)
     } else {
-        (1.0, 1.0, 1.0, 1.0, 1.0)
+        (one, one, one, one, one)
     };
-    let (dr, br) = residual_factors::<f64>(
+    let (dr, br) = residual_factors::<R>(
         m,
         &pre,
         fz_m,
@@ -1000,34 +1097,33 @@ pub(crate) fn evaluate(m: &MfParams, ver: MfVersion, o: &MfOptions, op: &Operati
     );
     let cr = zeta7; // (4.E46)
 
-    let mx = mx::<f64>(m, &pre, fy_c, None);
-    let my = my::<f64>(m, ver, &pre, fx_c, None);
+    let mx = mx::<R>(m, &pre, fy_c, None);
+    let my = my::<R>(m, ver, &pre, fx_c, None);
 
     // Combined aligning moment (calculateMz), Book (4.E71 - 4.E78) with Paper (A54 - A56)
     let kappa = pre.kappa;
-    let kk = (kxk / kya_p).powi(2) * kappa * kappa;
-    let alphar_eq = (alphar.tan().powi(2) + kk).sqrt().atan() * sign(alphar); // (A54)
-    let alphat_eq = (alphat.tan().powi(2) + kk).sqrt().atan() * sign(alphat); // (A55)
-    let mut mzr = dr * (cr * (br * alphar_eq).atan()).cos(); // (4.E75)
-                                                             // Fy0 and Gyk at gamma = 0 (turn slip as the mode says), MFeval's choice of gamma* in Gyk
-    let lat0 = if g_star == 0.0 {
-        lat
+    let kk = (kxk / kya_p).sq() * kappa * kappa;
+    let alphar_eq = (alphar.tan().sq() + kk).sqrt().atan() * alphar.sign(); // (A54)
+    let alphat_eq = (alphat.tan().sq() + kk).sqrt().atan() * alphat.sign(); // (A55)
+    let mzr = dr * (cr * (br * alphar_eq).atan()).cos(); // (4.E75)
+                                                         // Fy0 at gamma = 0 (turn slip as the mode says), MFeval's choice of gamma* in Gyk
+    let flat = g_star.is_eq(zero);
+    let fy0_g0 = if flat.all() {
+        lat.fy0
     } else {
-        fy0::<f64>(m, o, ver, &pre, pre.alpha, 0.0, ts, None)
+        R::select(flat, lat.fy0, fy0::<R>(m, o, ver, &pre, pre.alpha, zero, ts, None).fy0)
     };
     // Gyk at gamma = 0 with MFeval's gamma* is the Gyk of the combined Fy itself (it depends on
     // kappa, alpha*, gamma* and load only).
-    let fy_prime = gyk * lat0.fy0; // (4.E74)
-    let mut t = trail(dt, bt, ct, et, alphat_eq, cos_alpha_prime); // (4.E73)
-    t *= m.LFZO; // empirically discovered (MFeval)
-    if pre.low_speed {
-        t *= pre.rs;
-        mzr *= pre.rs;
-    }
+    let fy_prime = gyk * fy0_g0; // (4.E74)
+    let t = trail(dt, bt, ct, et, alphat_eq, cos_alpha_prime); // (4.E73)
+    let t = t * m.LFZO; // empirically discovered (MFeval)
+    let t = t * pre.rs;
+    let mzr = mzr * pre.rs;
     let sfx = if o.combined {
-        mz_fx_moment::<f64>(m, &pre, fx_c, fy_c, None)
+        mz_fx_moment::<R>(m, &pre, fx_c, fy_c, None)
     } else {
-        0.0
+        zero
     };
     let mz = if ver == MfVersion::Mf52 {
         -t * (fy_c - svyk_main) + mzr + sfx
@@ -1036,50 +1132,47 @@ pub(crate) fn evaluate(m: &MfParams, ver: MfVersion, o: &MfOptions, op: &Operati
     };
 
     // Extras (doExtras)
-    let rad = Radius {
-        re: pre.re,
-        romega: pre.romega,
-        omega: pre.omega,
-    };
     let (rho, rl, cz) = if ver == MfVersion::Mf61 {
-        rho_rl_61(m, &pre, fx_c, fy_c, rad.romega)
+        rho_rl_61(m, &pre, fx_c, fy_c, pre.romega)
     } else {
-        rho_rl_62(m, &pre, fx_c, fy_c, rad.romega)
+        rho_rl_62(m, &pre, fx_c, fy_c, pre.romega)
     };
     let (a, b) = contact_patch(m, ver, &pre);
     let (cx, cy, sigmax, sigmay) = relax(m, ver, &pre, kxk, lat.kya);
 
     let muy_out = if o.limits { lat.muy.abs() } else { lat.muy };
-    TireOutput {
-        fx: fx_c,
-        fy: fy_c,
-        fz: pre.ufz,
-        mx,
-        my,
-        mz,
-        kappa: pre.ukappa_low,
-        alpha: pre.ualpha,
-        gamma: op.gamma,
-        phit: pre.phit,
-        vx: vcx,
-        p: pre.p,
-        re: rad.re,
-        rho,
-        contact_length: 2.0 * a,
-        trail: t,
-        mux,
-        muy: muy_out,
-        omega: rad.omega,
-        rl,
-        contact_width: 2.0 * b,
-        mzr,
-        cx,
-        cy,
-        cz,
-        kya: lat.kya,
-        sigmax,
-        sigmay,
-        ikya,
-        kxk,
+    Outputs {
+        v: [
+            fx_c,
+            fy_c,
+            pre.ufz,
+            mx,
+            my,
+            mz,
+            pre.ukappa_low,
+            pre.ualpha,
+            inp.gamma,
+            pre.phit,
+            vcx,
+            pre.p,
+            pre.re,
+            rho,
+            a * 2.0,
+            t,
+            mux,
+            muy_out,
+            pre.omega,
+            rl,
+            b * 2.0,
+            mzr,
+            cx,
+            cy,
+            cz,
+            lat.kya,
+            sigmax,
+            sigmay,
+            ikya,
+            kxk,
+        ],
     }
 }

@@ -59,23 +59,37 @@ fn compare_file(tir: &std::path::Path, csv: &str, mode: i64) -> Vec<(String, f64
     let case = read_csv(csv);
     let fnomin = mf.params.FNOMIN;
     let mut worst: Vec<(String, f64, usize)> = OUTPUT_NAMES.iter().map(|n| (n.to_string(), 0.0, 0)).collect();
-    for (r, row) in case.rows.iter().enumerate() {
-        let alpha = row[7];
-        let phit = if opts.limits && row[9] != 0.0 {
-            row[9] / alpha.cos()
-        } else {
-            row[9]
-        };
-        let op = OperatingPoint {
-            fz: row[2],
-            kappa: row[6],
-            alpha,
-            gamma: row[8],
-            phit,
-            vx: row[10],
-            p: row[11],
-        };
-        let out = mf.evaluate(&op, &opts).expect("evaluate").to_array();
+    let ops: Vec<OperatingPoint> = case
+        .rows
+        .iter()
+        .map(|row| {
+            let alpha = row[7];
+            let phit = if opts.limits && row[9] != 0.0 {
+                row[9] / alpha.cos()
+            } else {
+                row[9]
+            };
+            OperatingPoint {
+                fz: row[2],
+                kappa: row[6],
+                alpha,
+                gamma: row[8],
+                phit,
+                vx: row[10],
+                p: row[11],
+            }
+        })
+        .collect();
+    // the batch kernel (eight lanes where the CPU has AVX2) is held to the same tolerances
+    let mut batch = vec![Default::default(); ops.len()];
+    mf.evaluate_batch(&ops, &opts, &mut batch).expect("evaluate_batch");
+    let both = ops
+        .iter()
+        .zip(&batch)
+        .flat_map(|(op, b)| [mf.evaluate(op, &opts).expect("evaluate").to_array(), b.to_array()]);
+    for (k, out) in both.enumerate() {
+        let r = k / 2;
+        let row = &case.rows[r];
         for c in 0..30 {
             if OUTPUT_NAMES[c] == "iKya" {
                 continue;

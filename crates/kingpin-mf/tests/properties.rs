@@ -3,6 +3,7 @@
 use kingpin_mf::{MagicFormula, MfOptions};
 use kingpin_tire::OperatingPoint;
 use proptest::prelude::*;
+use std::f64::consts::FRAC_PI_2;
 use std::path::PathBuf;
 
 fn mf61() -> MagicFormula {
@@ -141,7 +142,88 @@ fn batch_equals_single_and_serial() {
     mf.evaluate_batch(&pts, &o, &mut a).expect("ok");
     mf.evaluate_batch_serial(&pts, &o, &mut b).expect("ok");
     assert_eq!(a, b);
-    assert_eq!(a[1234], mf.evaluate(&pts[1234], &o).expect("ok"));
+    let single = mf.evaluate(&pts[1234], &o).expect("ok").to_array();
+    for (k, (x, y)) in a[1234].to_array().iter().zip(single).enumerate() {
+        assert!(
+            (x - y).abs() <= 1e-12 * y.abs().max(1e-3),
+            "{}: {x} vs {y}",
+            kingpin_tire::OUTPUT_NAMES[k]
+        );
+    }
+}
+
+/// Awkward points for the kernels: standstill, low speed, reversing, no load, overload, locked
+/// wheel, slip angles near 90 degrees, turn slip, pressures off nominal.
+fn awkward_points(fnomin: f64, n: usize) -> Vec<OperatingPoint> {
+    let mut s = 0x853c_49e6_748f_ea9b_u64;
+    let mut u = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|i| {
+            let pick = |u: f64, list: &[f64]| list[((u * list.len() as f64) as usize).min(list.len() - 1)];
+            OperatingPoint {
+                fz: if i % 11 == 0 { 0.0 } else { fnomin * 3.0 * u() },
+                kappa: if i % 13 == 0 { -1.0 } else { -0.6 + 1.2 * u() },
+                alpha: if i % 17 == 0 {
+                    pick(u(), &[FRAC_PI_2 - 1e-4, 1e-4 - FRAC_PI_2, 1.55])
+                } else {
+                    -0.7 + 1.4 * u()
+                },
+                gamma: -0.15 + 0.3 * u(),
+                phit: if i % 3 == 0 { -2.0 + 4.0 * u() } else { 0.0 },
+                vx: pick(u(), &[0.0, 0.3, -0.2, 1.0, 16.7, 30.0, -12.0, 55.0]),
+                p: pick(u(), &[0.0, 0.0, 1.6e5, 2.6e5]),
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn the_eight_lane_kernel_agrees_with_one_point_at_a_time() {
+    let files = [
+        "simscape__MagicFormula61_Paramerters.tir",
+        "simscape__MagicFormula62_Paramerters.tir",
+        "simscape__MagicFormula52_Paramerters.tir",
+        "chrono__HMMWV_pacejka.tir",
+    ];
+    let mut checked = 0;
+    for file in files {
+        let mf = fixture(file);
+        let pts = awkward_points(mf.fnomin(), 1001);
+        for (mode, combined) in [111, 121, 211, 221, 112, 122, 212]
+            .into_iter()
+            .flat_map(|m| [(m, true), (m, false)])
+        {
+            let o = MfOptions {
+                combined,
+                ..MfOptions::from_use_mode(mode).expect("mode")
+            };
+            let mut lanes = vec![Default::default(); pts.len()];
+            let mut one = vec![Default::default(); pts.len()];
+            assert!(mf.evaluate_batch_on("baseline", &pts, &o, &mut one));
+            if !mf.evaluate_batch_on("avx2", &pts, &o, &mut lanes) {
+                return; // no AVX2 on this CPU: nothing to compare
+            }
+            for (r, (a, b)) in lanes.iter().zip(&one).enumerate() {
+                for (k, (x, y)) in a.to_array().iter().zip(b.to_array()).enumerate() {
+                    let name = kingpin_tire::OUTPUT_NAMES[k];
+                    let floor = if k < 6 || name == "Mzr" { 1e-9 * mf.fnomin() } else { 1e-9 };
+                    let ok = (x.is_nan() && y.is_nan()) || x == &y || (x - y).abs() <= 1e-10 * y.abs().max(floor);
+                    assert!(
+                        ok,
+                        "{file} mode {mode} combined {combined} row {r} {name}: {x} (lanes) vs {y} ({:?})",
+                        pts[r]
+                    );
+                }
+            }
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 56);
 }
 
 #[test]

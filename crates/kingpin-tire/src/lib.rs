@@ -11,7 +11,8 @@
 //!   ISO-W. Conversions happen only at file and CLI boundaries.
 //! * [`units`]: unit names and their SI factors, the one place where units are converted.
 //! * [`TireModel`]: the trait that analysis and steering code use for any tyre model.
-//! * [`scalar`]: `Scalar` and dual numbers, so that models give exact derivatives.
+//! * [`scalar`]: `Scalar`, `Real` and dual numbers, so that models give exact derivatives;
+//!   [`lanes`]: eight points at once; [`math`]: the elementary functions both use.
 //!
 //! ## What it is for, and not for
 //! It is for passing tyre states between crates without ambiguity of sign or unit. It holds no
@@ -19,6 +20,8 @@
 
 pub mod axes;
 pub mod characteristics;
+pub mod lanes;
+pub mod math;
 mod model;
 mod point;
 pub mod scalar;

@@ -2,9 +2,29 @@
 //! evaluation (`f64`) and its exact derivatives (forward-mode dual numbers, [`Dual`]): the Magic
 //! Formula's dFy/dalpha, and the Jacobians of the fitter.
 
-use std::ops::{Add, Div, Mul, Neg, Sub};
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
-/// Operations the Magic Formula needs. Implemented for `f64` and [`Dual`].
+/// The truth values of a comparison: `bool` for one point, [`crate::lanes::Mask8`] for eight.
+pub trait Mask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self> {
+    /// True in at least one lane.
+    fn any(self) -> bool;
+    /// True in every lane.
+    fn all(self) -> bool;
+}
+
+impl Mask for bool {
+    #[inline(always)]
+    fn any(self) -> bool {
+        self
+    }
+    #[inline(always)]
+    fn all(self) -> bool {
+        self
+    }
+}
+
+/// Operations the Magic Formula needs. Implemented for the real types ([`f64`],
+/// [`crate::lanes::F64x8`]) and for dual numbers over them ([`Dual`]).
 pub trait Scalar:
     Copy
     + Add<Output = Self>
@@ -16,13 +36,23 @@ pub trait Scalar:
     + Sub<f64, Output = Self>
     + Mul<f64, Output = Self>
     + Div<f64, Output = Self>
+    + Add<<Self as Scalar>::Real, Output = Self>
+    + Sub<<Self as Scalar>::Real, Output = Self>
+    + Mul<<Self as Scalar>::Real, Output = Self>
+    + Div<<Self as Scalar>::Real, Output = Self>
 {
-    /// A constant.
+    /// The real numbers this scalar is made of (itself for `f64` and `F64x8`).
+    type Real: Real;
+    /// A constant (the same in every lane).
     fn c(v: f64) -> Self;
-    /// The independent variable at `v` (derivative 1 for dual numbers, `v` for `f64`).
+    /// A constant from real values.
+    fn lift(v: Self::Real) -> Self;
+    /// The independent variable at `v` (derivative 1 for dual numbers, `v` for reals).
     fn seeded(v: f64) -> Self;
     /// The value part.
-    fn re(self) -> f64;
+    fn re(self) -> Self::Real;
+    /// `a` where `m` holds, `b` elsewhere.
+    fn select(m: <Self::Real as Real>::Mask, a: Self, b: Self) -> Self;
     /// Sine.
     fn sin(self) -> Self;
     /// Cosine.
@@ -49,9 +79,71 @@ pub trait Scalar:
     }
 }
 
+/// Real numbers: one (`f64`) or several points at once ([`crate::lanes::F64x8`]). Code written
+/// against this trait runs the same operations in every lane; the elementary functions differ
+/// (the platform's libm for `f64`, [`crate::math`] for lanes), so the two agree within a few ulp.
+pub trait Real: Scalar<Real = Self> + From<f64> {
+    /// Result of a comparison.
+    type Mask: Mask;
+    /// Number of points.
+    const LANES: usize;
+    /// `self < o`, lane by lane (false for NaN).
+    fn is_lt(self, o: Self) -> Self::Mask;
+    /// `self <= o`.
+    fn is_le(self, o: Self) -> Self::Mask;
+    /// `self > o`.
+    fn is_gt(self, o: Self) -> Self::Mask;
+    /// `self >= o`.
+    fn is_ge(self, o: Self) -> Self::Mask;
+    /// `self == o`.
+    fn is_eq(self, o: Self) -> Self::Mask;
+    /// Cube root.
+    fn cbrt(self) -> Self;
+    /// Lane `i` (`i < LANES`).
+    fn lane(self, i: usize) -> f64;
+    /// Built lane by lane.
+    fn from_fn(f: impl FnMut(usize) -> f64) -> Self;
+    /// A scalar function lane by lane (for what has no vector form).
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        Self::from_fn(|i| f(self.lane(i)))
+    }
+    /// Smaller of the two (MATLAB's `min` for non-NaN values).
+    #[inline(always)]
+    fn min_(self, o: Self) -> Self {
+        Self::select(o.is_lt(self), o, self)
+    }
+    /// Larger of the two.
+    #[inline(always)]
+    fn max_(self, o: Self) -> Self {
+        Self::select(o.is_gt(self), o, self)
+    }
+    /// MATLAB's `sign`: -1, 0 or 1 (0 for NaN).
+    #[inline(always)]
+    fn sign(self) -> Self {
+        let z = Self::c(0.0);
+        Self::select(self.is_gt(z), Self::c(1.0), Self::select(self.is_lt(z), Self::c(-1.0), z))
+    }
+    /// `sign` with 0 (and NaN) mapped to 1, as MFeval uses to protect divisions.
+    #[inline(always)]
+    fn sign_nz(self) -> Self {
+        Self::select(self.is_lt(Self::c(0.0)), Self::c(-1.0), Self::c(1.0))
+    }
+    /// The square.
+    #[inline(always)]
+    fn sq(self) -> Self {
+        self * self
+    }
+}
+
 impl Scalar for f64 {
+    type Real = f64;
     #[inline(always)]
     fn c(v: f64) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn lift(v: f64) -> Self {
         v
     }
     #[inline(always)]
@@ -61,6 +153,14 @@ impl Scalar for f64 {
     #[inline(always)]
     fn re(self) -> f64 {
         self
+    }
+    #[inline(always)]
+    fn select(m: bool, a: f64, b: f64) -> f64 {
+        if m {
+            a
+        } else {
+            b
+        }
     }
     #[inline(always)]
     fn sin(self) -> Self {
@@ -100,173 +200,253 @@ impl Scalar for f64 {
     }
 }
 
-/// A forward-mode dual number `v + d*eps`, `eps^2 = 0`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Dual {
-    /// Value.
-    pub v: f64,
-    /// Derivative.
-    pub d: f64,
-}
-
-impl Dual {
-    /// The independent variable at `v` (derivative 1).
-    pub fn var(v: f64) -> Self {
-        Dual { v, d: 1.0 }
+impl Real for f64 {
+    type Mask = bool;
+    const LANES: usize = 1;
+    #[inline(always)]
+    fn is_lt(self, o: f64) -> bool {
+        self < o
+    }
+    #[inline(always)]
+    fn is_le(self, o: f64) -> bool {
+        self <= o
+    }
+    #[inline(always)]
+    fn is_gt(self, o: f64) -> bool {
+        self > o
+    }
+    #[inline(always)]
+    fn is_ge(self, o: f64) -> bool {
+        self >= o
+    }
+    #[inline(always)]
+    fn is_eq(self, o: f64) -> bool {
+        self == o
+    }
+    #[inline(always)]
+    fn cbrt(self) -> f64 {
+        f64::cbrt(self)
+    }
+    #[inline(always)]
+    fn lane(self, _i: usize) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        f(0)
     }
 }
 
-impl Add for Dual {
-    type Output = Dual;
+/// A forward-mode dual number `v + d*eps`, `eps^2 = 0`, over one point or several.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dual<R = f64> {
+    /// Value.
+    pub v: R,
+    /// Derivative.
+    pub d: R,
+}
+
+impl<R: Real> Dual<R> {
+    /// The independent variable at `v` (derivative 1).
     #[inline(always)]
-    fn add(self, o: Dual) -> Dual {
+    pub fn var(v: R) -> Self {
+        Dual { v, d: R::c(1.0) }
+    }
+}
+
+impl<R: Real> Add for Dual<R> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
         Dual {
             v: self.v + o.v,
             d: self.d + o.d,
         }
     }
 }
-impl Sub for Dual {
-    type Output = Dual;
+impl<R: Real> Sub for Dual<R> {
+    type Output = Self;
     #[inline(always)]
-    fn sub(self, o: Dual) -> Dual {
+    fn sub(self, o: Self) -> Self {
         Dual {
             v: self.v - o.v,
             d: self.d - o.d,
         }
     }
 }
-impl Mul for Dual {
-    type Output = Dual;
+impl<R: Real> Mul for Dual<R> {
+    type Output = Self;
     #[inline(always)]
-    fn mul(self, o: Dual) -> Dual {
+    fn mul(self, o: Self) -> Self {
         Dual {
             v: self.v * o.v,
             d: self.d * o.v + self.v * o.d,
         }
     }
 }
-impl Div for Dual {
-    type Output = Dual;
+impl<R: Real> Div for Dual<R> {
+    type Output = Self;
     #[inline(always)]
-    fn div(self, o: Dual) -> Dual {
-        let v = self.v / o.v;
+    fn div(self, o: Self) -> Self {
+        // one division: (a/b)' = (a' - (a/b) b') / b
+        let inv = R::c(1.0) / o.v;
+        let v = self.v * inv;
         Dual {
             v,
-            d: (self.d - v * o.d) / o.v,
+            d: (self.d - v * o.d) * inv,
         }
     }
 }
-impl Neg for Dual {
-    type Output = Dual;
+impl<R: Real> Neg for Dual<R> {
+    type Output = Self;
     #[inline(always)]
-    fn neg(self) -> Dual {
+    fn neg(self) -> Self {
         Dual { v: -self.v, d: -self.d }
     }
 }
-impl Add<f64> for Dual {
-    type Output = Dual;
-    #[inline(always)]
-    fn add(self, o: f64) -> Dual {
-        Dual { v: self.v + o, d: self.d }
-    }
-}
-impl Sub<f64> for Dual {
-    type Output = Dual;
-    #[inline(always)]
-    fn sub(self, o: f64) -> Dual {
-        Dual { v: self.v - o, d: self.d }
-    }
-}
-impl Mul<f64> for Dual {
-    type Output = Dual;
-    #[inline(always)]
-    fn mul(self, o: f64) -> Dual {
-        Dual {
-            v: self.v * o,
-            d: self.d * o,
-        }
-    }
-}
-impl Div<f64> for Dual {
-    type Output = Dual;
-    #[inline(always)]
-    fn div(self, o: f64) -> Dual {
-        Dual {
-            v: self.v / o,
-            d: self.d / o,
-        }
-    }
-}
 
-impl Scalar for Dual {
+macro_rules! dual_const_ops {
+    ($t:ty, $d:ty, $($g:tt)*) => {
+        impl<$($g)*> Add<$t> for Dual<$d> {
+            type Output = Self;
+            #[inline(always)]
+            fn add(self, o: $t) -> Self {
+                Dual { v: self.v + o, d: self.d }
+            }
+        }
+        impl<$($g)*> Sub<$t> for Dual<$d> {
+            type Output = Self;
+            #[inline(always)]
+            fn sub(self, o: $t) -> Self {
+                Dual { v: self.v - o, d: self.d }
+            }
+        }
+        impl<$($g)*> Mul<$t> for Dual<$d> {
+            type Output = Self;
+            #[inline(always)]
+            fn mul(self, o: $t) -> Self {
+                Dual {
+                    v: self.v * o,
+                    d: self.d * o,
+                }
+            }
+        }
+        impl<$($g)*> Div<$t> for Dual<$d> {
+            type Output = Self;
+            #[inline(always)]
+            fn div(self, o: $t) -> Self {
+                Dual {
+                    v: self.v / o,
+                    d: self.d / o,
+                }
+            }
+        }
+    };
+}
+dual_const_ops!(f64, R, R: Real);
+// Dual<F64x8> by F64x8 (Dual<f64> by f64 is the line above)
+type X8 = crate::lanes::F64x8;
+dual_const_ops!(X8, X8,);
+
+impl<R: Real> Scalar for Dual<R>
+where
+    Dual<R>: Add<R, Output = Self> + Sub<R, Output = Self> + Mul<R, Output = Self> + Div<R, Output = Self>,
+{
+    type Real = R;
+    #[inline(always)]
     fn c(v: f64) -> Self {
-        Dual { v, d: 0.0 }
+        Dual { v: R::c(v), d: R::c(0.0) }
     }
+    #[inline(always)]
+    fn lift(v: R) -> Self {
+        Dual { v, d: R::c(0.0) }
+    }
+    #[inline(always)]
     fn seeded(v: f64) -> Self {
-        Dual { v, d: 1.0 }
+        Dual { v: R::c(v), d: R::c(1.0) }
     }
-    fn re(self) -> f64 {
+    #[inline(always)]
+    fn re(self) -> R {
         self.v
     }
+    #[inline(always)]
+    fn select(m: R::Mask, a: Self, b: Self) -> Self {
+        Dual {
+            v: R::select(m, a.v, b.v),
+            d: R::select(m, a.d, b.d),
+        }
+    }
+    #[inline(always)]
     fn sin(self) -> Self {
         Dual {
             v: self.v.sin(),
             d: self.d * self.v.cos(),
         }
     }
+    #[inline(always)]
     fn cos(self) -> Self {
         Dual {
             v: self.v.cos(),
-            d: -self.d * self.v.sin(),
+            d: -(self.d * self.v.sin()),
         }
     }
+    #[inline(always)]
     fn tan(self) -> Self {
         let t = self.v.tan();
         Dual {
             v: t,
-            d: self.d * (1.0 + t * t),
+            d: self.d * (t * t + 1.0),
         }
     }
+    #[inline(always)]
     fn atan(self) -> Self {
         Dual {
             v: self.v.atan(),
-            d: self.d / (1.0 + self.v * self.v),
+            d: self.d / (self.v * self.v + 1.0),
         }
     }
+    #[inline(always)]
     fn sqrt(self) -> Self {
         let s = self.v.sqrt();
         Dual {
             v: s,
-            d: self.d / (2.0 * s),
+            d: self.d / (s * 2.0),
         }
     }
+    #[inline(always)]
     fn abs(self) -> Self {
-        if self.v < 0.0 {
-            -self
-        } else {
-            self
-        }
+        Self::select(self.v.is_lt(R::c(0.0)), -self, self)
     }
+    #[inline(always)]
     fn exp(self) -> Self {
         let e = self.v.exp();
         Dual { v: e, d: self.d * e }
     }
+    #[inline(always)]
     fn ln(self) -> Self {
         Dual {
             v: self.v.ln(),
             d: self.d / self.v,
         }
     }
+    #[inline(always)]
     fn powf(self, e: Self) -> Self {
-        // x^e = exp(e ln x); derivative e x^(e-1) x' + x^e ln(x) e'
+        // x^e = exp(e ln x); derivative e x^(e-1) x' + x^e ln(x) e', each part only where its
+        // seed is non-zero (so that x <= 0 with a constant exponent stays finite)
+        let zero = R::c(0.0);
         let v = self.v.powf(e.v);
-        let d_base = if self.d != 0.0 {
-            e.v * self.v.powf(e.v - 1.0) * self.d
+        let base_seeded = !self.d.is_eq(zero);
+        let exp_seeded = !e.d.is_eq(zero);
+        let d_base = if base_seeded.any() {
+            R::select(base_seeded, e.v * self.v.powf(e.v - 1.0) * self.d, zero)
         } else {
-            0.0
+            zero
         };
-        let d_exp = if e.d != 0.0 { v * self.v.ln() * e.d } else { 0.0 };
+        let d_exp = if exp_seeded.any() {
+            R::select(exp_seeded, v * self.v.ln() * e.d, zero)
+        } else {
+            zero
+        };
         Dual { v, d: d_base + d_exp }
     }
 }

@@ -1,0 +1,361 @@
+//! Eight points at once: [`F64x8`], a [`Real`] whose operations run lane by lane.
+//!
+//! Every operation is a loop over eight lanes with no branches, so that, inlined into a kernel
+//! compiled for a vector instruction set (AVX2, AVX-512), it becomes vector code; the elementary
+//! functions are those of [`crate::math`], run lane by lane. A model written against
+//! [`Real`] therefore evaluates eight operating points in one pass, running in each lane the
+//! operations of the one-point (`f64`) evaluation; the two differ only where the elementary
+//! functions do (a few ulp, the one-point path using the platform's libm).
+//!
+//! ## What it is for, and not for
+//! For batch evaluation of models on many points. It is not a general SIMD library: it has the
+//! operations the tyre models need, and relies on the compiler's vectoriser rather than on
+//! intrinsics (no `unsafe`).
+
+use crate::math;
+use crate::scalar::{Mask, Real, Scalar};
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+
+/// Number of lanes.
+pub const N: usize = 8;
+
+/// Eight `f64` lanes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(64))]
+pub struct F64x8(pub [f64; N]);
+
+/// Eight truth values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Mask8(pub [bool; N]);
+
+#[inline(always)]
+fn build(mut f: impl FnMut(usize) -> f64) -> F64x8 {
+    let mut o = [0.0; N];
+    for (i, v) in o.iter_mut().enumerate() {
+        *v = f(i);
+    }
+    F64x8(o)
+}
+
+#[inline(always)]
+fn build_mask(mut f: impl FnMut(usize) -> bool) -> Mask8 {
+    let mut o = [false; N];
+    for (i, v) in o.iter_mut().enumerate() {
+        *v = f(i);
+    }
+    Mask8(o)
+}
+
+impl F64x8 {
+    /// The same value in every lane.
+    #[inline(always)]
+    pub fn splat(v: f64) -> Self {
+        F64x8([v; N])
+    }
+
+    /// Lanes where `ok` fails are recomputed with `slow` (the vector pass stays branch-free).
+    #[inline(always)]
+    fn patch(mut self, x: F64x8, ok: impl Fn(f64) -> bool, slow: impl Fn(f64) -> f64) -> Self {
+        let good = build_mask(|i| ok(x.0[i]));
+        if !good.all() {
+            for i in 0..N {
+                if !good.0[i] {
+                    self.0[i] = slow(x.0[i]);
+                }
+            }
+        }
+        self
+    }
+}
+
+impl From<f64> for F64x8 {
+    #[inline(always)]
+    fn from(v: f64) -> Self {
+        F64x8::splat(v)
+    }
+}
+
+impl Mask for Mask8 {
+    #[inline(always)]
+    fn any(self) -> bool {
+        self.word() != 0
+    }
+    #[inline(always)]
+    fn all(self) -> bool {
+        self.word() == 0x0101_0101_0101_0101
+    }
+}
+
+impl Mask8 {
+    /// The lanes as the bytes of one word (1 where true).
+    #[inline(always)]
+    fn word(self) -> u64 {
+        u64::from_le_bytes(self.0.map(|m| m as u8))
+    }
+}
+
+impl BitAnd for Mask8 {
+    type Output = Self;
+    #[inline(always)]
+    fn bitand(self, o: Self) -> Self {
+        build_mask(|i| self.0[i] & o.0[i])
+    }
+}
+impl BitOr for Mask8 {
+    type Output = Self;
+    #[inline(always)]
+    fn bitor(self, o: Self) -> Self {
+        build_mask(|i| self.0[i] | o.0[i])
+    }
+}
+impl Not for Mask8 {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        build_mask(|i| !self.0[i])
+    }
+}
+
+macro_rules! lane_ops {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl $tr for F64x8 {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                build(|i| self.0[i] $op o.0[i])
+            }
+        }
+        impl $tr<f64> for F64x8 {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: f64) -> Self {
+                build(|i| self.0[i] $op o)
+            }
+        }
+    };
+}
+lane_ops!(Add, add, +);
+lane_ops!(Sub, sub, -);
+lane_ops!(Mul, mul, *);
+lane_ops!(Div, div, /);
+
+impl Neg for F64x8 {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        build(|i| -self.0[i])
+    }
+}
+
+impl Scalar for F64x8 {
+    type Real = F64x8;
+    #[inline(always)]
+    fn c(v: f64) -> Self {
+        F64x8::splat(v)
+    }
+    #[inline(always)]
+    fn lift(v: Self) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn seeded(v: f64) -> Self {
+        F64x8::splat(v)
+    }
+    #[inline(always)]
+    fn re(self) -> Self {
+        self
+    }
+    #[inline(always)]
+    fn select(m: Mask8, a: Self, b: Self) -> Self {
+        build(|i| if m.0[i] { a.0[i] } else { b.0[i] })
+    }
+    #[inline(always)]
+    fn sin(self) -> Self {
+        build(|i| math::sincos_fast(self.0[i]).0).patch(self, math::trig_ok, f64::sin)
+    }
+    #[inline(always)]
+    fn cos(self) -> Self {
+        build(|i| math::sincos_fast(self.0[i]).1).patch(self, math::trig_ok, f64::cos)
+    }
+    #[inline(always)]
+    fn tan(self) -> Self {
+        build(|i| {
+            let (s, c) = math::sincos_fast(self.0[i]);
+            s / c
+        })
+        .patch(self, math::trig_ok, f64::tan)
+    }
+    #[inline(always)]
+    fn atan(self) -> Self {
+        build(|i| math::atan_fast(self.0[i]))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        build(|i| self.0[i].sqrt())
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        build(|i| self.0[i].abs())
+    }
+    #[inline(always)]
+    fn exp(self) -> Self {
+        build(|i| math::exp_fast(self.0[i])).patch(self, math::exp_ok, f64::exp)
+    }
+    #[inline(always)]
+    fn ln(self) -> Self {
+        build(|i| math::ln_fast(self.0[i])).patch(self, math::ln_ok, f64::ln)
+    }
+    #[inline(always)]
+    fn powf(self, e: Self) -> Self {
+        let mut o = build(|i| math::exp_fast(e.0[i] * math::ln_fast(self.0[i])));
+        let good = build_mask(|i| math::pow_ok(self.0[i], e.0[i]));
+        if !good.all() {
+            for i in 0..N {
+                if !good.0[i] {
+                    o.0[i] = self.0[i].powf(e.0[i]);
+                }
+            }
+        }
+        o
+    }
+}
+
+impl Real for F64x8 {
+    type Mask = Mask8;
+    const LANES: usize = N;
+    #[inline(always)]
+    fn is_lt(self, o: Self) -> Mask8 {
+        build_mask(|i| self.0[i] < o.0[i])
+    }
+    #[inline(always)]
+    fn is_le(self, o: Self) -> Mask8 {
+        build_mask(|i| self.0[i] <= o.0[i])
+    }
+    #[inline(always)]
+    fn is_gt(self, o: Self) -> Mask8 {
+        build_mask(|i| self.0[i] > o.0[i])
+    }
+    #[inline(always)]
+    fn is_ge(self, o: Self) -> Mask8 {
+        build_mask(|i| self.0[i] >= o.0[i])
+    }
+    #[inline(always)]
+    fn is_eq(self, o: Self) -> Mask8 {
+        build_mask(|i| self.0[i] == o.0[i])
+    }
+    #[inline(always)]
+    fn cbrt(self) -> Self {
+        build(|i| math::exp_fast(math::ln_fast(self.0[i]) * (1.0 / 3.0))).patch(self, math::ln_ok, f64::cbrt)
+    }
+    #[inline(always)]
+    fn lane(self, i: usize) -> f64 {
+        self.0[i]
+    }
+    #[inline(always)]
+    fn from_fn(f: impl FnMut(usize) -> f64) -> Self {
+        build(f)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scalar::Dual;
+
+    /// Arguments with the awkward ones mixed in: zeros, signs, NaN, infinities, huge values.
+    fn awkward() -> Vec<f64> {
+        let mut v = vec![
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1e300,
+            -1e-300,
+            5e-324,
+            1e5,
+            1.5e5,
+            -709.5,
+            710.0,
+            f64::MIN_POSITIVE,
+        ];
+        let mut s = 0x2545_f491_4f6c_dd1d_u64;
+        for _ in 0..4000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let u = (s >> 11) as f64 / (1u64 << 53) as f64;
+            v.push((u - 0.5) * 20.0);
+            v.push((u - 0.3) * 2000.0);
+        }
+        while v.len() % N != 0 {
+            v.push(0.25);
+        }
+        v
+    }
+
+    fn same(a: f64, b: f64) -> bool {
+        a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+    }
+
+    #[test]
+    fn every_lane_gives_the_bits_of_the_scalar_functions() {
+        let xs = awkward();
+        let f1 = |x: f64| -> [f64; 8] {
+            [
+                math::sin(x),
+                math::cos(x),
+                math::tan(x),
+                math::atan(x),
+                math::exp(x),
+                math::ln(x),
+                math::powf(x.abs(), 0.37 * x),
+                Real::sign(x) + Real::sign_nz(x) * 10.0 + Scalar::cos_atan(x) + math::cbrt(x),
+            ]
+        };
+        for chunk in xs.chunks(N) {
+            let v = F64x8::from_fn(|i| chunk[i]);
+            let got = [
+                v.sin(),
+                v.cos(),
+                v.tan(),
+                v.atan(),
+                v.exp(),
+                v.ln(),
+                v.abs().powf(v * 0.37),
+                v.sign() + v.sign_nz() * 10.0 + v.cos_atan() + v.cbrt(),
+            ];
+            for (i, &x) in chunk.iter().enumerate() {
+                let want = f1(x);
+                for k in 0..8 {
+                    assert!(same(got[k].0[i], want[k]), "function {k} at {x}: {} vs {}", got[k].0[i], want[k]);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn dual_lanes_match_dual_scalars() {
+        let xs: Vec<f64> = (0..64).map(|i| -1.3 + 0.05 * i as f64).collect();
+        let f = |x: Dual<F64x8>| (x.tan() * 3.0 + x.atan()).sin() / (x * x + 1.0).sqrt() - x.cos().abs() + (x * 0.5).exp();
+        let g = |x: Dual<f64>| (x.tan() * 3.0 + x.atan()).sin() / (x * x + 1.0).sqrt() - x.cos().abs() + (x * 0.5).exp();
+        for chunk in xs.chunks(N) {
+            let v = Dual::var(F64x8::from_fn(|i| chunk[i]));
+            let r = f(v);
+            for (i, &x) in chunk.iter().enumerate() {
+                // the f64 dual uses libm, the lanes crate::math: a few ulp apart
+                let s = g(Dual::var(x));
+                let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+                assert!(
+                    close(r.v.0[i], s.v) && close(r.d.0[i], s.d),
+                    "{x}: {:?} vs {:?}",
+                    (r.v.0[i], r.d.0[i]),
+                    s
+                );
+            }
+        }
+        let m = F64x8::from_fn(|i| i as f64).is_gt(F64x8::splat(3.0));
+        assert!(m.any() && !m.all() && (!m).any() && (m & !m) == Mask8([false; N]));
+        assert_eq!((m | !m), Mask8([true; N]));
+    }
+}
