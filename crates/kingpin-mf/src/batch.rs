@@ -128,7 +128,7 @@ pub(crate) fn evaluate_with(
         }
     }
     let _ = isa;
-    // Baseline: one point at a time (the same bits; an eight-lane kernel compiled for the
+    // Baseline: one point at a time (the same equations; an eight-lane kernel compiled for the
     // baseline would add minutes of build time for little gain over SSE2)
     for i in 0..n {
         let p = load(i);
