@@ -12,7 +12,11 @@
 use crate::params::MfParams;
 use crate::solver::{self, Inputs};
 use crate::{MfOptions, MfVersion};
-use kingpin_tire::lanes::{F64x8, N};
+use kingpin_tire::lanes::Lanes;
+
+/// Lanes of the AVX2 kernel: one register each (eight lanes, two registers each, spilled more
+/// and measured slower).
+const N: usize = 8;
 
 /// An instruction set a kernel can be compiled for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -74,15 +78,15 @@ fn run(
             }
         }
         let inp = Inputs {
-            fz: F64x8(cols[0]),
-            kappa: F64x8(cols[1]),
-            alpha: F64x8(cols[2]),
-            gamma: F64x8(cols[3]),
-            phit: F64x8(cols[4]),
-            vx: F64x8(cols[5]),
-            p: F64x8(cols[6]),
+            fz: Lanes::<N>(cols[0]),
+            kappa: Lanes::<N>(cols[1]),
+            alpha: Lanes::<N>(cols[2]),
+            gamma: Lanes::<N>(cols[3]),
+            phit: Lanes::<N>(cols[4]),
+            vx: Lanes::<N>(cols[5]),
+            p: Lanes::<N>(cols[6]),
         };
-        let out = solver::evaluate_x8(m, ver, o, &inp);
+        let out = solver::evaluate_n::<N>(m, ver, o, &inp);
         for j in 0..k {
             let mut row = [0.0; 30];
             for (r, v) in row.iter_mut().zip(out.v.iter()) {

@@ -40,7 +40,7 @@
 //!
 //! ## One point or eight
 //! Every function is generic over the real type `R` ([`Real`]: `f64` for one point,
-//! [`F64x8`] for eight) and the scalar `S` over it (`R` itself, or [`Dual`] for derivatives).
+//! [`Lanes`] for several) and the scalar `S` over it (`R` itself, or [`Dual`] for derivatives).
 //! Data-dependent branches are selects, so each lane of an eight-point evaluation runs the
 //! operations of the one-point evaluation of that point; only the elementary functions differ
 //! (libm for one point, `kingpin_tire::math` for lanes), by a few ulp (tested against each other
@@ -49,7 +49,7 @@
 
 use crate::params::{MfParams, ParamId};
 use crate::{MfOptions, MfVersion};
-use kingpin_tire::lanes::F64x8;
+use kingpin_tire::lanes::Lanes;
 use kingpin_tire::scalar::{Dual, Mask, Real, Scalar};
 use kingpin_tire::{OperatingPoint, TireOutput};
 use std::f64::consts::PI;
@@ -1010,10 +1010,10 @@ pub(crate) fn evaluate(m: &MfParams, ver: MfVersion, o: &MfOptions, op: &Operati
     TireOutput::from_array(&evaluate_lanes::<f64>(m, ver, o, &Inputs::from(op)).v)
 }
 
-/// Evaluate eight points (the kernel of the batch APIs).
+/// Evaluate `N` points (the kernel of the batch APIs).
 #[inline(always)]
-pub(crate) fn evaluate_x8(m: &MfParams, ver: MfVersion, o: &MfOptions, inp: &Inputs<F64x8>) -> Outputs<F64x8> {
-    evaluate_lanes::<F64x8>(m, ver, o, inp)
+pub(crate) fn evaluate_n<const N: usize>(m: &MfParams, ver: MfVersion, o: &MfOptions, inp: &Inputs<Lanes<N>>) -> Outputs<Lanes<N>> {
+    evaluate_lanes::<Lanes<N>>(m, ver, o, inp)
 }
 
 /// Evaluate one point or eight. Inputs are assumed finite (checked by the caller).

@@ -1,4 +1,5 @@
-//! Eight points at once: [`F64x8`], a [`Real`] whose operations run lane by lane.
+//! Several points at once: [`Lanes`] (`F64x8`, `F64x4`), a [`Real`] whose operations run lane by
+//! lane.
 //!
 //! Every operation is a loop over eight lanes with no branches, so that, inlined into a kernel
 //! compiled for a vector instruction set (AVX2, AVX-512), it becomes vector code; the elementary
@@ -16,47 +17,52 @@ use crate::math;
 use crate::scalar::{Mask, Real, Scalar};
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
-/// Number of lanes.
-pub const N: usize = 8;
-
-/// Eight `f64` lanes.
+/// `N` `f64` lanes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C, align(64))]
-pub struct F64x8(pub [f64; N]);
+pub struct Lanes<const N: usize>(pub [f64; N]);
+
+/// Eight lanes: one AVX-512 register, two AVX2 registers.
+pub type F64x8 = Lanes<8>;
+/// Four lanes: one AVX2 register.
+pub type F64x4 = Lanes<4>;
+
+/// `N` truth values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LaneMask<const N: usize>(pub [bool; N]);
 
 /// Eight truth values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Mask8(pub [bool; N]);
+pub type Mask8 = LaneMask<8>;
 
 #[inline(always)]
-fn build(mut f: impl FnMut(usize) -> f64) -> F64x8 {
+fn build<const N: usize>(mut f: impl FnMut(usize) -> f64) -> Lanes<N> {
     let mut o = [0.0; N];
     for (i, v) in o.iter_mut().enumerate() {
         *v = f(i);
     }
-    F64x8(o)
+    Lanes(o)
 }
 
 #[inline(always)]
-fn build_mask(mut f: impl FnMut(usize) -> bool) -> Mask8 {
+fn build_mask<const N: usize>(mut f: impl FnMut(usize) -> bool) -> LaneMask<N> {
     let mut o = [false; N];
     for (i, v) in o.iter_mut().enumerate() {
         *v = f(i);
     }
-    Mask8(o)
+    LaneMask(o)
 }
 
-impl F64x8 {
+impl<const N: usize> Lanes<N> {
     /// The same value in every lane.
     #[inline(always)]
     pub fn splat(v: f64) -> Self {
-        F64x8([v; N])
+        Lanes([v; N])
     }
 
     /// Lanes where `ok` fails are recomputed with `slow` (the vector pass stays branch-free).
     #[inline(always)]
-    fn patch(mut self, x: F64x8, ok: impl Fn(f64) -> bool, slow: impl Fn(f64) -> f64) -> Self {
-        let good = build_mask(|i| ok(x.0[i]));
+    fn patch(mut self, x: Lanes<N>, ok: impl Fn(f64) -> bool, slow: impl Fn(f64) -> f64) -> Self {
+        let good: LaneMask<N> = build_mask(|i| ok(x.0[i]));
         if !good.all() {
             for i in 0..N {
                 if !good.0[i] {
@@ -68,47 +74,39 @@ impl F64x8 {
     }
 }
 
-impl From<f64> for F64x8 {
+impl<const N: usize> From<f64> for Lanes<N> {
     #[inline(always)]
     fn from(v: f64) -> Self {
-        F64x8::splat(v)
+        Lanes::splat(v)
     }
 }
 
-impl Mask for Mask8 {
+impl<const N: usize> Mask for LaneMask<N> {
     #[inline(always)]
     fn any(self) -> bool {
-        self.word() != 0
+        self.0.iter().fold(0u8, |a, &m| a | m as u8) != 0
     }
     #[inline(always)]
     fn all(self) -> bool {
-        self.word() == 0x0101_0101_0101_0101
+        self.0.iter().fold(1u8, |a, &m| a & m as u8) != 0
     }
 }
 
-impl Mask8 {
-    /// The lanes as the bytes of one word (1 where true).
-    #[inline(always)]
-    fn word(self) -> u64 {
-        u64::from_le_bytes(self.0.map(|m| m as u8))
-    }
-}
-
-impl BitAnd for Mask8 {
+impl<const N: usize> BitAnd for LaneMask<N> {
     type Output = Self;
     #[inline(always)]
     fn bitand(self, o: Self) -> Self {
         build_mask(|i| self.0[i] & o.0[i])
     }
 }
-impl BitOr for Mask8 {
+impl<const N: usize> BitOr for LaneMask<N> {
     type Output = Self;
     #[inline(always)]
     fn bitor(self, o: Self) -> Self {
         build_mask(|i| self.0[i] | o.0[i])
     }
 }
-impl Not for Mask8 {
+impl<const N: usize> Not for LaneMask<N> {
     type Output = Self;
     #[inline(always)]
     fn not(self) -> Self {
@@ -118,14 +116,14 @@ impl Not for Mask8 {
 
 macro_rules! lane_ops {
     ($tr:ident, $f:ident, $op:tt) => {
-        impl $tr for F64x8 {
+        impl<const N: usize> $tr for Lanes<N> {
             type Output = Self;
             #[inline(always)]
             fn $f(self, o: Self) -> Self {
                 build(|i| self.0[i] $op o.0[i])
             }
         }
-        impl $tr<f64> for F64x8 {
+        impl<const N: usize> $tr<f64> for Lanes<N> {
             type Output = Self;
             #[inline(always)]
             fn $f(self, o: f64) -> Self {
@@ -139,7 +137,7 @@ lane_ops!(Sub, sub, -);
 lane_ops!(Mul, mul, *);
 lane_ops!(Div, div, /);
 
-impl Neg for F64x8 {
+impl<const N: usize> Neg for Lanes<N> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
@@ -147,11 +145,11 @@ impl Neg for F64x8 {
     }
 }
 
-impl Scalar for F64x8 {
-    type Real = F64x8;
+impl<const N: usize> Scalar for Lanes<N> {
+    type Real = Lanes<N>;
     #[inline(always)]
     fn c(v: f64) -> Self {
-        F64x8::splat(v)
+        Lanes::splat(v)
     }
     #[inline(always)]
     fn lift(v: Self) -> Self {
@@ -159,14 +157,14 @@ impl Scalar for F64x8 {
     }
     #[inline(always)]
     fn seeded(v: f64) -> Self {
-        F64x8::splat(v)
+        Lanes::splat(v)
     }
     #[inline(always)]
     fn re(self) -> Self {
         self
     }
     #[inline(always)]
-    fn select(m: Mask8, a: Self, b: Self) -> Self {
+    fn select(m: LaneMask<N>, a: Self, b: Self) -> Self {
         build(|i| if m.0[i] { a.0[i] } else { b.0[i] })
     }
     #[inline(always)]
@@ -208,7 +206,7 @@ impl Scalar for F64x8 {
     #[inline(always)]
     fn powf(self, e: Self) -> Self {
         let mut o = build(|i| math::exp_fast(e.0[i] * math::ln_fast(self.0[i])));
-        let good = build_mask(|i| math::pow_ok(self.0[i], e.0[i]));
+        let good: LaneMask<N> = build_mask(|i| math::pow_ok(self.0[i], e.0[i]));
         if !good.all() {
             for i in 0..N {
                 if !good.0[i] {
@@ -220,27 +218,27 @@ impl Scalar for F64x8 {
     }
 }
 
-impl Real for F64x8 {
-    type Mask = Mask8;
+impl<const N: usize> Real for Lanes<N> {
+    type Mask = LaneMask<N>;
     const LANES: usize = N;
     #[inline(always)]
-    fn is_lt(self, o: Self) -> Mask8 {
+    fn is_lt(self, o: Self) -> LaneMask<N> {
         build_mask(|i| self.0[i] < o.0[i])
     }
     #[inline(always)]
-    fn is_le(self, o: Self) -> Mask8 {
+    fn is_le(self, o: Self) -> LaneMask<N> {
         build_mask(|i| self.0[i] <= o.0[i])
     }
     #[inline(always)]
-    fn is_gt(self, o: Self) -> Mask8 {
+    fn is_gt(self, o: Self) -> LaneMask<N> {
         build_mask(|i| self.0[i] > o.0[i])
     }
     #[inline(always)]
-    fn is_ge(self, o: Self) -> Mask8 {
+    fn is_ge(self, o: Self) -> LaneMask<N> {
         build_mask(|i| self.0[i] >= o.0[i])
     }
     #[inline(always)]
-    fn is_eq(self, o: Self) -> Mask8 {
+    fn is_eq(self, o: Self) -> LaneMask<N> {
         build_mask(|i| self.0[i] == o.0[i])
     }
     #[inline(always)]
@@ -288,7 +286,7 @@ mod tests {
             v.push((u - 0.5) * 20.0);
             v.push((u - 0.3) * 2000.0);
         }
-        while v.len() % N != 0 {
+        while v.len() % 8 != 0 {
             v.push(0.25);
         }
         v
@@ -300,6 +298,11 @@ mod tests {
 
     #[test]
     fn every_lane_gives_the_bits_of_the_scalar_functions() {
+        lanes_against_scalars::<8>();
+        lanes_against_scalars::<4>();
+    }
+
+    fn lanes_against_scalars<const N: usize>() {
         let xs = awkward();
         let f1 = |x: f64| -> [f64; 8] {
             [
@@ -314,7 +317,7 @@ mod tests {
             ]
         };
         for chunk in xs.chunks(N) {
-            let v = F64x8::from_fn(|i| chunk[i]);
+            let v = Lanes::<N>::from_fn(|i| chunk[i]);
             let got = [
                 v.sin(),
                 v.cos(),
@@ -339,7 +342,7 @@ mod tests {
         let xs: Vec<f64> = (0..64).map(|i| -1.3 + 0.05 * i as f64).collect();
         let f = |x: Dual<F64x8>| (x.tan() * 3.0 + x.atan()).sin() / (x * x + 1.0).sqrt() - x.cos().abs() + (x * 0.5).exp();
         let g = |x: Dual<f64>| (x.tan() * 3.0 + x.atan()).sin() / (x * x + 1.0).sqrt() - x.cos().abs() + (x * 0.5).exp();
-        for chunk in xs.chunks(N) {
+        for chunk in xs.chunks(8) {
             let v = Dual::var(F64x8::from_fn(|i| chunk[i]));
             let r = f(v);
             for (i, &x) in chunk.iter().enumerate() {
@@ -355,7 +358,9 @@ mod tests {
             }
         }
         let m = F64x8::from_fn(|i| i as f64).is_gt(F64x8::splat(3.0));
-        assert!(m.any() && !m.all() && (!m).any() && (m & !m) == Mask8([false; N]));
-        assert_eq!((m | !m), Mask8([true; N]));
+        assert!(m.any() && !m.all() && (!m).any() && (m & !m) == LaneMask([false; 8]));
+        assert_eq!((m | !m), LaneMask([true; 8]));
+        let m4 = F64x4::from_fn(|i| i as f64).is_ge(F64x4::splat(0.0));
+        assert!(m4.all() && !(!m4).any());
     }
 }

@@ -105,15 +105,26 @@ pub const TRIG_LIMIT: f64 = 1e5;
 /// Largest |x| for which the fast `exp` is used.
 pub const EXP_LIMIT: f64 = 708.0;
 
+/// The polynomial with coefficients `c` (highest degree first) at `z`, by Estrin's scheme: pairs
+/// `a + b z`, then pairs of those with `z^2`, and so on, so that the dependency chain is
+/// log2(N) multiply-adds deep instead of N (Horner): the lanes' kernels are bound by latency.
 #[inline(always)]
 fn horner<const N: usize>(z: f64, c: &[f64; N]) -> f64 {
-    let mut p = c[0];
-    let mut i = 1;
-    while i < N {
-        p = p * z + c[i];
-        i += 1;
+    let mut a = [0.0; N];
+    for (i, v) in a.iter_mut().enumerate() {
+        *v = c[N - 1 - i];
     }
-    p
+    let mut len = N;
+    let mut x = z;
+    while len > 1 {
+        let half = len.div_ceil(2);
+        for k in 0..half {
+            a[k] = if 2 * k + 1 < len { a[2 * k] + a[2 * k + 1] * x } else { a[2 * k] };
+        }
+        len = half;
+        x = x * x;
+    }
+    a[0]
 }
 
 #[inline(always)]

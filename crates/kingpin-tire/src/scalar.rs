@@ -344,9 +344,9 @@ macro_rules! dual_const_ops {
     };
 }
 dual_const_ops!(f64, R, R: Real);
-// Dual<F64x8> by F64x8 (Dual<f64> by f64 is the line above)
-type X8 = crate::lanes::F64x8;
-dual_const_ops!(X8, X8,);
+// Dual<Lanes<N>> by Lanes<N> (Dual<f64> by f64 is the line above)
+use crate::lanes::Lanes;
+dual_const_ops!(Lanes<N>, Lanes<N>, const N: usize);
 
 impl<R: Real> Scalar for Dual<R>
 where
