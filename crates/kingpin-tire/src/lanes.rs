@@ -135,7 +135,27 @@ macro_rules! lane_ops {
 lane_ops!(Add, add, +);
 lane_ops!(Sub, sub, -);
 lane_ops!(Mul, mul, *);
-lane_ops!(Div, div, /);
+
+impl<const N: usize> Div for Lanes<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        build(|i| self.0[i] / o.0[i])
+    }
+}
+
+/// By a constant: times its reciprocal (within an ulp of the quotient). Divisions are the
+/// kernels' bottleneck (the divider is not pipelined), and most divisors in the tyre models are
+/// parameters (Fz0, V0, p0, ...).
+impl<const N: usize> Div<f64> for Lanes<N> {
+    type Output = Self;
+    #[inline(always)]
+    #[allow(clippy::suspicious_arithmetic_impl)] // the reciprocal is meant
+    fn div(self, o: f64) -> Self {
+        let r = 1.0 / o;
+        build(|i| self.0[i] * r)
+    }
+}
 
 impl<const N: usize> Neg for Lanes<N> {
     type Output = Self;

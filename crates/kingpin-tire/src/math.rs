@@ -109,7 +109,7 @@ pub const EXP_LIMIT: f64 = 708.0;
 /// `a + b z`, then pairs of those with `z^2`, and so on, so that the dependency chain is
 /// log2(N) multiply-adds deep instead of N (Horner): the lanes' kernels are bound by latency.
 #[inline(always)]
-fn horner<const N: usize>(z: f64, c: &[f64; N]) -> f64 {
+fn poly<const N: usize>(z: f64, c: &[f64; N]) -> f64 {
     let mut a = [0.0; N];
     for (i, v) in a.iter_mut().enumerate() {
         *v = c[N - 1 - i];
@@ -151,7 +151,7 @@ pub fn atan_fast(x: f64) -> f64 {
     let lo = sel(big, PI_2_LO, sel(mid, PI_4_LO, 0.0));
     let r = num / den;
     let z = r * r;
-    let p = r * z * horner(z, &ATAN);
+    let p = r * z * poly(z, &ATAN);
     (hi + (r + (p + lo))).copysign(x)
 }
 
@@ -162,8 +162,8 @@ pub fn sincos_fast(x: f64) -> (f64, f64) {
     let r = ((x - kf * PIO2_1) - kf * PIO2_2) - kf * PIO2_3;
     let q = (kf + SHIFT).to_bits() & 3;
     let z = r * r;
-    let s = r + r * z * horner(z, &SIN);
-    let c = (1.0 - 0.5 * z) + z * z * horner(z, &COS);
+    let s = r + r * z * poly(z, &SIN);
+    let c = (1.0 - 0.5 * z) + z * z * poly(z, &COS);
     let swap = q & 1 != 0;
     let sn = sel(swap, c, s);
     let cs = sel(swap, s, c);
@@ -176,7 +176,7 @@ pub fn exp_fast(x: f64) -> f64 {
     let kf = (x * FRAC_1_LN2 + SHIFT) - SHIFT;
     let r = (x - kf * LN2_HI) - kf * LN2_LO;
     let r2 = r * r;
-    let p = 1.0 + (r + (0.5 * r2 + r2 * r * horner(r, &EXP)));
+    let p = 1.0 + (r + (0.5 * r2 + r2 * r * poly(r, &EXP)));
     let k = ((kf + SHIFT).to_bits() as i64).wrapping_sub(SHIFT.to_bits() as i64);
     let scale = f64::from_bits((k.wrapping_add(1023) as u64 & 0x7ff) << 52);
     p * scale
@@ -193,7 +193,7 @@ pub fn ln_fast(x: f64) -> f64 {
     let e = e as f64 + sel(adj, 1.0, 0.0);
     let s = (m - 1.0) / (m + 1.0);
     let z = s * s;
-    let lnm = 2.0 * s + s * z * horner(z, &LN);
+    let lnm = 2.0 * s + s * z * poly(z, &LN);
     e * LN2_HI + (e * LN2_LO + lnm)
 }
 
