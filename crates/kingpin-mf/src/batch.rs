@@ -55,18 +55,16 @@ impl Isa {
     }
 }
 
+/// Point i's inputs (Fz, kappa, alpha, gamma, phit, Vx, P; assumed finite).
+pub(crate) type Load<'a> = &'a dyn Fn(usize) -> [f64; 7];
+/// `store(i, j, outputs)`: the 30 outputs of point i + j.
+pub(crate) type Store<'a> = &'a mut dyn FnMut(usize, usize, &[f64; 30]);
+
 /// Evaluate points `0..n` in blocks of eight: `load(i)` gives point i's inputs (Fz, kappa, alpha,
 /// gamma, phit, Vx, P; assumed finite), `store(i, j, outputs)` receives the 30 outputs of point
 /// i + j for j < the block's length. A short last block is padded with its last point.
 #[inline(always)]
-fn run(
-    m: &MfParams,
-    ver: MfVersion,
-    o: &MfOptions,
-    n: usize,
-    load: &dyn Fn(usize) -> [f64; 7],
-    store: &mut dyn FnMut(usize, usize, &[f64; 30]),
-) {
+fn run(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
     let mut i = 0;
     while i < n {
         let k = (n - i).min(N);
@@ -77,16 +75,7 @@ fn run(
                 col[j] = v;
             }
         }
-        let inp = Inputs {
-            fz: Lanes::<N>(cols[0]),
-            kappa: Lanes::<N>(cols[1]),
-            alpha: Lanes::<N>(cols[2]),
-            gamma: Lanes::<N>(cols[3]),
-            phit: Lanes::<N>(cols[4]),
-            vx: Lanes::<N>(cols[5]),
-            p: Lanes::<N>(cols[6]),
-        };
-        let out = solver::evaluate_n::<N>(m, ver, o, &inp);
+        let out = solver::evaluate_n::<N>(m, ver, o, &Inputs::from_array(cols.map(Lanes)));
         for j in 0..k {
             let mut row = [0.0; 30];
             for (r, v) in row.iter_mut().zip(out.v.iter()) {
@@ -100,28 +89,13 @@ fn run(
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,avx,fma,sse4.2")]
-fn run_avx2(
-    m: &MfParams,
-    ver: MfVersion,
-    o: &MfOptions,
-    n: usize,
-    load: &dyn Fn(usize) -> [f64; 7],
-    store: &mut dyn FnMut(usize, usize, &[f64; 30]),
-) {
+fn run_avx2(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
     run(m, ver, o, n, load, store)
 }
 
 /// [`run`] compiled for `isa`, which the caller has checked with [`Isa::available`] (the
 /// baseline otherwise).
-pub(crate) fn evaluate_with(
-    isa: Isa,
-    m: &MfParams,
-    ver: MfVersion,
-    o: &MfOptions,
-    n: usize,
-    load: &dyn Fn(usize) -> [f64; 7],
-    store: &mut dyn FnMut(usize, usize, &[f64; 30]),
-) {
+pub(crate) fn evaluate_with(isa: Isa, m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
     #[cfg(target_arch = "x86_64")]
     {
         // No AVX-512 kernel: one measured no faster than AVX2 here (274 against 277 ns per
@@ -135,16 +109,6 @@ pub(crate) fn evaluate_with(
     // Baseline: one point at a time (the same equations; an eight-lane kernel compiled for the
     // baseline would add minutes of build time for little gain over SSE2)
     for i in 0..n {
-        let p = load(i);
-        let op = kingpin_tire::OperatingPoint {
-            fz: p[0],
-            kappa: p[1],
-            alpha: p[2],
-            gamma: p[3],
-            phit: p[4],
-            vx: p[5],
-            p: p[6],
-        };
-        store(i, 0, &solver::evaluate(m, ver, o, &op).to_array());
+        store(i, 0, &solver::evaluate_lanes::<f64>(m, ver, o, &Inputs::from_array(load(i))).v);
     }
 }

@@ -68,6 +68,21 @@ pub(crate) struct Inputs<R> {
     pub p: R,
 }
 
+impl<R> Inputs<R> {
+    /// From Fz, kappa, alpha, gamma, phit, Vx, P in this order.
+    pub(crate) fn from_array([fz, kappa, alpha, gamma, phit, vx, p]: [R; 7]) -> Self {
+        Inputs {
+            fz,
+            kappa,
+            alpha,
+            gamma,
+            phit,
+            vx,
+            p,
+        }
+    }
+}
+
 impl From<&OperatingPoint> for Inputs<f64> {
     fn from(op: &OperatingPoint) -> Self {
         Inputs {

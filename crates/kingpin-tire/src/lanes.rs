@@ -297,12 +297,7 @@ mod tests {
             710.0,
             f64::MIN_POSITIVE,
         ];
-        let mut s = 0x2545_f491_4f6c_dd1d_u64;
-        for _ in 0..4000 {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            let u = (s >> 11) as f64 / (1u64 << 53) as f64;
+        for u in crate::math::tests::uniform(0x2545_f491_4f6c_dd1d, 4000) {
             v.push((u - 0.5) * 20.0);
             v.push((u - 0.3) * 2000.0);
         }

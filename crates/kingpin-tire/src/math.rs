@@ -293,7 +293,7 @@ pub fn powf(x: f64, y: f64) -> f64 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     fn ulps(a: f64, b: f64) -> f64 {
@@ -305,16 +305,18 @@ mod tests {
     }
 
     /// A deterministic spread of arguments: uniform on [lo, hi] plus log-spaced magnitudes.
-    fn args(lo: f64, hi: f64) -> Vec<f64> {
-        let mut v = Vec::new();
-        let mut s = 0x9e37_79b9_7f4a_7c15_u64;
-        for _ in 0..200_000 {
+    /// `n` deterministic uniform numbers in [0, 1) (xorshift64).
+    pub(crate) fn uniform(mut s: u64, n: usize) -> impl Iterator<Item = f64> {
+        (0..n).map(move |_| {
             s ^= s << 13;
             s ^= s >> 7;
             s ^= s << 17;
-            let u = (s >> 11) as f64 / (1u64 << 53) as f64;
-            v.push(lo + (hi - lo) * u);
-        }
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        })
+    }
+
+    fn args(lo: f64, hi: f64) -> Vec<f64> {
+        let mut v: Vec<f64> = uniform(0x9e37_79b9_7f4a_7c15, 200_000).map(|u| lo + (hi - lo) * u).collect();
         for e in -300..300 {
             let m = 10f64.powf(e as f64 / 10.0);
             v.push(m);
