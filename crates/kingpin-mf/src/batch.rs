@@ -1,4 +1,4 @@
-//! The batch kernel: points in blocks of eight through [`solver::evaluate_x8`], compiled for the
+//! The batch kernel: points in blocks of eight through [`solver::evaluate_lanes`], compiled for the
 //! best vector instruction set the CPU offers (AVX-512 or AVX2 with FMA), chosen at run time;
 //! without either, one point at a time through [`solver::evaluate`].
 //!
@@ -75,7 +75,7 @@ fn run(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store:
                 col[j] = v;
             }
         }
-        let out = solver::evaluate_n::<N>(m, ver, o, &Inputs::from_array(cols.map(Lanes)));
+        let out = solver::evaluate_lanes::<Lanes<N>>(m, ver, o, &Inputs::from_array(cols.map(Lanes)));
         for j in 0..k {
             let mut row = [0.0; 30];
             for (r, v) in row.iter_mut().zip(out.v.iter()) {

@@ -40,7 +40,7 @@
 //!
 //! ## One point or eight
 //! Every function is generic over the real type `R` ([`Real`]: `f64` for one point,
-//! [`Lanes`] for several) and the scalar `S` over it (`R` itself, or [`Dual`] for derivatives).
+//! [`kingpin_tire::lanes::Lanes`] for several) and the scalar `S` over it (`R` itself, or [`Dual`] for derivatives).
 //! Data-dependent branches are selects, so each lane of an eight-point evaluation runs the
 //! operations of the one-point evaluation of that point; only the elementary functions differ
 //! (libm for one point, `kingpin_tire::math` for lanes), by a few ulp (tested against each other
@@ -49,7 +49,6 @@
 
 use crate::params::{MfParams, ParamId};
 use crate::{MfOptions, MfVersion};
-use kingpin_tire::lanes::Lanes;
 use kingpin_tire::scalar::{Dual, Mask, Real, Scalar};
 use kingpin_tire::{OperatingPoint, TireOutput};
 use std::f64::consts::PI;
@@ -946,9 +945,13 @@ fn rho_rl_62_one(m: &MfParams, target: f64, gamma: f64, omega: f64, dpi: f64, fx
     (rho, rl, target / rho)
 }
 
+/// Most lanes a kernel uses (the buffer of [`rho_rl_62`]).
+const MAX_LANES: usize = 16;
+
 /// [`rho_rl_62_one`] lane by lane.
 fn rho_rl_62<R: Real>(m: &MfParams, pre: &Pre<R>, fx: R, fy: R, romega: R) -> (R, R, R) {
-    let mut out = [[0.0; 3]; 8];
+    const { assert!(R::LANES <= MAX_LANES, "rho_rl_62: more lanes than its buffer") };
+    let mut out = [[0.0; 3]; MAX_LANES];
     for (i, o) in out.iter_mut().enumerate().take(R::LANES) {
         let (a, b, cz) = rho_rl_62_one(
             m,
@@ -1025,13 +1028,7 @@ pub(crate) fn evaluate(m: &MfParams, ver: MfVersion, o: &MfOptions, op: &Operati
     TireOutput::from_array(&evaluate_lanes::<f64>(m, ver, o, &Inputs::from(op)).v)
 }
 
-/// Evaluate `N` points (the kernel of the batch APIs).
-#[inline(always)]
-pub(crate) fn evaluate_n<const N: usize>(m: &MfParams, ver: MfVersion, o: &MfOptions, inp: &Inputs<Lanes<N>>) -> Outputs<Lanes<N>> {
-    evaluate_lanes::<Lanes<N>>(m, ver, o, inp)
-}
-
-/// Evaluate one point or eight. Inputs are assumed finite (checked by the caller).
+/// Evaluate one point or several (the batch kernel's body). Inputs are assumed finite (checked by the caller).
 #[inline(always)]
 pub(crate) fn evaluate_lanes<R: Real>(m: &MfParams, ver: MfVersion, o: &MfOptions, inp: &Inputs<R>) -> Outputs<R>
 where

@@ -197,11 +197,7 @@ impl<const N: usize> Scalar for Lanes<N> {
     }
     #[inline(always)]
     fn tan(self) -> Self {
-        build(|i| {
-            let (s, c) = math::sincos_fast(self.0[i]);
-            s / c
-        })
-        .patch(self, math::trig_ok, f64::tan)
+        build(|i| math::tan_fast(self.0[i])).patch(self, math::trig_ok, f64::tan)
     }
     #[inline(always)]
     fn atan(self) -> Self {
@@ -263,7 +259,7 @@ impl<const N: usize> Real for Lanes<N> {
     }
     #[inline(always)]
     fn cbrt(self) -> Self {
-        build(|i| math::exp_fast(math::ln_fast(self.0[i]) * (1.0 / 3.0))).patch(self, math::ln_ok, f64::cbrt)
+        build(|i| math::cbrt_fast(self.0[i])).patch(self, math::ln_ok, f64::cbrt)
     }
     #[inline(always)]
     fn lane(self, i: usize) -> f64 {

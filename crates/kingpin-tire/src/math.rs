@@ -213,6 +213,31 @@ pub fn ln_ok(x: f64) -> bool {
     (f64::MIN_POSITIVE..f64::INFINITY).contains(&x)
 }
 
+/// tan(x) = sin/cos of one reduction, fast path; accurate for |x| <= [`TRIG_LIMIT`].
+#[inline(always)]
+pub fn tan_fast(x: f64) -> f64 {
+    let (s, c) = sincos_fast(x);
+    s / c
+}
+
+/// Cube root exp(ln(x) / 3), fast path; for positive normal finite x, within 32 ulp (7e-15
+/// relative: enough for the contact-patch width it serves).
+#[inline(always)]
+pub fn cbrt_fast(x: f64) -> f64 {
+    exp_fast(ln_fast(x) * (1.0 / 3.0))
+}
+
+/// `fast(x)` where `ok(x)`, the platform's `slow(x)` elsewhere: how every function below, and
+/// each lane of [`crate::lanes::Lanes`], leaves its fast range.
+#[inline(always)]
+pub fn guarded(x: f64, ok: impl Fn(f64) -> bool, fast: impl Fn(f64) -> f64, slow: impl Fn(f64) -> f64) -> f64 {
+    if ok(x) {
+        fast(x)
+    } else {
+        slow(x)
+    }
+}
+
 /// Arc tangent.
 #[inline(always)]
 pub fn atan(x: f64) -> f64 {
@@ -221,59 +246,32 @@ pub fn atan(x: f64) -> f64 {
 /// Sine.
 #[inline(always)]
 pub fn sin(x: f64) -> f64 {
-    if trig_ok(x) {
-        sincos_fast(x).0
-    } else {
-        x.sin()
-    }
+    guarded(x, trig_ok, |x| sincos_fast(x).0, f64::sin)
 }
 /// Cosine.
 #[inline(always)]
 pub fn cos(x: f64) -> f64 {
-    if trig_ok(x) {
-        sincos_fast(x).1
-    } else {
-        x.cos()
-    }
+    guarded(x, trig_ok, |x| sincos_fast(x).1, f64::cos)
 }
-/// Tangent (sin / cos of one reduction).
+/// Tangent.
 #[inline(always)]
 pub fn tan(x: f64) -> f64 {
-    if trig_ok(x) {
-        let (s, c) = sincos_fast(x);
-        s / c
-    } else {
-        x.tan()
-    }
+    guarded(x, trig_ok, tan_fast, f64::tan)
 }
 /// Exponential.
 #[inline(always)]
 pub fn exp(x: f64) -> f64 {
-    if exp_ok(x) {
-        exp_fast(x)
-    } else {
-        x.exp()
-    }
+    guarded(x, exp_ok, exp_fast, f64::exp)
 }
 /// Natural logarithm.
 #[inline(always)]
 pub fn ln(x: f64) -> f64 {
-    if ln_ok(x) {
-        ln_fast(x)
-    } else {
-        x.ln()
-    }
+    guarded(x, ln_ok, ln_fast, f64::ln)
 }
-/// Cube root: exp(ln(x) / 3) for positive normal x (within 32 ulp, 7e-15 relative: enough for
-/// the contact-patch width it serves), the platform's `cbrt`
-/// elsewhere.
+/// Cube root ([`cbrt_fast`], the platform's `cbrt` outside positive normal values).
 #[inline(always)]
 pub fn cbrt(x: f64) -> f64 {
-    if ln_ok(x) {
-        exp_fast(ln_fast(x) * (1.0 / 3.0))
-    } else {
-        x.cbrt()
-    }
+    guarded(x, ln_ok, cbrt_fast, f64::cbrt)
 }
 
 /// Whether `x^y` takes the fast path exp(y ln x).
