@@ -92,8 +92,8 @@ fn combined_columns_all_threads(b: divan::Bencher) {
     });
 }
 
-/// The eight-lane kernel (AVX2) and one point at a time (baseline).
-#[divan::bench(args = ["avx2", "baseline"], sample_count = 10)]
+/// Each kernel: sixteen lanes (AVX-512), eight (AVX2), one point at a time (baseline).
+#[divan::bench(args = ["avx512", "avx2", "baseline"], sample_count = 10)]
 fn combined_one_thread_kernel(b: divan::Bencher, kernel: &str) {
     let (mf, pts, mut out) = setup();
     let o = MfOptions::default();

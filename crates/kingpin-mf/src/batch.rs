@@ -1,11 +1,19 @@
-//! The batch kernel: points in blocks of eight through [`solver::evaluate_lanes`], compiled for the
-//! best vector instruction set the CPU offers (AVX-512 or AVX2 with FMA), chosen at run time;
-//! without either, one point at a time through [`solver::evaluate`].
+//! The batch kernels: points in blocks through [`solver::evaluate_lanes`], compiled for the best
+//! vector instruction set the CPU offers, chosen at run time: AVX-512 ([`AVX512_LANES`] points
+//! per block), AVX2 with FMA ([`AVX2_LANES`] points), or, without either, one point at a time.
 //!
-//! Both paths run the same equations in the same order; they differ only in the elementary
+//! All paths run the same equations in the same order; they differ only in the elementary
 //! functions (`kingpin_tire::math` in lanes, libm one point at a time), by a few ulp (tested).
-//! The only `unsafe` in the crate is the call of the kernel compiled for AVX2 after the CPU has
-//! been asked whether it has AVX2 and FMA.
+//! The only `unsafe` in the crate is the call of a kernel compiled for an instruction set after
+//! the CPU has been asked whether it has it.
+//!
+//! ## Lane counts (measured on this project's 2-core Xeon, MF 6.1, full combined slip)
+//! The kernels are bound by the latency of long dependency chains (atan of atan of sin ...), so
+//! more independent lanes per operation help until the registers run out. AVX2 with eight lanes
+//! (two registers per value): about 220 ns per point; four lanes: 410 ns. AVX-512 with eight
+//! lanes (one register): no faster than AVX2; with sixteen (two registers): about 160 ns. Each
+//! kernel is one large inlined function: the lane count is paid in build time too (the AVX-512
+//! kernel takes about as long to compile as the rest of the workspace).
 
 #![allow(unsafe_code)]
 
@@ -14,9 +22,10 @@ use crate::solver::{self, Inputs};
 use crate::{MfOptions, MfVersion};
 use kingpin_tire::lanes::Lanes;
 
-/// Lanes of the AVX2 kernel: one register each (eight lanes, two registers each, spilled more
-/// and measured slower).
-const N: usize = 8;
+/// Points per block of the AVX2 kernel (two 256-bit registers per value).
+pub(crate) const AVX2_LANES: usize = 8;
+/// Points per block of the AVX-512 kernel (two 512-bit registers per value).
+pub(crate) const AVX512_LANES: usize = 16;
 
 /// An instruction set a kernel can be compiled for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -25,18 +34,17 @@ pub(crate) enum Isa {
     Baseline,
     /// AVX2 with FMA (x86-64).
     Avx2,
+    /// AVX-512 F, DQ and VL with AVX2 and FMA (x86-64).
+    Avx512,
 }
 
 impl Isa {
     /// The best this CPU has.
     pub(crate) fn detect() -> Isa {
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-                return Isa::Avx2;
-            }
-        }
-        Isa::Baseline
+        [Isa::Avx512, Isa::Avx2]
+            .into_iter()
+            .find(|i| i.available())
+            .unwrap_or(Isa::Baseline)
     }
 
     /// [`Isa::detect`], asked once per process.
@@ -48,41 +56,45 @@ impl Isa {
 
     /// Whether this CPU can run kernels compiled for `self`.
     pub(crate) fn available(self) -> bool {
-        match self {
-            Isa::Baseline => true,
-            Isa::Avx2 => Isa::detect() == Isa::Avx2,
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::is_x86_feature_detected as has;
+            let avx2 = has!("avx2") && has!("fma");
+            match self {
+                Isa::Baseline => true,
+                Isa::Avx2 => avx2,
+                Isa::Avx512 => avx2 && has!("avx512f") && has!("avx512dq") && has!("avx512vl"),
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            self == Isa::Baseline
         }
     }
 }
 
-/// Point i's inputs (Fz, kappa, alpha, gamma, phit, Vx, P; assumed finite).
-pub(crate) type Load<'a> = &'a dyn Fn(usize) -> [f64; 7];
-/// `store(i, j, outputs)`: the 30 outputs of point i + j.
-pub(crate) type Store<'a> = &'a mut dyn FnMut(usize, usize, &[f64; 30]);
+/// `load(i, len, stride, cols)`: the inputs of points `i .. i + len` into `cols[f * stride + j]`,
+/// `f` = Fz, kappa, alpha, gamma, phit, Vx, P (assumed finite).
+pub(crate) type Load<'a> = &'a dyn Fn(usize, usize, usize, &mut [f64]);
+/// `store(i, len, stride, cols)`: the 30 outputs of points `i .. i + len`, output `f` of point
+/// `i + j` at `cols[f * stride + j]`.
+pub(crate) type Store<'a> = &'a mut dyn FnMut(usize, usize, usize, &[f64]);
 
-/// Evaluate points `0..n` in blocks of eight: `load(i)` gives point i's inputs (Fz, kappa, alpha,
-/// gamma, phit, Vx, P; assumed finite), `store(i, j, outputs)` receives the 30 outputs of point
-/// i + j for j < the block's length. A short last block is padded with its last point.
+/// Evaluate points `0..n` in blocks of `N` through `load` and `store` (one call of each per
+/// block). A short last block is padded with its last point.
 #[inline(always)]
-fn run(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
+fn run<const N: usize>(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
     let mut i = 0;
     while i < n {
         let k = (n - i).min(N);
         let mut cols = [[0.0; N]; 7];
-        for j in 0..N {
-            let p = load(i + j.min(k - 1));
-            for (col, v) in cols.iter_mut().zip(p) {
-                col[j] = v;
-            }
+        load(i, k, N, cols.as_flattened_mut());
+        for col in cols.iter_mut() {
+            let last = col[k - 1];
+            col[k..].fill(last);
         }
         let out = solver::evaluate_lanes::<Lanes<N>>(m, ver, o, &Inputs::from_array(cols.map(Lanes)));
-        for j in 0..k {
-            let mut row = [0.0; 30];
-            for (r, v) in row.iter_mut().zip(out.v.iter()) {
-                *r = v.0[j];
-            }
-            store(i, j, &row);
-        }
+        store(i, k, N, out.v.map(|l| l.0).as_flattened());
         i += N;
     }
 }
@@ -90,7 +102,13 @@ fn run(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store:
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,avx,fma,sse4.2")]
 fn run_avx2(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
-    run(m, ver, o, n, load, store)
+    run::<AVX2_LANES>(m, ver, o, n, load, store)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,avx,fma,sse4.2")]
+fn run_avx512(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
+    run::<AVX512_LANES>(m, ver, o, n, load, store)
 }
 
 /// [`run`] compiled for `isa`, which the caller has checked with [`Isa::available`] (the
@@ -98,8 +116,11 @@ fn run_avx2(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, s
 pub(crate) fn evaluate_with(isa: Isa, m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
     #[cfg(target_arch = "x86_64")]
     {
-        // No AVX-512 kernel: one measured no faster than AVX2 here (274 against 277 ns per
-        // point) and doubled the build time.
+        if isa == Isa::Avx512 && isa.available() {
+            // SAFETY: the CPU has AVX-512 F/DQ/VL, AVX2 and FMA (and so AVX, SSE4.2), checked
+            // just above.
+            return unsafe { run_avx512(m, ver, o, n, load, store) };
+        }
         if isa == Isa::Avx2 && isa.available() {
             // SAFETY: the CPU has AVX2 and FMA (and so AVX, SSE4.2), checked just above.
             return unsafe { run_avx2(m, ver, o, n, load, store) };
@@ -109,6 +130,8 @@ pub(crate) fn evaluate_with(isa: Isa, m: &MfParams, ver: MfVersion, o: &MfOption
     // Baseline: one point at a time (the same equations; an eight-lane kernel compiled for the
     // baseline would add minutes of build time for little gain over SSE2)
     for i in 0..n {
-        store(i, 0, &solver::evaluate_lanes::<f64>(m, ver, o, &Inputs::from_array(load(i))).v);
+        let mut p = [0.0; 7];
+        load(i, 1, 1, &mut p);
+        store(i, 1, 1, &solver::evaluate_lanes::<f64>(m, ver, o, &Inputs::from_array(p)).v);
     }
 }

@@ -437,9 +437,9 @@ impl MagicFormula {
         solver::evaluate(&self.params, self.version, opts, op)
     }
 
-    /// Evaluate many points in parallel into `out` (same length as `inputs`), eight at a time
-    /// with the CPU's vector instructions (AVX2; one at a time without), within a few ulp of
-    /// [`Self::evaluate`].
+    /// Evaluate many points in parallel into `out` (same length as `inputs`), in blocks of
+    /// sixteen or eight with the CPU's vector instructions (AVX-512 or AVX2; one at a time
+    /// without), within a few ulp of [`Self::evaluate`].
     /// No allocation per point. The first non-finite input is an error naming its 1-based row.
     pub fn evaluate_batch(&self, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) -> Result<(), EvalError> {
         assert_eq!(inputs.len(), out.len(), "evaluate_batch: inputs and out differ in length");
@@ -456,7 +456,7 @@ impl MagicFormula {
     /// holds Fz, kappa, alpha, gamma, phit, Vx, P (SI, ISO-W; P 0 for INFLPRES), each of the same
     /// length n; `out` holds the 30 outputs in [`kingpin_tire::OUTPUT_NAMES`] order, each of
     /// length n (a programming error otherwise: panics). In parallel over chunks of points,
-    /// eight at a time as [`Self::evaluate_batch`], no allocation per point. The first
+    /// in blocks as [`Self::evaluate_batch`], no allocation per point. The first
     /// non-finite input is an error naming its 1-based row and column.
     pub fn evaluate_columns(&self, inputs: [&[f64]; 7], opts: &MfOptions, out: &mut [&mut [f64]]) -> Result<(), EvalError> {
         let n = inputs[0].len();
@@ -487,21 +487,14 @@ impl MagicFormula {
         chunks.into_par_iter().enumerate().for_each(|(k, mut pieces)| {
             let start = k * BLOCK;
             let len = pieces.first().map_or(0, |c| c.len());
-            let load = |j: usize| {
-                let i = start + j;
-                [
-                    inputs[0][i],
-                    inputs[1][i],
-                    inputs[2][i],
-                    inputs[3][i],
-                    inputs[4][i],
-                    inputs[5][i],
-                    inputs[6][i],
-                ]
+            let load = |i: usize, len: usize, stride: usize, cols: &mut [f64]| {
+                for (f, col) in inputs.iter().enumerate() {
+                    cols[f * stride..][..len].copy_from_slice(&col[start + i..][..len]);
+                }
             };
-            let mut store = |i: usize, j: usize, row: &[f64; 30]| {
-                for (c, v) in pieces.iter_mut().zip(row) {
-                    c[i + j] = *v;
+            let mut store = |i: usize, len: usize, stride: usize, cols: &[f64]| {
+                for (f, piece) in pieces.iter_mut().enumerate() {
+                    piece[i..][..len].copy_from_slice(&cols[f * stride..][..len]);
                 }
             };
             batch::evaluate_with(isa, &self.params, self.version, opts, len, &load, &mut store);
@@ -521,20 +514,29 @@ impl MagicFormula {
 
     /// Points (checked finite) through the eight-point kernel compiled for `isa`.
     fn eval_points(&self, isa: batch::Isa, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) {
-        let load = |i: usize| {
-            let p = &inputs[i];
-            [p.fz, p.kappa, p.alpha, p.gamma, p.phit, p.vx, p.p]
+        let load = |i: usize, len: usize, stride: usize, cols: &mut [f64]| {
+            for (j, p) in inputs[i..][..len].iter().enumerate() {
+                for (f, v) in [p.fz, p.kappa, p.alpha, p.gamma, p.phit, p.vx, p.p].into_iter().enumerate() {
+                    cols[f * stride + j] = v;
+                }
+            }
         };
-        let mut store = |i: usize, j: usize, row: &[f64; 30]| out[i + j] = TireOutput::from_array(row);
+        let mut store = |i: usize, len: usize, stride: usize, cols: &[f64]| {
+            for (j, o) in out[i..][..len].iter_mut().enumerate() {
+                *o = TireOutput::from_array(&std::array::from_fn(|f| cols[f * stride + j]));
+            }
+        };
         batch::evaluate_with(isa, &self.params, self.version, opts, inputs.len(), &load, &mut store);
     }
 
-    /// [`Self::evaluate_batch_serial`] on a chosen kernel (for tests and benchmarks): `avx2`
-    /// (eight lanes) or `baseline` (one point at a time); false when this CPU cannot run it.
+    /// [`Self::evaluate_batch_serial`] on a chosen kernel (for tests and benchmarks): `avx512`
+    /// (sixteen lanes), `avx2` (eight lanes) or `baseline` (one point at a time); false when
+    /// this CPU cannot run it.
     #[doc(hidden)]
     pub fn evaluate_batch_on(&self, kernel: &str, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) -> bool {
         let isa = match kernel {
             "avx2" => batch::Isa::Avx2,
+            "avx512" => batch::Isa::Avx512,
             _ => batch::Isa::Baseline,
         };
         if !isa.available() || inputs.len() != out.len() {

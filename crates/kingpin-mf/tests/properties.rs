@@ -183,47 +183,68 @@ fn awkward_points(fnomin: f64, n: usize) -> Vec<OperatingPoint> {
 }
 
 #[test]
-fn the_eight_lane_kernel_agrees_with_one_point_at_a_time() {
+fn the_vector_kernels_agree_with_one_point_at_a_time() {
     let files = [
         "simscape__MagicFormula61_Paramerters.tir",
         "simscape__MagicFormula62_Paramerters.tir",
         "simscape__MagicFormula52_Paramerters.tir",
         "chrono__HMMWV_pacejka.tir",
     ];
-    let mut checked = 0;
-    for file in files {
-        let mf = fixture(file);
-        let pts = awkward_points(mf.fnomin(), 1001);
-        for (mode, combined) in [111, 121, 211, 221, 112, 122, 212]
-            .into_iter()
-            .flat_map(|m| [(m, true), (m, false)])
-        {
-            let o = MfOptions {
-                combined,
-                ..MfOptions::from_use_mode(mode).expect("mode")
-            };
-            let mut lanes = vec![Default::default(); pts.len()];
-            let mut one = vec![Default::default(); pts.len()];
-            assert!(mf.evaluate_batch_on("baseline", &pts, &o, &mut one));
-            if !mf.evaluate_batch_on("avx2", &pts, &o, &mut lanes) {
-                return; // no AVX2 on this CPU: nothing to compare
-            }
-            for (r, (a, b)) in lanes.iter().zip(&one).enumerate() {
-                for (k, (x, y)) in a.to_array().iter().zip(b.to_array()).enumerate() {
-                    let name = kingpin_tire::OUTPUT_NAMES[k];
-                    let floor = if k < 6 || name == "Mzr" { 1e-9 * mf.fnomin() } else { 1e-9 };
-                    let ok = (x.is_nan() && y.is_nan()) || x == &y || (x - y).abs() <= 1e-10 * y.abs().max(floor);
-                    assert!(
-                        ok,
-                        "{file} mode {mode} combined {combined} row {r} {name}: {x} (lanes) vs {y} ({:?})",
-                        pts[r]
-                    );
+    // eight lanes (AVX2) and sixteen (AVX-512), where this CPU has them
+    for kernel in ["avx2", "avx512"] {
+        let mut checked = 0;
+        for file in files {
+            let mf = fixture(file);
+            let pts = awkward_points(mf.fnomin(), 1001);
+            for (mode, combined) in [111, 121, 211, 221, 112, 122, 212]
+                .into_iter()
+                .flat_map(|m| [(m, true), (m, false)])
+            {
+                let o = MfOptions {
+                    combined,
+                    ..MfOptions::from_use_mode(mode).expect("mode")
+                };
+                let mut lanes = vec![Default::default(); pts.len()];
+                let mut one = vec![Default::default(); pts.len()];
+                assert!(mf.evaluate_batch_on("baseline", &pts, &o, &mut one));
+                if !mf.evaluate_batch_on(kernel, &pts, &o, &mut lanes) {
+                    continue; // not on this CPU: nothing to compare
                 }
+                for (r, (a, b)) in lanes.iter().zip(&one).enumerate() {
+                    for (k, (x, y)) in a.to_array().iter().zip(b.to_array()).enumerate() {
+                        let name = kingpin_tire::OUTPUT_NAMES[k];
+                        let floor = if k < 6 || name == "Mzr" { 1e-9 * mf.fnomin() } else { 1e-9 };
+                        let ok = (x.is_nan() && y.is_nan()) || x == &y || (x - y).abs() <= 1e-10 * y.abs().max(floor);
+                        assert!(
+                            ok,
+                            "{kernel}: {file} mode {mode} combined {combined} row {r} {name}: {x} (lanes) vs {y} ({:?})",
+                            pts[r]
+                        );
+                    }
+                }
+                checked += 1;
             }
-            checked += 1;
+        }
+        assert_eq!(checked, if cpu_has(kernel) { 56 } else { 0 }, "{kernel}");
+    }
+}
+
+/// Whether this CPU can run the named kernel (asked here, not of the library under test).
+fn cpu_has(kernel: &str) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::is_x86_feature_detected as has;
+        match kernel {
+            "avx2" => has!("avx2") && has!("fma"),
+            "avx512" => has!("avx512f") && has!("avx512dq") && has!("avx512vl"),
+            _ => false,
         }
     }
-    assert_eq!(checked, 56);
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let _ = kernel;
+        false
+    }
 }
 
 #[test]

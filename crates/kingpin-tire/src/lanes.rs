@@ -1,10 +1,10 @@
-//! Several points at once: [`Lanes`] (`F64x8`, `F64x4`), a [`Real`] whose operations run lane by
-//! lane.
+//! Several points at once: [`Lanes`] (`F64x16`, `F64x8`, `F64x4`), a [`Real`] whose operations
+//! run lane by lane.
 //!
-//! Every operation is a loop over eight lanes with no branches, so that, inlined into a kernel
+//! Every operation is a loop over the lanes with no branches, so that, inlined into a kernel
 //! compiled for a vector instruction set (AVX2, AVX-512), it becomes vector code; the elementary
 //! functions are those of [`crate::math`], run lane by lane. A model written against
-//! [`Real`] therefore evaluates eight operating points in one pass, running in each lane the
+//! [`Real`] therefore evaluates N operating points in one pass, running in each lane the
 //! operations of the one-point (`f64`) evaluation; the two differ only where the elementary
 //! functions do (a few ulp, the one-point path using the platform's libm).
 //!
@@ -22,6 +22,8 @@ use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 #[repr(C, align(64))]
 pub struct Lanes<const N: usize>(pub [f64; N]);
 
+/// Sixteen lanes: two AVX-512 registers.
+pub type F64x16 = Lanes<16>;
 /// Eight lanes: one AVX-512 register, two AVX2 registers.
 pub type F64x8 = Lanes<8>;
 /// Four lanes: one AVX2 register.
@@ -194,6 +196,17 @@ impl<const N: usize> Scalar for Lanes<N> {
     #[inline(always)]
     fn cos(self) -> Self {
         build(|i| math::sincos_fast(self.0[i]).1).patch(self, math::trig_ok, f64::cos)
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        let (mut s, mut c) = ([0.0; N], [0.0; N]);
+        for i in 0..N {
+            (s[i], c[i]) = math::sincos_fast(self.0[i]);
+        }
+        (
+            Lanes(s).patch(self, math::trig_ok, f64::sin),
+            Lanes(c).patch(self, math::trig_ok, f64::cos),
+        )
     }
     #[inline(always)]
     fn tan(self) -> Self {

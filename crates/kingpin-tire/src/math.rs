@@ -2,8 +2,10 @@
 //!
 //! The Magic Formula spends most of its time in `atan`, `sin` and `cos`. The platform's libm
 //! evaluates one argument per call; these versions are branch-free (every `if` is a select), so
-//! the compiler turns a loop over the lanes into vector code. No fused multiply-add is used, so
-//! the results do not depend on the CPU. One point at a time ([`f64`] as
+//! the compiler turns a loop over the lanes into vector code. The polynomials and argument
+//! reductions use fused multiply-adds (`f64::mul_add`): one instruction in the kernels, which
+//! are compiled for CPUs with FMA, and the platform's exact `fma` elsewhere, so the results are
+//! the same on every CPU. One point at a time ([`f64`] as
 //! [`crate::scalar::Real`]) uses the platform's libm instead: its table-driven functions have a
 //! shorter dependency chain, and the Magic Formula evaluated one point at a time was 25 % slower
 //! with these (measured: 1030 against 800 ns per point). The scalar forms below ([`atan`],
@@ -119,12 +121,23 @@ fn poly<const N: usize>(z: f64, c: &[f64; N]) -> f64 {
     while len > 1 {
         let half = len.div_ceil(2);
         for k in 0..half {
-            a[k] = if 2 * k + 1 < len { a[2 * k] + a[2 * k + 1] * x } else { a[2 * k] };
+            a[k] = if 2 * k + 1 < len {
+                fma(a[2 * k + 1], x, a[2 * k])
+            } else {
+                a[2 * k]
+            };
         }
         len = half;
         x = x * x;
     }
     a[0]
+}
+
+/// `a b + c` with one rounding. The lanes' kernels are compiled for CPUs with FMA, where this
+/// is one instruction; elsewhere (the scalar forms in tests) it is the platform's `fma`.
+#[inline(always)]
+fn fma(a: f64, b: f64, c: f64) -> f64 {
+    a.mul_add(b, c)
 }
 
 #[inline(always)]
@@ -151,19 +164,19 @@ pub fn atan_fast(x: f64) -> f64 {
     let lo = sel(big, PI_2_LO, sel(mid, PI_4_LO, 0.0));
     let r = num / den;
     let z = r * r;
-    let p = r * z * poly(z, &ATAN);
-    (hi + (r + (p + lo))).copysign(x)
+    let p = fma(r * z, poly(z, &ATAN), lo);
+    (hi + (r + p)).copysign(x)
 }
 
 /// (sin x, cos x), fast path; accurate for |x| <= [`TRIG_LIMIT`].
 #[inline(always)]
 pub fn sincos_fast(x: f64) -> (f64, f64) {
     let kf = (x * FRAC_2_PI + SHIFT) - SHIFT;
-    let r = ((x - kf * PIO2_1) - kf * PIO2_2) - kf * PIO2_3;
+    let r = fma(-kf, PIO2_3, fma(-kf, PIO2_2, fma(-kf, PIO2_1, x)));
     let q = (kf + SHIFT).to_bits() & 3;
     let z = r * r;
-    let s = r + r * z * poly(z, &SIN);
-    let c = (1.0 - 0.5 * z) + z * z * poly(z, &COS);
+    let s = fma(r * z, poly(z, &SIN), r);
+    let c = fma(z * z, poly(z, &COS), 1.0 - 0.5 * z);
     let swap = q & 1 != 0;
     let sn = sel(swap, c, s);
     let cs = sel(swap, s, c);
@@ -174,9 +187,9 @@ pub fn sincos_fast(x: f64) -> (f64, f64) {
 #[inline(always)]
 pub fn exp_fast(x: f64) -> f64 {
     let kf = (x * FRAC_1_LN2 + SHIFT) - SHIFT;
-    let r = (x - kf * LN2_HI) - kf * LN2_LO;
+    let r = fma(-kf, LN2_LO, fma(-kf, LN2_HI, x));
     let r2 = r * r;
-    let p = 1.0 + (r + (0.5 * r2 + r2 * r * poly(r, &EXP)));
+    let p = 1.0 + (r + fma(r2 * r, poly(r, &EXP), 0.5 * r2));
     let k = ((kf + SHIFT).to_bits() as i64).wrapping_sub(SHIFT.to_bits() as i64);
     let scale = f64::from_bits((k.wrapping_add(1023) as u64 & 0x7ff) << 52);
     p * scale
@@ -193,8 +206,8 @@ pub fn ln_fast(x: f64) -> f64 {
     let e = e as f64 + sel(adj, 1.0, 0.0);
     let s = (m - 1.0) / (m + 1.0);
     let z = s * s;
-    let lnm = 2.0 * s + s * z * poly(z, &LN);
-    e * LN2_HI + (e * LN2_LO + lnm)
+    let lnm = fma(s * z, poly(z, &LN), 2.0 * s);
+    fma(e, LN2_HI, fma(e, LN2_LO, lnm))
 }
 
 /// Whether the fast `sin`/`cos`/`tan` hold at `x`.

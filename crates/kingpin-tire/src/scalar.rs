@@ -71,6 +71,11 @@ pub trait Scalar:
     fn ln(self) -> Self;
     /// Power with a real exponent of the same kind.
     fn powf(self, e: Self) -> Self;
+    /// (sin x, cos x). Lanes compute both from one argument reduction.
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
     /// `cos(atan(x))`, computed as `1 / sqrt(1 + x^2)` (one square root instead of two
     /// transcendental calls; equal to within an ulp or two).
     #[inline(always)]
@@ -378,17 +383,13 @@ where
     }
     #[inline(always)]
     fn sin(self) -> Self {
-        Dual {
-            v: self.v.sin(),
-            d: self.d * self.v.cos(),
-        }
+        let (s, c) = self.v.sin_cos();
+        Dual { v: s, d: self.d * c }
     }
     #[inline(always)]
     fn cos(self) -> Self {
-        Dual {
-            v: self.v.cos(),
-            d: -(self.d * self.v.sin()),
-        }
+        let (s, c) = self.v.sin_cos();
+        Dual { v: c, d: -(self.d * s) }
     }
     #[inline(always)]
     fn tan(self) -> Self {
