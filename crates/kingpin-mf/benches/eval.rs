@@ -7,6 +7,8 @@
 use kingpin_mf::{MagicFormula, MfOptions};
 use kingpin_tire::{OperatingPoint, TireOutput};
 
+mod common;
+
 const POINTS: usize = 100_000;
 
 fn main() {
@@ -14,24 +16,7 @@ fn main() {
 }
 
 fn setup() -> (MagicFormula, Vec<OperatingPoint>, Vec<TireOutput>) {
-    let mf =
-        MagicFormula::from_tir_str(include_str!("../../../tests/fixtures/tir/simscape__MagicFormula61_Paramerters.tir")).expect("fixture");
-    let pts: Vec<_> = (0..POINTS)
-        .map(|i| {
-            let t = i as f64 / POINTS as f64;
-            OperatingPoint {
-                fz: 2000.0 + 8000.0 * t,
-                kappa: -0.2 + 0.4 * ((i * 7) % 101) as f64 / 100.0,
-                alpha: -0.2 + 0.4 * ((i * 13) % 97) as f64 / 96.0,
-                gamma: 0.02,
-                phit: 0.0,
-                vx: 16.6,
-                p: 0.0,
-            }
-        })
-        .collect();
-    let out = vec![TireOutput::default(); POINTS];
-    (mf, pts, out)
+    (common::tyre(), common::points(POINTS), vec![TireOutput::default(); POINTS])
 }
 
 #[divan::bench(sample_count = 20)]

@@ -512,7 +512,7 @@ impl MagicFormula {
         Ok(())
     }
 
-    /// Points (checked finite) through the eight-point kernel compiled for `isa`.
+    /// Points (checked finite) through the kernel compiled for `isa`, in blocks of its lane count.
     fn eval_points(&self, isa: batch::Isa, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) {
         let load = |i: usize, len: usize, stride: usize, cols: &mut [f64]| {
             for (j, p) in inputs[i..][..len].iter().enumerate() {

@@ -191,11 +191,11 @@ impl<const N: usize> Scalar for Lanes<N> {
     }
     #[inline(always)]
     fn sin(self) -> Self {
-        build(|i| math::sincos_fast(self.0[i]).0).patch(self, math::trig_ok, f64::sin)
+        self.sin_cos().0
     }
     #[inline(always)]
     fn cos(self) -> Self {
-        build(|i| math::sincos_fast(self.0[i]).1).patch(self, math::trig_ok, f64::cos)
+        self.sin_cos().1
     }
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
