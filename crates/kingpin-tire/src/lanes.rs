@@ -234,8 +234,10 @@ impl<const N: usize> Scalar for Lanes<N> {
     }
     #[inline(always)]
     fn powf(self, e: Self) -> Self {
-        let mut o = build(|i| math::exp_fast(e.0[i] * math::ln_fast(self.0[i])));
-        let good: LaneMask<N> = build_mask(|i| math::pow_ok(self.0[i], e.0[i]));
+        // y ln x once, for the value and for the range check (math::pow_ok's condition)
+        let t = build::<N>(|i| e.0[i] * math::ln_fast(self.0[i]));
+        let mut o = build(|i| math::exp_fast(t.0[i]));
+        let good: LaneMask<N> = build_mask(|i| math::ln_ok(self.0[i]) && math::exp_ok(t.0[i]));
         if !good.all() {
             for i in 0..N {
                 if !good.0[i] {
