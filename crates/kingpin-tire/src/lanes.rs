@@ -63,17 +63,28 @@ impl<const N: usize> Lanes<N> {
 
     /// Lanes where `ok` fails are recomputed with `slow` (the vector pass stays branch-free).
     #[inline(always)]
-    fn patch(mut self, x: Lanes<N>, ok: impl Fn(f64) -> bool, slow: impl Fn(f64) -> f64) -> Self {
+    fn patch(self, x: Lanes<N>, ok: impl Fn(f64) -> bool, slow: fn(f64) -> f64) -> Self {
         let good: LaneMask<N> = build_mask(|i| ok(x.0[i]));
-        if !good.all() {
-            for i in 0..N {
-                if !good.0[i] {
-                    self.0[i] = slow(x.0[i]);
-                }
-            }
+        if good.all() {
+            self
+        } else {
+            patched(self, good, |i| slow(x.0[i]))
         }
-        self
     }
+}
+
+/// `o` with lane `i` replaced by `slow(i)` where `good` fails. Out of line and cold: inlined,
+/// the lane-by-lane replacement was compiled into the fast path too (each lane tested, extracted
+/// and inserted back, about a hundred instructions per call even when no lane needed it).
+#[cold]
+#[inline(never)]
+fn patched<const N: usize>(mut o: Lanes<N>, good: LaneMask<N>, slow: impl Fn(usize) -> f64) -> Lanes<N> {
+    for i in 0..N {
+        if !good.0[i] {
+            o.0[i] = slow(i);
+        }
+    }
+    o
 }
 
 impl<const N: usize> From<f64> for Lanes<N> {
@@ -236,16 +247,13 @@ impl<const N: usize> Scalar for Lanes<N> {
     fn powf(self, e: Self) -> Self {
         // y ln x once, for the value and for the range check (math::pow_ok's condition)
         let t = build::<N>(|i| e.0[i] * math::ln_fast(self.0[i]));
-        let mut o = build(|i| math::exp_fast(t.0[i]));
+        let o = build(|i| math::exp_fast(t.0[i]));
         let good: LaneMask<N> = build_mask(|i| math::ln_ok(self.0[i]) && math::exp_ok(t.0[i]));
-        if !good.all() {
-            for i in 0..N {
-                if !good.0[i] {
-                    o.0[i] = self.0[i].powf(e.0[i]);
-                }
-            }
+        if good.all() {
+            o
+        } else {
+            patched(o, good, |i| self.0[i].powf(e.0[i]))
         }
-        o
     }
 }
 
