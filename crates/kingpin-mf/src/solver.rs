@@ -373,6 +373,45 @@ pub(crate) fn fy0<S: Scalar>(
     ts: bool,
     seed: Option<ParamId>,
 ) -> Fy0<S> {
+    if ts || seed.is_some() || !S::DERIVATIVE {
+        let k = fy0_factors::<S>(m, o, ver, pre, alpha, gamma_star, ts, seed);
+        fy0_shape(m, o, pre, alpha, &k, |v| v)
+    } else {
+        // Without turn slip only the shape depends on alpha: the factors (load, camber and
+        // pressure) run on real numbers, not on dual numbers with zero derivatives.
+        let k = fy0_factors::<S::Real>(m, o, ver, pre, alpha.re(), gamma_star, false, None);
+        fy0_shape(m, o, pre, alpha, &k, S::lift)
+    }
+}
+
+/// Factors of the pure lateral force that do not depend on the slip angle but through turn slip.
+struct Fy0Factors<S> {
+    kya: S,
+    shy: S,
+    svy: S,
+    cy: S,
+    muy: S,
+    dy: S,
+    zeta2: S,
+    /// Ey = ey_load (ey_camber - ey_sign sign(alpha_y)) LEY, (4.E24)
+    ey_load: S,
+    ey_camber: S,
+    ey_sign: S,
+}
+
+/// Kya, SHy, SVy, Cy, muy, Dy and the parts of Ey: (4.E21 - 4.E30) with turn slip (4.77 - 4.89).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn fy0_factors<S: Scalar>(
+    m: &MfParams,
+    o: &MfOptions,
+    ver: MfVersion,
+    pre: &Pre<S::Real>,
+    alpha: S,
+    gamma_star: S::Real,
+    ts: bool,
+    seed: Option<ParamId>,
+) -> Fy0Factors<S> {
     use ParamId as P;
     let q = |id: ParamId| -> S { par(m, seed, id) };
     let dfz = pre.dfz;
@@ -380,7 +419,6 @@ pub(crate) fn fy0<S: Scalar>(
     let fz = pre.fz;
     let fz0p = pre.fz0p;
     let r0 = m.UNLOADED_RADIUS;
-    let a_star = alpha_star(o, pre, alpha);
     let lmuy = m.LMUY; // LMUY* = LMUY' = LMUY (LMUV = 0, Amu = 1)
     let (zeta2, zeta3, phi) = if ts {
         let phi = spin(m, o, pre, alpha);
@@ -441,32 +479,57 @@ pub(crate) fn fy0<S: Scalar>(
                                                                                       // low-speed reduction (rs = 1 above VXLOW)
     let svy = svy * pre.rs;
     let shy = shy * pre.rs;
-    let alphay = a_star + shy; // (4.E20)
     let cy = q(P::PCY1) * m.LCY; // (4.E21)
     let muy =
         (q(P::PDY1) + q(P::PDY2) * dfz) * (q(P::PPY3) * dpi + q(P::PPY4) * (dpi * dpi) + 1.0) * (q(P::PDY3) * (-(g * g)) + 1.0) * lmuy; // (4.E23)
     let dy = zeta2 * (muy * fz); // (4.E22)
-    let s_ay = alphay.re().sign_nz();
-    let ey = (q(P::PEY1) + q(P::PEY2) * dfz) * (q(P::PEY5) * (g * g) + 1.0 - (q(P::PEY3) + q(P::PEY4) * g) * s_ay) * m.LEY; // (4.E24)
-    let ey = limit_one(o, ey);
-    let by = kya / guard(dy * cy); // (4.E26)
-    let x = by * alphay;
-    let mut fy0 = dy * ((x - (x - x.atan()) * ey).atan() * cy).sin() + svy; // (4.E19)
-    if o.alpha_star {
-        fy0 = S::select(pre.vcx.is_lt(c(0.0)), -fy0, fy0);
-    }
-    let muy = S::select(fz.is_eq(c(0.0)), S::c(0.0), muy);
-    Fy0 {
-        fy0,
-        muy,
+    Fy0Factors {
         kya,
         shy,
         svy,
-        by,
         cy,
+        muy,
         dy,
-        ey,
         zeta2,
+        ey_load: q(P::PEY1) + q(P::PEY2) * dfz,
+        ey_camber: q(P::PEY5) * (g * g) + 1.0,
+        ey_sign: q(P::PEY3) + q(P::PEY4) * g,
+    }
+}
+
+/// The shape in alpha, (4.E19, 4.E20, 4.E24, 4.E26), from factors `k` of scalar type `C` (`S`
+/// itself, or its real numbers), brought to `S` by `lift`.
+#[inline(always)]
+fn fy0_shape<S: Scalar, C: Scalar<Real = S::Real>>(
+    m: &MfParams,
+    o: &MfOptions,
+    pre: &Pre<S::Real>,
+    alpha: S,
+    k: &Fy0Factors<C>,
+    lift: impl Fn(C) -> S,
+) -> Fy0<S> {
+    let a_star = alpha_star(o, pre, alpha);
+    let alphay = a_star + lift(k.shy); // (4.E20)
+    let s_ay = alphay.re().sign_nz();
+    let ey = limit_one(o, k.ey_load * (k.ey_camber - k.ey_sign * s_ay) * m.LEY); // (4.E24)
+    let by = k.kya / guard(k.dy * k.cy); // (4.E26)
+    let x = lift(by) * alphay;
+    let mut fy0 = lift(k.dy) * ((x - (x - x.atan()) * lift(ey)).atan() * lift(k.cy)).sin() + lift(k.svy); // (4.E19)
+    if o.alpha_star {
+        fy0 = S::select(pre.vcx.is_lt(c(0.0)), -fy0, fy0);
+    }
+    let muy = S::select(pre.fz.is_eq(c(0.0)), S::c(0.0), lift(k.muy));
+    Fy0 {
+        fy0,
+        muy,
+        kya: lift(k.kya),
+        shy: lift(k.shy),
+        svy: lift(k.svy),
+        by: lift(by),
+        cy: lift(k.cy),
+        dy: lift(k.dy),
+        ey: lift(ey),
+        zeta2: lift(k.zeta2),
     }
 }
 
@@ -534,7 +597,12 @@ pub(crate) fn fy_combined<S: Scalar>(
     let dfz = pre.dfz;
     let kappa = pre.kappa;
     let dvyk = zeta2 * ((a_star * q(P::RVY4)).cos_atan() * (f.muy * ((q(P::RVY1) + q(P::RVY2) * dfz + q(P::RVY3) * gamma_star) * pre.fz))); // (4.E67)
-    let svyk = dvyk * ((q(P::RVY5) * (q(P::RVY6) * kappa).atan()).sin() * m.LVYKA); // (4.E66)
+    let svyk = if seed.is_none() {
+        // on real numbers: it depends on kappa only
+        dvyk * (((kappa * m.RVY6).atan() * m.RVY5).sin() * m.LVYKA)
+    } else {
+        dvyk * ((q(P::RVY5) * (q(P::RVY6) * kappa).atan()).sin() * m.LVYKA)
+    }; // (4.E66)
     let shyk = q(P::RHY1) + q(P::RHY2) * dfz; // (4.E65)
     let (byk, cyk, eyk) = combined_y_factors(m, o, pre, a_star, gamma_star, seed);
     let kappas = shyk + kappa; // (4.E61)

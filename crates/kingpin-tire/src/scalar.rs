@@ -43,6 +43,9 @@ pub trait Scalar:
 {
     /// The real numbers this scalar is made of (itself for `f64` and `F64x8`).
     type Real: Real;
+    /// Whether it carries a derivative (dual numbers), so that code may keep what does not
+    /// depend on the variable on [`Scalar::Real`].
+    const DERIVATIVE: bool = false;
     /// A constant (the same in every lane).
     fn c(v: f64) -> Self;
     /// A constant from real values.
@@ -358,6 +361,7 @@ where
     Dual<R>: Add<R, Output = Self> + Sub<R, Output = Self> + Mul<R, Output = Self> + Div<R, Output = Self>,
 {
     type Real = R;
+    const DERIVATIVE: bool = true;
     #[inline(always)]
     fn c(v: f64) -> Self {
         Dual { v: R::c(v), d: R::c(0.0) }
