@@ -152,8 +152,11 @@ fn rolling_radius<R: Real>(m: &MfParams, vcx: R, ufz: R, ukappa: R, dpi: R) -> R
     if newton.any() {
         let mut done = !newton;
         for _ in 0..8 {
-            let g = re - r0 * m.Q_RE0 - k / (re * re) + defl;
-            let dg = k * 2.0 / (re * re * re) + 1.0;
+            // two divisions a step (the divider is the kernels' scarcest unit)
+            let inv = c::<R>(1.0) / re;
+            let k_re2 = k * (inv * inv);
+            let g = re - r0 * m.Q_RE0 - k_re2 + defl;
+            let dg = k_re2 * 2.0 * inv + 1.0;
             let step = g / dg;
             let next = re - step;
             re = R::select(done, re, next);
@@ -596,7 +599,12 @@ pub(crate) fn fy_combined<S: Scalar>(
     let q = |id: ParamId| -> S { par(m, seed, id) };
     let dfz = pre.dfz;
     let kappa = pre.kappa;
-    let dvyk = zeta2 * ((a_star * q(P::RVY4)).cos_atan() * (f.muy * ((q(P::RVY1) + q(P::RVY2) * dfz + q(P::RVY3) * gamma_star) * pre.fz))); // (4.E67)
+    let dvyk = if seed.is_none() {
+        // muy and the load factor on real numbers (muy does not depend on alpha)
+        zeta2 * ((a_star * q(P::RVY4)).cos_atan() * (f.muy.re() * ((gamma_star * m.RVY3 + (dfz * m.RVY2 + m.RVY1)) * pre.fz)))
+    } else {
+        zeta2 * ((a_star * q(P::RVY4)).cos_atan() * (f.muy * ((q(P::RVY1) + q(P::RVY2) * dfz + q(P::RVY3) * gamma_star) * pre.fz)))
+    }; // (4.E67)
     let svyk = if seed.is_none() {
         // on real numbers: it depends on kappa only
         dvyk * (((kappa * m.RVY6).atan() * m.RVY5).sin() * m.LVYKA)
