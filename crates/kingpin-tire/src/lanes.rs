@@ -65,17 +65,39 @@ impl<const N: usize> Lanes<N> {
     #[inline(always)]
     fn patch(self, x: Lanes<N>, ok: impl Fn(f64) -> bool, slow: fn(f64) -> f64) -> Self {
         let good: LaneMask<N> = build_mask(|i| ok(x.0[i]));
-        if good.all() {
-            self
-        } else {
-            patched(self, good, |i| slow(x.0[i]))
-        }
+        patch_where(self, good, |i| slow(x.0[i]))
     }
 }
 
-/// `o` with lane `i` replaced by `slow(i)` where `good` fails. Out of line and cold: inlined,
-/// the lane-by-lane replacement was compiled into the fast path too (each lane tested, extracted
-/// and inserted back, about a hundred instructions per call even when no lane needed it).
+/// `o` with lane `i` replaced by `slow(i)` where `good` fails.
+///
+/// From sixteen lanes on, the replacement is out of line and cold: inlined, it was compiled
+/// into the fast path of the AVX-512 kernel too (each lane tested, extracted and inserted back),
+/// and out of line that kernel ran about 4 % faster (164 -> 157 ns per point, fastest of 15
+/// runs). For eight lanes (AVX2) the inlined loop is the faster by about 15 % (224 against 263
+/// ns), so it stays there. Measured on this project's Xeon; the choice is by lane count only.
+#[inline(always)]
+fn patch_where<const N: usize>(o: Lanes<N>, good: LaneMask<N>, slow: impl Fn(usize) -> f64) -> Lanes<N> {
+    if N >= 16 {
+        if good.all() {
+            o
+        } else {
+            patched(o, good, slow)
+        }
+    } else {
+        let mut o = o;
+        if !good.all() {
+            for i in 0..N {
+                if !good.0[i] {
+                    o.0[i] = slow(i);
+                }
+            }
+        }
+        o
+    }
+}
+
+/// [`patch_where`]'s cold path.
 #[cold]
 #[inline(never)]
 fn patched<const N: usize>(mut o: Lanes<N>, good: LaneMask<N>, slow: impl Fn(usize) -> f64) -> Lanes<N> {
@@ -249,11 +271,7 @@ impl<const N: usize> Scalar for Lanes<N> {
         let t = build::<N>(|i| e.0[i] * math::ln_fast(self.0[i]));
         let o = build(|i| math::exp_fast(t.0[i]));
         let good: LaneMask<N> = build_mask(|i| math::ln_ok(self.0[i]) && math::exp_ok(t.0[i]));
-        if good.all() {
-            o
-        } else {
-            patched(o, good, |i| self.0[i].powf(e.0[i]))
-        }
+        patch_where(o, good, |i| self.0[i].powf(e.0[i]))
     }
 }
 
