@@ -152,7 +152,8 @@ fn rolling_radius<R: Real>(m: &MfParams, vcx: R, ufz: R, ukappa: R, dpi: R) -> R
     if newton.any() {
         let mut done = !newton;
         for _ in 0..8 {
-            // two divisions a step (the divider is the kernels' scarcest unit)
+            // one reciprocal and one quotient a step (three divisions before; no measurable
+            // change in speed, the divider being only one of the kernels' busy units)
             let inv = c::<R>(1.0) / re;
             let k_re2 = k * (inv * inv);
             let g = re - r0 * m.Q_RE0 - k_re2 + defl;

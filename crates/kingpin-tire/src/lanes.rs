@@ -78,29 +78,24 @@ impl<const N: usize> Lanes<N> {
 /// ns), so it stays there. Measured on this project's Xeon; the choice is by lane count only.
 #[inline(always)]
 fn patch_where<const N: usize>(o: Lanes<N>, good: LaneMask<N>, slow: impl Fn(usize) -> f64) -> Lanes<N> {
-    if N >= 16 {
-        if good.all() {
-            o
-        } else {
-            patched(o, good, slow)
-        }
-    } else {
-        let mut o = o;
-        if !good.all() {
-            for i in 0..N {
-                if !good.0[i] {
-                    o.0[i] = slow(i);
-                }
-            }
-        }
+    if good.all() {
         o
+    } else if N >= 16 {
+        patched(o, good, slow)
+    } else {
+        replace(o, good, slow)
     }
 }
 
 /// [`patch_where`]'s cold path.
 #[cold]
 #[inline(never)]
-fn patched<const N: usize>(mut o: Lanes<N>, good: LaneMask<N>, slow: impl Fn(usize) -> f64) -> Lanes<N> {
+fn patched<const N: usize>(o: Lanes<N>, good: LaneMask<N>, slow: impl Fn(usize) -> f64) -> Lanes<N> {
+    replace(o, good, slow)
+}
+
+#[inline(always)]
+fn replace<const N: usize>(mut o: Lanes<N>, good: LaneMask<N>, slow: impl Fn(usize) -> f64) -> Lanes<N> {
     for i in 0..N {
         if !good.0[i] {
             o.0[i] = slow(i);
