@@ -1,5 +1,6 @@
 //! A fixed workload for profilers (`valgrind --tool=callgrind`, `perf`): the benchmark's points
-//! (MF 6.1 sample, full combined slip) once through the eight-lane kernel on one thread.
+//! (MF 6.1 sample, full combined slip) once through one kernel on one thread (AVX2 by default:
+//! valgrind cannot run AVX-512).
 //! `cargo build --release --example profile_batch -p kingpin-mf`, then run the binary with the
 //! number of points (default 10 000) and the kernel (`avx512`, `avx2` or `baseline`).
 
