@@ -1,9 +1,9 @@
 //! `cargo bench -p kingpin-mf`: nanoseconds per point, full combined slip, MF 6.1 sample.
 //! Divide the reported time by `POINTS` for ns/point (divan also prints items/s throughput).
 //! Measured here (2 cores, Sapphire Rapids Xeon, AVX-512 kernel chosen; fastest / median of a
-//! noisy machine): 162 / 167 ns per point on one thread (the kernel alone 151 / 161), 92 / 109
-//! on both; the AVX2 kernel 243 / 263, one point at a time 696 / 707. The target is 150 ns per
-//! point per core.
+//! noisy machine): 148 / 164 ns per point on one thread (the kernel alone 146 / 152), 96 / 107
+//! on both (columns 67 / 87); the AVX2 kernel 212 / 228, one point at a time 706 / 742. The
+//! target is 150 ns per point per core.
 
 use kingpin_mf::{MagicFormula, MfOptions};
 use kingpin_tire::{OperatingPoint, TireOutput};

@@ -11,9 +11,17 @@
 //! The kernels are bound by the latency of long dependency chains (atan of atan of sin ...), so
 //! more independent lanes per operation help until the registers run out. AVX2 with eight lanes
 //! (two registers per value): about 220 ns per point; four lanes: 410 ns. AVX-512 with eight
-//! lanes (one register): no faster than AVX2; with sixteen (two registers): about 160 ns. Each
-//! kernel is one large inlined function: the lane count is paid in build time too (the AVX-512
-//! kernel takes about as long to compile as the rest of the workspace).
+//! lanes (one register): no faster than AVX2; with sixteen (two registers): about 150 ns; with
+//! 32 (four registers): 144-146 against 152-156 (fastest of 15-20 alternating runs), but the
+//! release build of the crate took 30 min instead of 12, so sixteen it is. Each kernel is one
+//! large inlined function: the lane count is paid in build time too (the AVX-512 kernel takes
+//! about as long to compile as the rest of the workspace).
+//!
+//! ## Memory
+//! Each point writes 240 bytes of outputs. Written to memory (100k points, 24 MB) that cost
+//! about 30 ns a point against outputs kept in cache (`examples/profile_batch` with `window`:
+//! 127-133 against 156-159). The stores therefore prefetch the next block's output lines
+//! ([`prefetch`]), which brought it to 148 (median 205 -> 151).
 
 #![allow(unsafe_code)]
 
@@ -109,6 +117,25 @@ fn run_avx2(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, s
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,avx,fma,sse4.2")]
 fn run_avx512(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
     run::<AVX512_LANES>(m, ver, o, n, load, store)
+}
+
+/// Ask the CPU to bring the memory of `data` into its caches, one request per 64-byte line: a
+/// hint that changes no result. The batch stores call it on the next block's outputs, so that
+/// those lines arrive while the kernel computes instead of when it writes.
+#[inline]
+pub(crate) fn prefetch<T>(data: &[T]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+        let p = data.as_ptr().cast::<i8>();
+        for offset in (0..std::mem::size_of_val(data)).step_by(64) {
+            // SAFETY: SSE is part of x86-64; a prefetch reads nothing the program sees and never
+            // faults, and the address is inside `data`.
+            unsafe { _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(offset)) };
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = data;
 }
 
 /// [`run`] compiled for `isa`, which the caller has checked with [`Isa::available`] (the

@@ -495,6 +495,8 @@ impl MagicFormula {
             let mut store = |i: usize, len: usize, stride: usize, cols: &[f64]| {
                 for (f, piece) in pieces.iter_mut().enumerate() {
                     piece[i..][..len].copy_from_slice(&cols[f * stride..][..len]);
+                    // the next block's piece of this column, fetched while the kernel computes it
+                    batch::prefetch(piece.get(i + len..).map_or(&[][..], |r| &r[..r.len().min(len)]));
                 }
             };
             batch::evaluate_with(isa, &self.params, self.version, opts, len, &load, &mut store);
@@ -525,6 +527,8 @@ impl MagicFormula {
             for (j, o) in out[i..][..len].iter_mut().enumerate() {
                 *o = TireOutput::from_array(&std::array::from_fn(|f| cols[f * stride + j]));
             }
+            // the next block's 240 bytes a point, fetched while the kernel computes it
+            batch::prefetch(out.get(i + len..).map_or(&[][..], |r| &r[..r.len().min(len)]));
         };
         batch::evaluate_with(isa, &self.params, self.version, opts, inputs.len(), &load, &mut store);
     }

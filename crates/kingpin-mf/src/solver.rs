@@ -115,6 +115,8 @@ pub(crate) struct Pre<R = f64> {
     rs: R,
     dfz: R,
     dpi: R,
+    /// 1 / Cz, the vertical stiffness with pressure, Paper (5)
+    inv_cz: R,
     fz0p: f64,
     omega: R,
     re: R,
@@ -136,11 +138,10 @@ struct Radius<R> {
 }
 
 #[inline(always)]
-fn rolling_radius<R: Real>(m: &MfParams, vcx: R, ufz: R, ukappa: R, dpi: R) -> Radius<R> {
+fn rolling_radius<R: Real>(m: &MfParams, vcx: R, ufz: R, ukappa: R, inv_cz: R) -> Radius<R> {
     let r0 = m.UNLOADED_RADIUS;
     let fz0 = m.FNOMIN;
-    let cz = (dpi * m.PFZ1 + 1.0) * m.VERTICAL_STIFFNESS; // Paper (5)
-    let defl = (((ufz / fz0) * m.BREFF).atan() * m.DREFF + (ufz / fz0) * m.FREFF) * (c::<R>(fz0) / cz);
+    let defl = (((ufz / fz0) * m.BREFF).atan() * m.DREFF + (ufz / fz0) * m.FREFF) * (inv_cz * fz0);
     // Re = Romega(omega) - defl with omega = (1 + kappa) Vx / Re (Book 2.5) and
     // Romega = R0 (Q_RE0 + Q_V1 (omega R0 / V0)^2) (Paper 1): with c = (1 + kappa) Vx R0 / V0,
     // g(Re) = Re - R0 Q_RE0 - R0 Q_V1 c^2 / Re^2 + defl = 0. MFeval iterates the fixed point
@@ -161,7 +162,10 @@ fn rolling_radius<R: Real>(m: &MfParams, vcx: R, ufz: R, ukappa: R, dpi: R) -> R
             let step = g / dg;
             let next = re - step;
             re = R::select(done, re, next);
-            done = done | !step.abs().is_gt(next.abs() * 1e-15);
+            // converged once a step is below 1e-9 of the radius: the error left after it is
+            // about 3 k / Re^3 times the step squared, far below one ulp (and one step fewer
+            // than waiting for a step of one ulp)
+            done = done | !step.abs().is_gt(next.abs() * 1e-9);
             if done.all() {
                 break;
             }
@@ -225,7 +229,9 @@ pub(crate) fn parse_inputs<R: Real>(m: &MfParams, o: &MfOptions, op: &Inputs<R>)
     let dpi = (p - m.NOMPRES) / m.NOMPRES; // Book (4.E2b)
     let fz0p = m.LFZO * m.FNOMIN; // Book (4.E1)
     let dfz = (fz - fz0p) / fz0p; // Book (4.E2a)
-    let rad = rolling_radius(m, vcx, ufz, ukappa, dpi);
+                                  // 1 / Cz, Paper (5): one division for the rolling radius and the contact patch
+    let inv_cz = c::<R>(1.0) / ((dpi * m.PFZ1 + 1.0) * m.VERTICAL_STIFFNESS);
+    let rad = rolling_radius(m, vcx, ufz, ukappa, inv_cz);
     let epsilong = if o.turn_slip {
         (dfz * m.PECP2 + 1.0) * m.PECP1 // Book (4.90)
     } else {
@@ -247,6 +253,7 @@ pub(crate) fn parse_inputs<R: Real>(m: &MfParams, o: &MfOptions, op: &Inputs<R>)
         rs,
         dfz,
         dpi,
+        inv_cz,
         fz0p,
         omega: rad.omega,
         re: rad.re,
@@ -1053,7 +1060,7 @@ fn contact_patch<R: Real>(m: &MfParams, ver: MfVersion, pre: &Pre<R>) -> (R, R) 
     let w = m.WIDTH;
     let ncz = (pre.dpi * m.PFZ1 + 1.0) * m.VERTICAL_STIFFNESS;
     let fz0 = m.FNOMIN;
-    let rl = -(fz / ncz) + r0;
+    let rl = -(fz * pre.inv_cz) + r0;
     let bottom = (rl - (m.RIM_RADIUS + m.BOTTOM_OFFST)).is_lt(c(0.0));
     let fz = R::select(bottom, ncz * (r0 - m.RIM_RADIUS - m.BOTTOM_OFFST), fz); // bottoming (MFeval)
     if ver == MfVersion::Mf52 {
@@ -1065,7 +1072,7 @@ fn contact_patch<R: Real>(m: &MfParams, ver: MfVersion, pre: &Pre<R>) -> (R, R) 
         }
         (((fz / fz0) * qa2 + (fz / fz0).sqrt() * qa1) * r0, c(w / 2.0))
     } else {
-        let q = fz / (ncz * r0);
+        let q = fz * pre.inv_cz * (1.0 / r0);
         ((q * m.Q_RA2 + q.sqrt() * m.Q_RA1) * r0, (q * m.Q_RB2 + q.cbrt() * m.Q_RB1) * w)
     }
 }

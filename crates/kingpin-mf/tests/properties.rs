@@ -275,10 +275,26 @@ fn turn_slip_limit_at_zero_phit_is_finite_and_continuous() {
 
 #[test]
 fn effective_rolling_radius_solves_its_equation() {
-    let mf = mf61();
+    // the sample, and the sample with its speed term 50 times larger (the Newton iteration's
+    // stopping rule, a step below 1e-9 of the radius, must still leave a residual of ulps)
+    let mut fast = mf61();
+    let q_v1 = fast.params.Q_V1;
+    assert!(fast.params.set("Q_V1", 50.0 * q_v1));
+    for mf in [mf61(), fast] {
+        check_rolling_radius(&mf);
+    }
+}
+
+fn check_rolling_radius(mf: &MagicFormula) {
     let m = &mf.params;
     assert!(m.Q_V1 != 0.0);
-    for (fz, kappa, vx) in [(3000.0, -0.2, 16.6), (6752.0, 0.0, 30.0), (10000.0, 0.3, 50.0), (500.0, -0.9, 5.0)] {
+    for (fz, kappa, vx) in [
+        (3000.0, -0.2, 16.6),
+        (6752.0, 0.0, 30.0),
+        (10000.0, 0.3, 50.0),
+        (500.0, -0.9, 5.0),
+        (4000.0, 0.1, 120.0),
+    ] {
         let out = mf
             .evaluate(
                 &OperatingPoint {
