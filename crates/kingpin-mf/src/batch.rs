@@ -5,7 +5,7 @@
 //! All paths run the same equations in the same order; they differ only in the elementary
 //! functions (`kingpin_tire::math` in lanes, libm one point at a time), by a few ulp (tested).
 //! The only `unsafe` in the crate is the call of a kernel compiled for an instruction set after
-//! the CPU has been asked whether it has it.
+//! the CPU has been asked whether it has it, and the cache prefetch of [`prefetch`].
 //!
 //! ## Lane counts (measured on this project's 2-core Xeon, MF 6.1, full combined slip)
 //! The kernels are bound by the latency of long dependency chains (atan of atan of sin ...), so

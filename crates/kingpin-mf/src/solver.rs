@@ -229,7 +229,8 @@ pub(crate) fn parse_inputs<R: Real>(m: &MfParams, o: &MfOptions, op: &Inputs<R>)
     let dpi = (p - m.NOMPRES) / m.NOMPRES; // Book (4.E2b)
     let fz0p = m.LFZO * m.FNOMIN; // Book (4.E1)
     let dfz = (fz - fz0p) / fz0p; // Book (4.E2a)
-                                  // 1 / Cz, Paper (5): one division for the rolling radius and the contact patch
+
+    // 1 / Cz, Paper (5): one division for the rolling radius and the contact patch
     let inv_cz = c::<R>(1.0) / ((dpi * m.PFZ1 + 1.0) * m.VERTICAL_STIFFNESS);
     let rad = rolling_radius(m, vcx, ufz, ukappa, inv_cz);
     let epsilong = if o.turn_slip {
