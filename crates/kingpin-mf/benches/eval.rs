@@ -1,9 +1,9 @@
 //! `cargo bench -p kingpin-mf`: nanoseconds per point, full combined slip, MF 6.1 sample.
 //! Divide the reported time by `POINTS` for ns/point (divan also prints items/s throughput).
 //! Measured here (2 cores, Sapphire Rapids Xeon, AVX-512 kernel chosen; fastest / median of a
-//! noisy machine): 148 / 164 ns per point on one thread (the kernel alone 146 / 152), 96 / 107
-//! on both (columns 67 / 87); the AVX2 kernel 212 / 228, one point at a time 706 / 742. The
-//! target is 150 ns per point per core.
+//! noisy machine, three rounds): 141 / 145 ns per point on one thread (the kernel alone 142 /
+//! 145), 74 / 78-94 on both (columns 67 / 71-87); the AVX2 kernel 213 / 215-219, one point at a
+//! time 701 / 704-848; pure slip 115 / 117. The target is 150 ns per point per core.
 
 use kingpin_mf::{MagicFormula, MfOptions};
 use kingpin_tire::{OperatingPoint, TireOutput};
@@ -84,7 +84,8 @@ fn combined_one_thread_kernel(b: divan::Bencher, kernel: &str) {
     let (mf, pts, mut out) = setup();
     let o = MfOptions::default();
     b.counter(divan::counter::ItemsCount::new(POINTS)).bench_local(|| {
-        // false (nothing measured but the check) where this CPU lacks the kernel's instructions
+        // None (nothing measured but the check) where this CPU lacks the kernel's instructions
         mf.evaluate_batch_on(kernel, divan::black_box(&pts), &o, &mut out)
+            .map(|r| r.expect("finite"))
     });
 }

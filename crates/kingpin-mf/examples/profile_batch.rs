@@ -22,12 +22,12 @@ fn main() {
     let mut out = vec![TireOutput::default(); if window { n.min(1024) } else { n }];
     let o = MfOptions::default();
     // one untimed pass first: the output's pages are touched, as in the benchmark's loop
-    let mut ok = mf.evaluate_batch_on(&kernel, &pts[..out.len()], &o, &mut out);
+    let mut ok = matches!(mf.evaluate_batch_on(&kernel, &pts[..out.len()], &o, &mut out), Some(Ok(())));
     let t0 = std::time::Instant::now();
     let mut sum = 0.0;
     for chunk in pts.chunks(out.len().max(1)) {
         let out = &mut out[..chunk.len()];
-        ok &= mf.evaluate_batch_on(&kernel, chunk, &o, out);
+        ok &= matches!(mf.evaluate_batch_on(&kernel, chunk, &o, out), Some(Ok(())));
         if window {
             sum += out.iter().map(|o| o.fy + o.mz).sum::<f64>();
         }

@@ -82,16 +82,41 @@ impl Isa {
 }
 
 /// `load(i, len, stride, cols)`: the inputs of points `i .. i + len` into `cols[f * stride + j]`,
-/// `f` = Fz, kappa, alpha, gamma, phit, Vx, P (assumed finite).
+/// `f` = Fz, kappa, alpha, gamma, phit, Vx, P (checked finite by the kernels).
 pub(crate) type Load<'a> = &'a dyn Fn(usize, usize, usize, &mut [f64]);
 /// `store(i, len, stride, cols)`: the 30 outputs of points `i .. i + len`, output `f` of point
 /// `i + j` at `cols[f * stride + j]`.
 pub(crate) type Store<'a> = &'a mut dyn FnMut(usize, usize, usize, &[f64]);
 
-/// Evaluate points `0..n` in blocks of `N` through `load` and `store` (one call of each per
-/// block). A short last block is padded with its last point.
+/// A non-finite input met by [`evaluate_with`]: the point's index and the input's (0 = Fz ..
+/// 6 = P).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct NonFinite {
+    pub(crate) point: usize,
+    pub(crate) input: usize,
+}
+
+/// The first non-finite value of the first `k` points of a block loaded with stride `stride`.
+/// Cold: the kernels call it only after a test over the whole block has failed.
+#[cold]
+#[inline(never)]
+fn first_non_finite(cols: &[f64], k: usize, stride: usize) -> Option<(usize, usize)> {
+    (0..k).find_map(|j| (0..7).find(|f| !cols[f * stride + j].is_finite()).map(|f| (j, f)))
+}
+
+/// Whether every value of `cols` is finite: one pass without branches (vectorised in the
+/// kernels), so that checking the inputs costs next to nothing. A separate pass over the points
+/// before the kernel cost 7-11 ns a point on one thread (`examples/profile_batch`), more on two.
 #[inline(always)]
-fn run<const N: usize>(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
+fn all_finite(cols: &[f64]) -> bool {
+    cols.iter().fold(0u64, |acc, v| acc | u64::from(!v.is_finite())) == 0
+}
+
+/// Evaluate points `0..n` in blocks of `N` through `load` and `store` (one call of each per
+/// block). A short last block is padded with its last point. A block with a non-finite input
+/// stops the run before it is evaluated, with the first such input.
+#[inline(always)]
+fn run<const N: usize>(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) -> Result<(), NonFinite> {
     let mut i = 0;
     while i < n {
         let k = (n - i).min(N);
@@ -101,21 +126,27 @@ fn run<const N: usize>(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, lo
             let last = col[k - 1];
             col[k..].fill(last);
         }
+        if !all_finite(cols.as_flattened()) {
+            if let Some((j, f)) = first_non_finite(cols.as_flattened(), k, N) {
+                return Err(NonFinite { point: i + j, input: f });
+            }
+        }
         let out = solver::evaluate_lanes::<Lanes<N>>(m, ver, o, &Inputs::from_array(cols.map(Lanes)));
         store(i, k, N, out.v.map(|l| l.0).as_flattened());
         i += N;
     }
+    Ok(())
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,avx,fma,sse4.2")]
-fn run_avx2(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
+fn run_avx2(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) -> Result<(), NonFinite> {
     run::<AVX2_LANES>(m, ver, o, n, load, store)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,avx,fma,sse4.2")]
-fn run_avx512(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
+fn run_avx512(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) -> Result<(), NonFinite> {
     run::<AVX512_LANES>(m, ver, o, n, load, store)
 }
 
@@ -138,9 +169,27 @@ pub(crate) fn prefetch<T>(data: &[T]) {
     let _ = data;
 }
 
+/// [`prefetch`] of `data[from .. from + len]`, or of the part of it inside `data`: the block of
+/// outputs after the one a store has just written.
+#[inline]
+pub(crate) fn prefetch_next<T>(data: &[T], from: usize, len: usize) {
+    if let Some(rest) = data.get(from..) {
+        prefetch(&rest[..rest.len().min(len)]);
+    }
+}
+
 /// [`run`] compiled for `isa`, which the caller has checked with [`Isa::available`] (the
-/// baseline otherwise).
-pub(crate) fn evaluate_with(isa: Isa, m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) {
+/// baseline otherwise): points `0..n` evaluated and stored, up to the first block with a
+/// non-finite input, which is returned.
+pub(crate) fn evaluate_with(
+    isa: Isa,
+    m: &MfParams,
+    ver: MfVersion,
+    o: &MfOptions,
+    n: usize,
+    load: Load,
+    store: Store,
+) -> Result<(), NonFinite> {
     #[cfg(target_arch = "x86_64")]
     {
         if isa == Isa::Avx512 && isa.available() {
@@ -159,6 +208,10 @@ pub(crate) fn evaluate_with(isa: Isa, m: &MfParams, ver: MfVersion, o: &MfOption
     for i in 0..n {
         let mut p = [0.0; 7];
         load(i, 1, 1, &mut p);
+        if let Some(f) = p.iter().position(|v| !v.is_finite()) {
+            return Err(NonFinite { point: i, input: f });
+        }
         store(i, 1, 1, &solver::evaluate_lanes::<f64>(m, ver, o, &Inputs::from_array(p)).v);
     }
+    Ok(())
 }

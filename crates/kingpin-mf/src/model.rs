@@ -440,16 +440,18 @@ impl MagicFormula {
     /// Evaluate many points in parallel into `out` (same length as `inputs`), in blocks of
     /// sixteen or eight with the CPU's vector instructions (AVX-512 or AVX2; one at a time
     /// without), within a few ulp of [`Self::evaluate`].
-    /// No allocation per point. The first non-finite input is an error naming its 1-based row.
+    /// No allocation per point. The first non-finite input is an error naming its 1-based row
+    /// (`out` is then partly written: the kernels test each block's inputs as they load them,
+    /// in parallel, and stop at the first bad one).
     pub fn evaluate_batch(&self, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) -> Result<(), EvalError> {
         assert_eq!(inputs.len(), out.len(), "evaluate_batch: inputs and out differ in length");
-        for (i, op) in inputs.iter().enumerate() {
-            check_finite(op, i + 1)?;
-        }
-        out.par_chunks_mut(BLOCK)
+        let isa = batch::Isa::detect_cached();
+        let bad = out
+            .par_chunks_mut(BLOCK)
             .zip(inputs.par_chunks(BLOCK))
-            .for_each(|(o, i)| self.eval_points(batch::Isa::detect_cached(), i, opts, o));
-        Ok(())
+            .enumerate()
+            .find_map_first(|(k, (o, i))| self.eval_points(isa, i, k * BLOCK, opts, o).err());
+        bad.map_or(Ok(()), Err)
     }
 
     /// Evaluate points given as columns (structure of arrays) into output columns: `inputs`
@@ -457,25 +459,14 @@ impl MagicFormula {
     /// length n; `out` holds the 30 outputs in [`kingpin_tire::OUTPUT_NAMES`] order, each of
     /// length n (a programming error otherwise: panics). In parallel over chunks of points,
     /// in blocks as [`Self::evaluate_batch`], no allocation per point. The first
-    /// non-finite input is an error naming its 1-based row and column.
+    /// non-finite input is an error naming its 1-based row and column (`out` is then partly
+    /// written, as in [`Self::evaluate_batch`]).
     pub fn evaluate_columns(&self, inputs: [&[f64]; 7], opts: &MfOptions, out: &mut [&mut [f64]]) -> Result<(), EvalError> {
         let n = inputs[0].len();
         assert!(
             out.len() == 30 && inputs.iter().all(|c| c.len() == n) && out.iter().all(|c| c.len() == n),
             "evaluate_columns: 7 input and 30 output columns of one length"
         );
-        let point = |i: usize| OperatingPoint {
-            fz: inputs[0][i],
-            kappa: inputs[1][i],
-            alpha: inputs[2][i],
-            gamma: inputs[3][i],
-            phit: inputs[4][i],
-            vx: inputs[5][i],
-            p: inputs[6][i],
-        };
-        for i in 0..n {
-            check_finite(&point(i), i + 1)?;
-        }
         // every output column cut into the same chunks; each chunk of points fills its pieces
         let mut chunks: Vec<Vec<&mut [f64]>> = (0..n.div_ceil(BLOCK)).map(|_| Vec::with_capacity(30)).collect();
         for col in out.iter_mut() {
@@ -484,7 +475,7 @@ impl MagicFormula {
             }
         }
         let isa = batch::Isa::detect_cached();
-        chunks.into_par_iter().enumerate().for_each(|(k, mut pieces)| {
+        let bad = chunks.into_par_iter().enumerate().find_map_first(|(k, mut pieces)| {
             let start = k * BLOCK;
             let len = pieces.first().map_or(0, |c| c.len());
             let load = |i: usize, len: usize, stride: usize, cols: &mut [f64]| {
@@ -496,29 +487,34 @@ impl MagicFormula {
                 for (f, piece) in pieces.iter_mut().enumerate() {
                     piece[i..][..len].copy_from_slice(&cols[f * stride..][..len]);
                     // the next block's piece of this column, fetched while the kernel computes it
-                    batch::prefetch(piece.get(i + len..).map_or(&[][..], |r| &r[..r.len().min(len)]));
+                    batch::prefetch_next(piece, i + len, len);
                 }
             };
-            batch::evaluate_with(isa, &self.params, self.version, opts, len, &load, &mut store);
+            let done = batch::evaluate_with(isa, &self.params, self.version, opts, len, &load, &mut store);
+            done.err().map(|e| non_finite(e, start, inputs[e.input][start + e.point]))
         });
-        Ok(())
+        bad.map_or(Ok(()), Err)
     }
 
     /// Like [`Self::evaluate_batch`] on one thread.
     pub fn evaluate_batch_serial(&self, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) -> Result<(), EvalError> {
         assert_eq!(inputs.len(), out.len(), "evaluate_batch_serial: inputs and out differ in length");
-        for (i, op) in inputs.iter().enumerate() {
-            check_finite(op, i + 1)?;
-        }
-        self.eval_points(batch::Isa::detect_cached(), inputs, opts, out);
-        Ok(())
+        self.eval_points(batch::Isa::detect_cached(), inputs, 0, opts, out)
     }
 
-    /// Points (checked finite) through the kernel compiled for `isa`, in blocks of its lane count.
-    fn eval_points(&self, isa: batch::Isa, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) {
+    /// Points through the kernel compiled for `isa`, in blocks of its lane count, up to the
+    /// first non-finite input (an error naming its row: `before` rows come before `inputs`).
+    fn eval_points(
+        &self,
+        isa: batch::Isa,
+        inputs: &[OperatingPoint],
+        before: usize,
+        opts: &MfOptions,
+        out: &mut [TireOutput],
+    ) -> Result<(), EvalError> {
         let load = |i: usize, len: usize, stride: usize, cols: &mut [f64]| {
             for (j, p) in inputs[i..][..len].iter().enumerate() {
-                for (f, v) in [p.fz, p.kappa, p.alpha, p.gamma, p.phit, p.vx, p.p].into_iter().enumerate() {
+                for (f, v) in input_values(p).into_iter().enumerate() {
                     cols[f * stride + j] = v;
                 }
             }
@@ -528,26 +524,30 @@ impl MagicFormula {
                 *o = TireOutput::from_array(&std::array::from_fn(|f| cols[f * stride + j]));
             }
             // the next block's 240 bytes a point, fetched while the kernel computes it
-            batch::prefetch(out.get(i + len..).map_or(&[][..], |r| &r[..r.len().min(len)]));
+            batch::prefetch_next(out, i + len, len);
         };
-        batch::evaluate_with(isa, &self.params, self.version, opts, inputs.len(), &load, &mut store);
+        let done = batch::evaluate_with(isa, &self.params, self.version, opts, inputs.len(), &load, &mut store);
+        done.map_err(|e| non_finite(e, before, input_values(&inputs[e.point])[e.input]))
     }
 
     /// [`Self::evaluate_batch_serial`] on a chosen kernel (for tests and benchmarks): `avx512`
-    /// (sixteen lanes), `avx2` (eight lanes) or `baseline` (one point at a time); false when
+    /// (sixteen lanes), `avx2` (eight lanes) or `baseline` (one point at a time); `None` when
     /// this CPU cannot run it.
     #[doc(hidden)]
-    pub fn evaluate_batch_on(&self, kernel: &str, inputs: &[OperatingPoint], opts: &MfOptions, out: &mut [TireOutput]) -> bool {
+    pub fn evaluate_batch_on(
+        &self,
+        kernel: &str,
+        inputs: &[OperatingPoint],
+        opts: &MfOptions,
+        out: &mut [TireOutput],
+    ) -> Option<Result<(), EvalError>> {
         let isa = match kernel {
             "avx2" => batch::Isa::Avx2,
             "avx512" => batch::Isa::Avx512,
             _ => batch::Isa::Baseline,
         };
-        if !isa.available() || inputs.len() != out.len() {
-            return false;
-        }
-        self.eval_points(isa, inputs, opts, out);
-        true
+        assert_eq!(inputs.len(), out.len(), "evaluate_batch_on: inputs and out differ in length");
+        isa.available().then(|| self.eval_points(isa, inputs, 0, opts, out))
     }
 
     /// Write the tyre as an MF 6.1/6.2 property file in SI units and standard block order.
@@ -788,22 +788,34 @@ fn convert_table(b: &mut Block, us: &UnitSystem) {
     }
 }
 
-fn check_finite(op: &OperatingPoint, row: usize) -> Result<(), EvalError> {
-    let fields = [
-        ("Fz", op.fz),
-        ("kappa", op.kappa),
-        ("alpha", op.alpha),
-        ("gamma", op.gamma),
-        ("phit", op.phit),
-        ("Vx", op.vx),
-        ("P", op.p),
-    ];
-    for (field, value) in fields {
-        if !value.is_finite() {
-            return Err(EvalError::NonFinite { row, field, value });
-        }
+/// The inputs' names in [`input_values`] order, as errors give them.
+const INPUT_NAMES: [&str; 7] = ["Fz", "kappa", "alpha", "gamma", "phit", "Vx", "P"];
+
+/// Fz, kappa, alpha, gamma, phit, Vx, P: the order of the kernels' inputs.
+#[inline(always)]
+fn input_values(op: &OperatingPoint) -> [f64; 7] {
+    [op.fz, op.kappa, op.alpha, op.gamma, op.phit, op.vx, op.p]
+}
+
+/// The error for a kernel's non-finite input `value`, `before` rows coming before its batch.
+fn non_finite(e: batch::NonFinite, before: usize, value: f64) -> EvalError {
+    EvalError::NonFinite {
+        row: before + e.point + 1,
+        field: INPUT_NAMES[e.input],
+        value,
     }
-    Ok(())
+}
+
+fn check_finite(op: &OperatingPoint, row: usize) -> Result<(), EvalError> {
+    let values = input_values(op);
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(f) => Err(EvalError::NonFinite {
+            row,
+            field: INPUT_NAMES[f],
+            value: values[f],
+        }),
+        None => Ok(()),
+    }
 }
 
 impl TireModel for MagicFormula {

@@ -115,7 +115,8 @@ pub(crate) struct Pre<R = f64> {
     rs: R,
     dfz: R,
     dpi: R,
-    /// 1 / Cz, the vertical stiffness with pressure, Paper (5)
+    /// Cz, the vertical stiffness with pressure, Paper (5), and its inverse
+    cz: R,
     inv_cz: R,
     fz0p: f64,
     omega: R,
@@ -230,8 +231,9 @@ pub(crate) fn parse_inputs<R: Real>(m: &MfParams, o: &MfOptions, op: &Inputs<R>)
     let fz0p = m.LFZO * m.FNOMIN; // Book (4.E1)
     let dfz = (fz - fz0p) / fz0p; // Book (4.E2a)
 
-    // 1 / Cz, Paper (5): one division for the rolling radius and the contact patch
-    let inv_cz = c::<R>(1.0) / ((dpi * m.PFZ1 + 1.0) * m.VERTICAL_STIFFNESS);
+    // Cz, Paper (5), and one division for the rolling radius and the contact patch
+    let cz = (dpi * m.PFZ1 + 1.0) * m.VERTICAL_STIFFNESS;
+    let inv_cz = c::<R>(1.0) / cz;
     let rad = rolling_radius(m, vcx, ufz, ukappa, inv_cz);
     let epsilong = if o.turn_slip {
         (dfz * m.PECP2 + 1.0) * m.PECP1 // Book (4.90)
@@ -254,6 +256,7 @@ pub(crate) fn parse_inputs<R: Real>(m: &MfParams, o: &MfOptions, op: &Inputs<R>)
         rs,
         dfz,
         dpi,
+        cz,
         inv_cz,
         fz0p,
         omega: rad.omega,
@@ -1059,11 +1062,10 @@ fn contact_patch<R: Real>(m: &MfParams, ver: MfVersion, pre: &Pre<R>) -> (R, R) 
     let fz = pre.ufz;
     let r0 = m.UNLOADED_RADIUS;
     let w = m.WIDTH;
-    let ncz = (pre.dpi * m.PFZ1 + 1.0) * m.VERTICAL_STIFFNESS;
     let fz0 = m.FNOMIN;
     let rl = -(fz * pre.inv_cz) + r0;
     let bottom = (rl - (m.RIM_RADIUS + m.BOTTOM_OFFST)).is_lt(c(0.0));
-    let fz = R::select(bottom, ncz * (r0 - m.RIM_RADIUS - m.BOTTOM_OFFST), fz); // bottoming (MFeval)
+    let fz = R::select(bottom, pre.cz * (r0 - m.RIM_RADIUS - m.BOTTOM_OFFST), fz); // bottoming (MFeval)
     if ver == MfVersion::Mf52 {
         let (mut qa1, mut qa2) = (m.Q_A1, m.Q_A2);
         if qa1 == 0.0 && qa2 == 0.0 {

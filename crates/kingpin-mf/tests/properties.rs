@@ -206,9 +206,10 @@ fn the_vector_kernels_agree_with_one_point_at_a_time() {
                 };
                 let mut lanes = vec![Default::default(); pts.len()];
                 let mut one = vec![Default::default(); pts.len()];
-                assert!(mf.evaluate_batch_on("baseline", &pts, &o, &mut one));
-                if !mf.evaluate_batch_on(kernel, &pts, &o, &mut lanes) {
-                    continue; // not on this CPU: nothing to compare
+                assert!(matches!(mf.evaluate_batch_on("baseline", &pts, &o, &mut one), Some(Ok(()))));
+                match mf.evaluate_batch_on(kernel, &pts, &o, &mut lanes) {
+                    Some(r) => r.expect("finite"),
+                    None => continue, // not on this CPU: nothing to compare
                 }
                 for (r, (a, b)) in lanes.iter().zip(&one).enumerate() {
                     for (k, (x, y)) in a.to_array().iter().zip(b.to_array()).enumerate() {
@@ -658,4 +659,104 @@ fn columns_equal_the_batch_api() {
         .evaluate_columns([&fz, &kappa, &bad, &gamma, &phit, &vx, &p], &o, &mut views)
         .expect_err("NaN");
     assert_eq!(e.to_string(), "row 4322, column alpha: NaN is not a finite number");
+}
+
+/// With non-finite inputs in several chunks of a parallel batch (the inputs are checked chunk by
+/// chunk, in parallel), both batch APIs name the first of them by row, whichever chunk a thread
+/// reaches first.
+#[test]
+fn the_first_non_finite_row_is_named_when_several_chunks_have_one() {
+    let mf = mf61();
+    let n = 20_000;
+    let mut pts: Vec<OperatingPoint> = (0..n).map(|i| op(3000.0 + (i % 50) as f64 * 100.0, 0.01, 0.02, 0.0, 0.0)).collect();
+    pts[17_000].fz = f64::INFINITY;
+    pts[2600].kappa = f64::NAN;
+    pts[2500].gamma = f64::NEG_INFINITY;
+    pts[19_999].vx = f64::NAN;
+    let o = MfOptions::default();
+    let mut out = vec![kingpin_tire::TireOutput::default(); n];
+    for _ in 0..20 {
+        let e = mf.evaluate_batch(&pts, &o, &mut out).expect_err("not finite");
+        assert_eq!(e.to_string(), "row 2501, column gamma: -inf is not a finite number");
+    }
+    let e = mf.evaluate_batch_serial(&pts, &o, &mut out).expect_err("not finite");
+    assert_eq!(e.to_string(), "row 2501, column gamma: -inf is not a finite number");
+    let col = |f: fn(&OperatingPoint) -> f64| pts.iter().map(f).collect::<Vec<f64>>();
+    let cols = [
+        col(|p| p.fz),
+        col(|p| p.kappa),
+        col(|p| p.alpha),
+        col(|p| p.gamma),
+        col(|p| p.phit),
+        col(|p| p.vx),
+        col(|p| p.p),
+    ];
+    let mut outs: Vec<Vec<f64>> = (0..30).map(|_| vec![0.0; n]).collect();
+    for _ in 0..20 {
+        let mut views: Vec<&mut [f64]> = outs.iter_mut().map(|v| v.as_mut_slice()).collect();
+        let inputs = [
+            &cols[0][..],
+            &cols[1][..],
+            &cols[2][..],
+            &cols[3][..],
+            &cols[4][..],
+            &cols[5][..],
+            &cols[6][..],
+        ];
+        let e = mf.evaluate_columns(inputs, &o, &mut views).expect_err("not finite");
+        assert_eq!(e.to_string(), "row 2501, column gamma: -inf is not a finite number");
+    }
+}
+
+/// Each kernel (sixteen lanes, eight, one point at a time) stops at the first non-finite input
+/// and names it, wherever it falls in a block: first, last, or the short last block; and writes
+/// the blocks before it.
+#[test]
+fn every_kernel_names_the_first_non_finite_input() {
+    let mf = mf61();
+    let n = 1000; // 62 blocks of sixteen and 8 left over; 125 blocks of eight
+    let good: Vec<OperatingPoint> = (0..n).map(|i| op(2000.0 + i as f64, 0.02, -0.03, 0.01, 0.0)).collect();
+    type Field = fn(&mut OperatingPoint) -> &mut f64;
+    let fields: [(&str, Field); 7] = [
+        ("Fz", |p| &mut p.fz),
+        ("kappa", |p| &mut p.kappa),
+        ("alpha", |p| &mut p.alpha),
+        ("gamma", |p| &mut p.gamma),
+        ("phit", |p| &mut p.phit),
+        ("Vx", |p| &mut p.vx),
+        ("P", |p| &mut p.p),
+    ];
+    let o = MfOptions::default();
+    let mut ran = 0;
+    for kernel in ["avx512", "avx2", "baseline"] {
+        for (row, (name, field), value) in [
+            (0, fields[0], f64::NAN),
+            (15, fields[6], f64::INFINITY),
+            (16, fields[1], f64::NEG_INFINITY),
+            (517, fields[2], f64::NAN),
+            (992, fields[3], f64::INFINITY),
+            (999, fields[4], f64::NAN),
+            (640, fields[5], f64::NAN),
+        ] {
+            let mut pts = good.clone();
+            *field(&mut pts[row]) = value;
+            *field(&mut pts[n - 1 - (n - 1 - row) / 2]) = value; // a later one too, not named
+            let mut out = vec![kingpin_tire::TireOutput::default(); n];
+            let Some(r) = mf.evaluate_batch_on(kernel, &pts, &o, &mut out) else {
+                continue; // not on this CPU
+            };
+            let e = r.expect_err("not finite");
+            assert_eq!(
+                e.to_string(),
+                format!("row {}, column {name}: {value} is not a finite number", row + 1),
+                "{kernel}"
+            );
+            let written = row - row % 16; // the blocks before the bad one's (any kernel's blocks divide 16)
+            for (i, out) in out[..written].iter().enumerate() {
+                assert_eq!(out.fz, good[i].fz, "{kernel}: row {} before the bad one is written", i + 1);
+            }
+            ran += 1;
+        }
+    }
+    assert!(ran >= 7, "the baseline kernel runs everywhere");
 }

@@ -96,6 +96,8 @@ fn patched<const N: usize>(o: Lanes<N>, good: LaneMask<N>, slow: impl Fn(usize) 
     replace(o, good, slow)
 }
 
+/// Lane `i` of `o` replaced by `slow(i)` where `good` fails, one lane at a time: the loop both
+/// of [`patch_where`]'s paths run.
 #[inline(always)]
 fn replace<const N: usize>(mut o: Lanes<N>, good: LaneMask<N>, slow: impl Fn(usize) -> f64) -> Lanes<N> {
     for i in 0..N {
