@@ -65,15 +65,7 @@ fn combined_columns_all_threads(b: divan::Bencher) {
     let mut outs: Vec<Vec<f64>> = (0..30).map(|_| vec![0.0; POINTS]).collect();
     b.counter(divan::counter::ItemsCount::new(POINTS)).bench_local(|| {
         let mut views: Vec<&mut [f64]> = outs.iter_mut().map(|v| v.as_mut_slice()).collect();
-        let inputs = [
-            &cols[0][..],
-            &cols[1][..],
-            &cols[2][..],
-            &cols[3][..],
-            &cols[4][..],
-            &cols[5][..],
-            &cols[6][..],
-        ];
+        let inputs: [&[f64]; 7] = std::array::from_fn(|k| cols[k].as_slice());
         mf.evaluate_columns(divan::black_box(inputs), &o, &mut views).expect("finite");
     });
 }

@@ -105,8 +105,10 @@ fn first_non_finite(cols: &[f64], k: usize, stride: usize) -> Option<(usize, usi
 }
 
 /// Whether every value of `cols` is finite: one pass without branches (vectorised in the
-/// kernels), so that checking the inputs costs next to nothing. A separate pass over the points
-/// before the kernel cost 7-11 ns a point on one thread (`examples/profile_batch`), more on two.
+/// kernels: about 30 instructions a block), so that checking the inputs costs next to nothing.
+/// A separate pass over the points before the kernel, as the batch APIs had, cost 7-11 ns a
+/// point on one thread (measured against the kernel alone, alternating in one process), and
+/// more on two, since it ran before the parallel part.
 #[inline(always)]
 fn all_finite(cols: &[f64]) -> bool {
     cols.iter().fold(0u64, |acc, v| acc | u64::from(!v.is_finite())) == 0

@@ -681,28 +681,15 @@ fn the_first_non_finite_row_is_named_when_several_chunks_have_one() {
     }
     let e = mf.evaluate_batch_serial(&pts, &o, &mut out).expect_err("not finite");
     assert_eq!(e.to_string(), "row 2501, column gamma: -inf is not a finite number");
-    let col = |f: fn(&OperatingPoint) -> f64| pts.iter().map(f).collect::<Vec<f64>>();
-    let cols = [
-        col(|p| p.fz),
-        col(|p| p.kappa),
-        col(|p| p.alpha),
-        col(|p| p.gamma),
-        col(|p| p.phit),
-        col(|p| p.vx),
-        col(|p| p.p),
-    ];
+    let cols: [Vec<f64>; 7] = std::array::from_fn(|k| {
+        pts.iter()
+            .map(|p| [p.fz, p.kappa, p.alpha, p.gamma, p.phit, p.vx, p.p][k])
+            .collect()
+    });
     let mut outs: Vec<Vec<f64>> = (0..30).map(|_| vec![0.0; n]).collect();
     for _ in 0..20 {
         let mut views: Vec<&mut [f64]> = outs.iter_mut().map(|v| v.as_mut_slice()).collect();
-        let inputs = [
-            &cols[0][..],
-            &cols[1][..],
-            &cols[2][..],
-            &cols[3][..],
-            &cols[4][..],
-            &cols[5][..],
-            &cols[6][..],
-        ];
+        let inputs = cols.each_ref().map(|c| c.as_slice());
         let e = mf.evaluate_columns(inputs, &o, &mut views).expect_err("not finite");
         assert_eq!(e.to_string(), "row 2501, column gamma: -inf is not a finite number");
     }
