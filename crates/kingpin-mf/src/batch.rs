@@ -114,6 +114,19 @@ fn all_finite(cols: &[f64]) -> bool {
     cols.iter().fold(0u64, |acc, v| acc | u64::from(!v.is_finite())) == 0
 }
 
+/// The block of points `i .. i + k`, loaded with stride `stride`, checked finite: the vector
+/// test, then the cold search for the first bad input if it fails. Both kernels' paths (blocks,
+/// and one point at a time) call it.
+#[inline(always)]
+fn check_block(cols: &[f64], i: usize, k: usize, stride: usize) -> Result<(), NonFinite> {
+    if !all_finite(cols) {
+        if let Some((j, f)) = first_non_finite(cols, k, stride) {
+            return Err(NonFinite { point: i + j, input: f });
+        }
+    }
+    Ok(())
+}
+
 /// Evaluate points `0..n` in blocks of `N` through `load` and `store` (one call of each per
 /// block). A short last block is padded with its last point. A block with a non-finite input
 /// stops the run before it is evaluated, with the first such input.
@@ -128,11 +141,7 @@ fn run<const N: usize>(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, lo
             let last = col[k - 1];
             col[k..].fill(last);
         }
-        if !all_finite(cols.as_flattened()) {
-            if let Some((j, f)) = first_non_finite(cols.as_flattened(), k, N) {
-                return Err(NonFinite { point: i + j, input: f });
-            }
-        }
+        check_block(cols.as_flattened(), i, k, N)?;
         let out = solver::evaluate_lanes::<Lanes<N>>(m, ver, o, &Inputs::from_array(cols.map(Lanes)));
         store(i, k, N, out.v.map(|l| l.0).as_flattened());
         i += N;
@@ -210,9 +219,7 @@ pub(crate) fn evaluate_with(
     for i in 0..n {
         let mut p = [0.0; 7];
         load(i, 1, 1, &mut p);
-        if let Some(f) = p.iter().position(|v| !v.is_finite()) {
-            return Err(NonFinite { point: i, input: f });
-        }
+        check_block(&p, i, 1, 1)?;
         store(i, 1, 1, &solver::evaluate_lanes::<f64>(m, ver, o, &Inputs::from_array(p)).v);
     }
     Ok(())
