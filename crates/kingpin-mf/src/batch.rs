@@ -26,13 +26,14 @@
 #![allow(unsafe_code)]
 
 use crate::params::MfParams;
-use crate::solver::{self, Inputs};
+use crate::solver::{self, Inline, Inputs, Stages};
 use crate::{MfOptions, MfVersion};
 use kingpin_tire::lanes::Lanes;
 
 /// Points per block of the AVX2 kernel (two 256-bit registers per value).
 pub(crate) const AVX2_LANES: usize = 8;
 /// Points per block of the AVX-512 kernel (two 512-bit registers per value).
+#[cfg(feature = "avx512")]
 pub(crate) const AVX512_LANES: usize = 16;
 
 /// An instruction set a kernel can be compiled for.
@@ -71,7 +72,8 @@ impl Isa {
             match self {
                 Isa::Baseline => true,
                 Isa::Avx2 => avx2,
-                Isa::Avx512 => avx2 && has!("avx512f") && has!("avx512dq") && has!("avx512vl"),
+                // compiled only with the `avx512` feature
+                Isa::Avx512 => cfg!(feature = "avx512") && avx2 && has!("avx512f") && has!("avx512dq") && has!("avx512vl"),
             }
         }
         #[cfg(not(target_arch = "x86_64"))]
@@ -128,10 +130,19 @@ fn check_block(cols: &[f64], i: usize, k: usize, stride: usize) -> Result<(), No
 }
 
 /// Evaluate points `0..n` in blocks of `N` through `load` and `store` (one call of each per
-/// block). A short last block is padded with its last point. A block with a non-finite input
-/// stops the run before it is evaluated, with the first such input.
+/// block), the solver's stages compiled as `st` says. A short last block is padded with its
+/// last point. A block with a non-finite input stops the run before it is evaluated, with the
+/// first such input.
 #[inline(always)]
-fn run<const N: usize>(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) -> Result<(), NonFinite> {
+fn run<const N: usize, K: Stages>(
+    m: &MfParams,
+    ver: MfVersion,
+    o: &MfOptions,
+    n: usize,
+    load: Load,
+    store: Store,
+    st: K,
+) -> Result<(), NonFinite> {
     let mut i = 0;
     while i < n {
         let k = (n - i).min(N);
@@ -142,23 +153,64 @@ fn run<const N: usize>(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, lo
             col[k..].fill(last);
         }
         check_block(cols.as_flattened(), i, k, N)?;
-        let out = solver::evaluate_lanes::<Lanes<N>>(m, ver, o, &Inputs::from_array(cols.map(Lanes)));
+        let out = solver::evaluate_lanes::<Lanes<N>, K>(m, ver, o, &Inputs::from_array(cols.map(Lanes)), st);
         store(i, k, N, out.v.map(|l| l.0).as_flattened());
         i += N;
     }
     Ok(())
 }
 
+/// The stages of the AVX2 kernel: each an out-of-line function compiled for AVX2 and FMA.
+/// Only [`evaluate_with`] makes one, after the CPU has said it has both.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,avx,fma,sse4.2")]
-fn run_avx2(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) -> Result<(), NonFinite> {
-    run::<AVX2_LANES>(m, ver, o, n, load, store)
+#[derive(Debug, Clone, Copy)]
+struct Avx2(());
+
+#[cfg(target_arch = "x86_64")]
+impl Stages for Avx2 {
+    #[inline(always)]
+    fn run<T>(self, f: impl FnOnce() -> T) -> T {
+        /// `f` compiled for AVX2 and FMA, out of line (its own function per stage).
+        #[target_feature(enable = "avx2,avx,fma,sse4.2")]
+        #[inline(never)]
+        fn stage<T>(f: impl FnOnce() -> T) -> T {
+            f()
+        }
+        // SAFETY: an `Avx2` exists only where the CPU has AVX2 and FMA (and so AVX, SSE4.2).
+        unsafe { stage(f) }
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,avx,fma,sse4.2")]
+fn run_avx2(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store, k: Avx2) -> Result<(), NonFinite> {
+    run::<AVX2_LANES, _>(m, ver, o, n, load, store, k)
+}
+
+/// The stages of the AVX-512 kernel, as [`Avx2`]'s.
+#[cfg(all(target_arch = "x86_64", feature = "avx512"))]
+#[derive(Debug, Clone, Copy)]
+struct Avx512(());
+
+#[cfg(all(target_arch = "x86_64", feature = "avx512"))]
+impl Stages for Avx512 {
+    #[inline(always)]
+    fn run<T>(self, f: impl FnOnce() -> T) -> T {
+        /// `f` compiled for AVX-512, out of line.
+        #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,avx,fma,sse4.2")]
+        #[inline(never)]
+        fn stage<T>(f: impl FnOnce() -> T) -> T {
+            f()
+        }
+        // SAFETY: an `Avx512` exists only where the CPU has AVX-512 F/DQ/VL, AVX2 and FMA.
+        unsafe { stage(f) }
+    }
+}
+
+#[cfg(all(target_arch = "x86_64", feature = "avx512"))]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,avx,fma,sse4.2")]
-fn run_avx512(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store) -> Result<(), NonFinite> {
-    run::<AVX512_LANES>(m, ver, o, n, load, store)
+fn run_avx512(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store, k: Avx512) -> Result<(), NonFinite> {
+    run::<AVX512_LANES, _>(m, ver, o, n, load, store, k)
 }
 
 /// Ask the CPU to bring the memory of `data` into its caches, one request per 64-byte line: a
@@ -203,14 +255,15 @@ pub(crate) fn evaluate_with(
 ) -> Result<(), NonFinite> {
     #[cfg(target_arch = "x86_64")]
     {
+        #[cfg(feature = "avx512")]
         if isa == Isa::Avx512 && isa.available() {
             // SAFETY: the CPU has AVX-512 F/DQ/VL, AVX2 and FMA (and so AVX, SSE4.2), checked
             // just above.
-            return unsafe { run_avx512(m, ver, o, n, load, store) };
+            return unsafe { run_avx512(m, ver, o, n, load, store, Avx512(())) };
         }
         if isa == Isa::Avx2 && isa.available() {
             // SAFETY: the CPU has AVX2 and FMA (and so AVX, SSE4.2), checked just above.
-            return unsafe { run_avx2(m, ver, o, n, load, store) };
+            return unsafe { run_avx2(m, ver, o, n, load, store, Avx2(())) };
         }
     }
     let _ = isa;
@@ -220,7 +273,12 @@ pub(crate) fn evaluate_with(
         let mut p = [0.0; 7];
         load(i, 1, 1, &mut p);
         check_block(&p, i, 1, 1)?;
-        store(i, 1, 1, &solver::evaluate_lanes::<f64>(m, ver, o, &Inputs::from_array(p)).v);
+        store(
+            i,
+            1,
+            1,
+            &solver::evaluate_lanes::<f64, _>(m, ver, o, &Inputs::from_array(p), Inline).v,
+        );
     }
     Ok(())
 }

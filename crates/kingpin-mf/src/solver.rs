@@ -1112,132 +1112,187 @@ pub(crate) struct Outputs<R> {
 
 /// Evaluate one point. Inputs are assumed finite (checked by the caller).
 pub(crate) fn evaluate(m: &MfParams, ver: MfVersion, o: &MfOptions, op: &OperatingPoint) -> TireOutput {
-    TireOutput::from_array(&evaluate_lanes::<f64>(m, ver, o, &Inputs::from(op)).v)
+    TireOutput::from_array(&evaluate_lanes::<f64, _>(m, ver, o, &Inputs::from(op), Inline).v)
 }
 
-/// Evaluate one point or several (the batch kernel's body). Inputs are assumed finite (checked by the caller).
+/// How the stages of [`evaluate_lanes`] are compiled. Each stage is a closure handed to
+/// [`Stages::run`]: the vector kernels run it as one out-of-line function compiled for their
+/// instruction set (`batch::Avx2`), one point at a time inlines it ([`Inline`]).
+///
+/// Why: a kernel compiled as one inlined function of some 20k instructions took about as long
+/// to build as the rest of the workspace (the optimiser's passes grow faster than linearly
+/// with a function's size, and one function cannot be spread over codegen units). Stages of a
+/// few thousand instructions each build in a fraction of that, on both cores, and cost a few
+/// stores and loads of their results at each boundary (BENCHMARKS.md has the figures).
+pub(crate) trait Stages: Copy {
+    /// `f()`, compiled as this kernel's stages are.
+    fn run<T>(self, f: impl FnOnce() -> T) -> T;
+}
+
+/// Stages inlined into their caller.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Inline;
+
+impl Stages for Inline {
+    #[inline(always)]
+    fn run<T>(self, f: impl FnOnce() -> T) -> T {
+        f()
+    }
+}
+
+/// Evaluate one point or several (the batch kernel's body), its stages compiled as `k` says.
+/// Inputs are assumed finite (checked by the caller).
 #[inline(always)]
-pub(crate) fn evaluate_lanes<R: Real>(m: &MfParams, ver: MfVersion, o: &MfOptions, inp: &Inputs<R>) -> Outputs<R>
+pub(crate) fn evaluate_lanes<R: Real, K: Stages>(m: &MfParams, ver: MfVersion, o: &MfOptions, inp: &Inputs<R>, k: K) -> Outputs<R>
 where
     Dual<R>: Scalar<Real = R>,
 {
-    let pre = parse_inputs(m, o, inp);
+    let pre = k.run(
+        #[inline(always)]
+        || parse_inputs(m, o, inp),
+    );
+    let pre = &pre;
     let ts = o.turn_slip;
     let r0 = m.UNLOADED_RADIUS;
     let zero = c::<R>(0.0);
-    let phi = if ts { spin(m, o, &pre, pre.alpha) } else { zero };
+    let one = c::<R>(1.0);
 
-    // Basic quantities, Book (4.E1 - 4.E8)
-    let a_star = alpha_star(o, &pre, pre.alpha);
-    let g_star = gamma_star(o, &pre);
-    let vcx = pre.vcx;
-    let cos_alpha_prime = cos_alpha_prime(&pre);
-
-    let Fx0 { fx0, mux, kxk, .. } = fx0::<R>(m, o, &pre, phi, ts, None);
+    // Basic quantities, Book (4.E1 - 4.E8), and the pure longitudinal force
+    let (phi, a_star, g_star, cos_alpha_prime, fx0) = k.run(
+        #[inline(always)]
+        || {
+            let phi = if ts { spin(m, o, pre, pre.alpha) } else { zero };
+            let a_star = alpha_star(o, pre, pre.alpha);
+            let g_star = gamma_star(o, pre);
+            (phi, a_star, g_star, cos_alpha_prime(pre), fx0::<R>(m, o, pre, phi, ts, None))
+        },
+    );
+    let Fx0 { fx0, mux, kxk, .. } = fx0;
     // The lateral chain runs once, on dual numbers: values and the exact dFy/dalpha together.
     let alpha_d = Dual::var(pre.alpha);
-    let latd = fy0::<Dual<R>>(m, o, ver, &pre, alpha_d, g_star, ts, None);
+    let latd = k.run(
+        #[inline(always)]
+        || fy0::<Dual<R>>(m, o, ver, pre, alpha_d, g_star, ts, None),
+    );
+    let latd = &latd;
     let lat = latd.re();
 
     // Aligning moment coefficients (calculateMz0)
     let dfz = pre.dfz;
-    let fz_m = mz_load(o, &pre);
-    let sht = trail_shift::<R>(m, &pre, g_star, None); // (4.E35)
-    let kya_p = guard(lat.kya); // (4.E39)
-    let shf = lat.shy + lat.svy / kya_p; // (4.E38)
-    let alphar = a_star + shf; // (4.E37)
-    let alphat = a_star + sht; // (4.E34)
-    let zeta5 = if ts { (phi * (m.QDTP1 * r0)).cos_atan() } else { c(1.0) }; // (4.91)
+    let fz_m = mz_load(o, pre);
+    let (alphar, alphat, trail_f) = k.run(
+        #[inline(always)]
+        || {
+            let sht = trail_shift::<R>(m, pre, g_star, None); // (4.E35)
+            let kya_p = guard(lat.kya); // (4.E39)
+            let shf = lat.shy + lat.svy / kya_p; // (4.E38)
+            let alphar = a_star + shf; // (4.E37)
+            let alphat = a_star + sht; // (4.E34)
+            let zeta5 = if ts { (phi * (m.QDTP1 * r0)).cos_atan() } else { one }; // (4.91)
+            (alphar, alphat, trail_factors::<R>(m, o, pre, fz_m, g_star, alphat, zeta5, None))
+        },
+    );
+    let (dt, bt, ct, et) = trail_f;
+    let kya_p = guard(lat.kya);
     let gamma = pre.gamma;
-    let (dt, bt, ct, et) = trail_factors::<R>(m, o, &pre, fz_m, g_star, alphat, zeta5, None);
 
     let (fx_c, fy_c, gyk, svyk_main, ikya) = if o.combined {
-        let fx = fx_combined::<R>(m, o, &pre, a_star, g_star, fx0, None);
-        let (fy, gyk, svyk) = fy_combined(m, o, &pre, alpha_star(o, &pre, alpha_d), g_star, &latd, latd.zeta2, None);
-        (fx, fy.v, gyk.v, svyk.v, fy.d)
+        k.run(
+            #[inline(always)]
+            || {
+                let fx = fx_combined::<R>(m, o, pre, a_star, g_star, fx0, None);
+                let (fy, gyk, svyk) = fy_combined(m, o, pre, alpha_star(o, pre, alpha_d), g_star, latd, latd.zeta2, None);
+                (fx, fy.v, gyk.v, svyk.v, fy.d)
+            },
+        )
     } else {
-        (fx0, latd.fy0.v, c(1.0), zero, latd.fy0.d)
+        (fx0, latd.fy0.v, one, zero, latd.fy0.d)
     };
     let zeta2 = lat.zeta2;
 
-    let one = c::<R>(1.0);
     let (zeta0, zeta2_mz, zeta6, zeta7, zeta8) = if ts {
-        let zeta6 = (phi * (m.QBRP1 * r0)).cos_atan(); // (4.102)
-        let phit = pre.phit;
-        let mzp_inf = lat.muy.abs() * m.QCRP1 * r0 * fz_m * (fz_m / pre.fz0p).sqrt() * m.LMP; // (4.95)
-        let mzp_inf = R::select(mzp_inf.is_lt(zero), c(1e-6), mzp_inf);
-        let cdrp = m.QDRP1; // (4.96)
-        let ddrp = mzp_inf / (0.5 * PI * cdrp).sin(); // (4.94)
-        let kzgr0 = fz_m * r0 * (dfz * (m.QDZ8 * m.QDZ9) + (dfz * gamma.abs() * m.QDZ11 + m.QDZ10)) * m.LKZC; // (4.99) as MFeval
-        let bdrp = kzgr0 / (ddrp * cdrp * (-pre.epsilong + 1.0)); // Manual
-        let drp = ddrp * ((bdrp * r0 * phit).atan() * cdrp).sin(); // Manual
-                                                                   // Gyk of the combined Fy at the same inputs (pure-slip option: 1)
-        let mzp90 = mzp_inf * (2.0 / PI) * (phit.abs() * (m.QCRP2 * r0)).atan() * gyk; // (4.103)
-                                                                                       // limit phit -> 0 of Mzp90/|Drp|
-        let limit = mzp_inf * (2.0 / PI) * m.QCRP2 * gyk * (-pre.epsilong + 1.0) / kzgr0.abs();
-        let ratio = R::select(drp.is_eq(zero), limit, mzp90 / drp.abs());
-        // MFeval goes complex (and returns +-Inf or NaN) where the ratio exceeds 1, e.g. when
-        // Kzgr0 = 0; we clamp the argument so that zeta7 = 0 there.
-        let clamped = R::select(ratio.is_lt(c(-1.0)), c(-1.0), R::select(ratio.is_gt(one), one, ratio));
-        let zeta7 = clamped.map(f64::acos) * (2.0 / PI); // Manual
-        (zero, zeta2, zeta6, zeta7, drp + 1.0)
+        k.run(
+            #[inline(always)]
+            || {
+                let zeta6 = (phi * (m.QBRP1 * r0)).cos_atan(); // (4.102)
+                let phit = pre.phit;
+                let mzp_inf = lat.muy.abs() * m.QCRP1 * r0 * fz_m * (fz_m / pre.fz0p).sqrt() * m.LMP; // (4.95)
+                let mzp_inf = R::select(mzp_inf.is_lt(zero), c(1e-6), mzp_inf);
+                let cdrp = m.QDRP1; // (4.96)
+                let ddrp = mzp_inf / (0.5 * PI * cdrp).sin(); // (4.94)
+                let kzgr0 = fz_m * r0 * (dfz * (m.QDZ8 * m.QDZ9) + (dfz * gamma.abs() * m.QDZ11 + m.QDZ10)) * m.LKZC; // (4.99) as MFeval
+                let bdrp = kzgr0 / (ddrp * cdrp * (-pre.epsilong + 1.0)); // Manual
+                let drp = ddrp * ((bdrp * r0 * phit).atan() * cdrp).sin(); // Manual
+                                                                           // Gyk of the combined Fy at the same inputs (pure-slip option: 1)
+                let mzp90 = mzp_inf * (2.0 / PI) * (phit.abs() * (m.QCRP2 * r0)).atan() * gyk; // (4.103)
+                                                                                               // limit phit -> 0 of Mzp90/|Drp|
+                let limit = mzp_inf * (2.0 / PI) * m.QCRP2 * gyk * (-pre.epsilong + 1.0) / kzgr0.abs();
+                let ratio = R::select(drp.is_eq(zero), limit, mzp90 / drp.abs());
+                // MFeval goes complex (and returns +-Inf or NaN) where the ratio exceeds 1, e.g. when
+                // Kzgr0 = 0; we clamp the argument so that zeta7 = 0 there.
+                let clamped = R::select(ratio.is_lt(c(-1.0)), c(-1.0), R::select(ratio.is_gt(one), one, ratio));
+                let zeta7 = clamped.map(f64::acos) * (2.0 / PI); // Manual
+                (zero, zeta2, zeta6, zeta7, drp + 1.0)
+            },
+        )
     } else {
         (one, one, one, one, one)
     };
-    let (dr, br) = residual_factors::<R>(
-        m,
-        &pre,
-        fz_m,
-        g_star,
-        a_star,
-        lat.by * lat.cy,
-        [zeta0, zeta2_mz, zeta6, zeta8],
-        None,
+
+    let (mx, my, mz, t, mzr) = k.run(
+        #[inline(always)]
+        || {
+            let (dr, br) = residual_factors::<R>(m, pre, fz_m, g_star, a_star, lat.by * lat.cy, [zeta0, zeta2_mz, zeta6, zeta8], None);
+            let cr = zeta7; // (4.E46)
+            let mx = mx::<R>(m, pre, fy_c, None);
+            let my = my::<R>(m, ver, pre, fx_c, None);
+
+            // Combined aligning moment (calculateMz), Book (4.E71 - 4.E78) with Paper (A54 - A56)
+            let kappa = pre.kappa;
+            let kk = (kxk / kya_p).sq() * kappa * kappa;
+            let alphar_eq = (alphar.tan().sq() + kk).sqrt().atan() * alphar.sign(); // (A54)
+            let alphat_eq = (alphat.tan().sq() + kk).sqrt().atan() * alphat.sign(); // (A55)
+            let mzr = dr * (cr * (br * alphar_eq).atan()).cos(); // (4.E75)
+                                                                 // Fy0 at gamma = 0 (turn slip as the mode says), MFeval's choice of gamma* in Gyk
+            let flat = g_star.is_eq(zero);
+            let fy0_g0 = if flat.all() {
+                lat.fy0
+            } else {
+                R::select(flat, lat.fy0, fy0::<R>(m, o, ver, pre, pre.alpha, zero, ts, None).fy0)
+            };
+            // Gyk at gamma = 0 with MFeval's gamma* is the Gyk of the combined Fy itself (it
+            // depends on kappa, alpha*, gamma* and load only).
+            let fy_prime = gyk * fy0_g0; // (4.E74)
+            let t = trail(dt, bt, ct, et, alphat_eq, cos_alpha_prime); // (4.E73)
+            let t = t * m.LFZO; // empirically discovered (MFeval)
+            let t = t * pre.rs;
+            let mzr = mzr * pre.rs;
+            let sfx = if o.combined {
+                mz_fx_moment::<R>(m, pre, fx_c, fy_c, None)
+            } else {
+                zero
+            };
+            let mz = if ver == MfVersion::Mf52 {
+                -t * (fy_c - svyk_main) + mzr + sfx
+            } else {
+                -t * fy_prime + mzr + sfx // (4.E71), (4.E72)
+            };
+            (mx, my, mz, t, mzr)
+        },
     );
-    let cr = zeta7; // (4.E46)
-
-    let mx = mx::<R>(m, &pre, fy_c, None);
-    let my = my::<R>(m, ver, &pre, fx_c, None);
-
-    // Combined aligning moment (calculateMz), Book (4.E71 - 4.E78) with Paper (A54 - A56)
-    let kappa = pre.kappa;
-    let kk = (kxk / kya_p).sq() * kappa * kappa;
-    let alphar_eq = (alphar.tan().sq() + kk).sqrt().atan() * alphar.sign(); // (A54)
-    let alphat_eq = (alphat.tan().sq() + kk).sqrt().atan() * alphat.sign(); // (A55)
-    let mzr = dr * (cr * (br * alphar_eq).atan()).cos(); // (4.E75)
-                                                         // Fy0 at gamma = 0 (turn slip as the mode says), MFeval's choice of gamma* in Gyk
-    let flat = g_star.is_eq(zero);
-    let fy0_g0 = if flat.all() {
-        lat.fy0
-    } else {
-        R::select(flat, lat.fy0, fy0::<R>(m, o, ver, &pre, pre.alpha, zero, ts, None).fy0)
-    };
-    // Gyk at gamma = 0 with MFeval's gamma* is the Gyk of the combined Fy itself (it depends on
-    // kappa, alpha*, gamma* and load only).
-    let fy_prime = gyk * fy0_g0; // (4.E74)
-    let t = trail(dt, bt, ct, et, alphat_eq, cos_alpha_prime); // (4.E73)
-    let t = t * m.LFZO; // empirically discovered (MFeval)
-    let t = t * pre.rs;
-    let mzr = mzr * pre.rs;
-    let sfx = if o.combined {
-        mz_fx_moment::<R>(m, &pre, fx_c, fy_c, None)
-    } else {
-        zero
-    };
-    let mz = if ver == MfVersion::Mf52 {
-        -t * (fy_c - svyk_main) + mzr + sfx
-    } else {
-        -t * fy_prime + mzr + sfx // (4.E71), (4.E72)
-    };
 
     // Extras (doExtras)
-    let (rho, rl, cz) = if ver == MfVersion::Mf61 {
-        rho_rl_61(m, &pre, fx_c, fy_c, pre.romega)
-    } else {
-        rho_rl_62(m, &pre, fx_c, fy_c, pre.romega)
-    };
-    let (a, b) = contact_patch(m, ver, &pre);
-    let (cx, cy, sigmax, sigmay) = relax(m, ver, &pre, kxk, lat.kya);
+    let ((rho, rl, cz), (a, b), (cx, cy, sigmax, sigmay)) = k.run(
+        #[inline(always)]
+        || {
+            let radii = if ver == MfVersion::Mf61 {
+                rho_rl_61(m, pre, fx_c, fy_c, pre.romega)
+            } else {
+                rho_rl_62(m, pre, fx_c, fy_c, pre.romega)
+            };
+            (radii, contact_patch(m, ver, pre), relax(m, ver, pre, kxk, lat.kya))
+        },
+    );
 
     let muy_out = if o.limits { lat.muy.abs() } else { lat.muy };
     Outputs {
@@ -1252,7 +1307,7 @@ where
             pre.ualpha,
             inp.gamma,
             pre.phit,
-            vcx,
+            pre.vcx,
             pre.p,
             pre.re,
             rho,

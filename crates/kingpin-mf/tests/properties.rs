@@ -230,14 +230,15 @@ fn the_vector_kernels_agree_with_one_point_at_a_time() {
     }
 }
 
-/// Whether this CPU can run the named kernel (asked here, not of the library under test).
+/// Whether this CPU can run the named kernel and this build has it (asked here, not of the
+/// library under test; the AVX-512 kernel is built with the `avx512` feature only).
 fn cpu_has(kernel: &str) -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         use std::arch::is_x86_feature_detected as has;
         match kernel {
             "avx2" => has!("avx2") && has!("fma"),
-            "avx512" => has!("avx512f") && has!("avx512dq") && has!("avx512vl"),
+            "avx512" => cfg!(feature = "avx512") && has!("avx512f") && has!("avx512dq") && has!("avx512vl"),
             _ => false,
         }
     }
