@@ -1140,160 +1140,246 @@ impl Stages for Inline {
     }
 }
 
-/// Evaluate one point or several (the batch kernel's body), its stages compiled as `k` says.
-/// Inputs are assumed finite (checked by the caller).
+/// Evaluate one point or several (the batch kernel's body), its stages compiled as `k` says:
+/// the inputs ([`parse_inputs`]), the pure forces ([`pure_forces`]), combined slip
+/// ([`combined_forces`]), the moments and the outputs ([`moments`]). Each stage's results stay
+/// where the stage wrote them and the later stages read them there (moved into new locals
+/// between stages, they were copied: 8 % more instructions). Inputs are assumed finite
+/// (checked by the caller).
 #[inline(always)]
 pub(crate) fn evaluate_lanes<R: Real, K: Stages>(m: &MfParams, ver: MfVersion, o: &MfOptions, inp: &Inputs<R>, k: K) -> Outputs<R>
 where
     Dual<R>: Scalar<Real = R>,
 {
-    let pre = k.run(
+    let pre = &k.run(
         #[inline(always)]
         || parse_inputs(m, o, inp),
     );
-    let pre = &pre;
+    let pure = &k.run(
+        #[inline(always)]
+        || pure_forces(m, o, ver, pre),
+    );
+    let comb = &k.run(
+        #[inline(always)]
+        || combined_forces(m, o, pre, pure),
+    );
+    k.run(
+        #[inline(always)]
+        || moments(m, o, ver, inp, pre, pure, comb),
+    )
+}
+
+/// The pure forces and what depends on the inputs alone.
+pub(crate) struct Pure<R> {
+    phi: R,
+    a_star: R,
+    g_star: R,
+    cos_alpha_prime: R,
+    fz_m: R,
+    fx0: Fx0<R>,
+    /// the lateral chain on dual numbers: values and the exact dFy/dalpha together
+    latd: Fy0<Dual<R>>,
+    lat: Fy0<R>,
+    kya_p: R,
+    patch: (R, R),
+    relax: (R, R, R, R),
+}
+
+/// The pure forces side by side (independent chains the CPU overlaps), with what depends on
+/// the inputs alone: Book (4.E1 - 4.E30), the contact patch and the relaxation lengths.
+#[inline(always)]
+pub(crate) fn pure_forces<R: Real>(m: &MfParams, o: &MfOptions, ver: MfVersion, pre: &Pre<R>) -> Pure<R>
+where
+    Dual<R>: Scalar<Real = R>,
+{
+    let ts = o.turn_slip;
+    let zero = c::<R>(0.0);
+    let phi = if ts { spin(m, o, pre, pre.alpha) } else { zero };
+    let a_star = alpha_star(o, pre, pre.alpha);
+    let g_star = gamma_star(o, pre);
+    let fx0 = fx0::<R>(m, o, pre, phi, ts, None);
+    let latd = fy0::<Dual<R>>(m, o, ver, pre, Dual::var(pre.alpha), g_star, ts, None);
+    let lat = latd.re();
+    Pure {
+        phi,
+        a_star,
+        g_star,
+        cos_alpha_prime: cos_alpha_prime(pre),
+        fz_m: mz_load(o, pre),
+        relax: relax(m, ver, pre, fx0.kxk, lat.kya),
+        fx0,
+        latd,
+        kya_p: guard(lat.kya), // (4.E39)
+        lat,
+        patch: contact_patch(m, ver, pre),
+    }
+}
+
+/// The trail's factors, the combined-slip forces and the turn-slip factors of Mzr.
+pub(crate) struct Combined<R> {
+    alphar: R,
+    alphat: R,
+    /// Dt, Bt, Ct, Et
+    trail: (R, R, R, R),
+    fx: R,
+    fy: R,
+    gyk: R,
+    svyk: R,
+    /// dFy/dalpha of the combined Fy
+    ikya: R,
+    /// zeta0, zeta2, zeta6, zeta7, zeta8 of Mzr
+    zetas: (R, R, R, R, R),
+}
+
+/// The trail's factors (calculateMz0) beside the combined-slip forces, Book (4.E50 - 4.E67),
+/// and the turn-slip factors of the residual torque, (4.91 - 4.103).
+#[inline(always)]
+pub(crate) fn combined_forces<R: Real>(m: &MfParams, o: &MfOptions, pre: &Pre<R>, pure: &Pure<R>) -> Combined<R>
+where
+    Dual<R>: Scalar<Real = R>,
+{
     let ts = o.turn_slip;
     let r0 = m.UNLOADED_RADIUS;
     let zero = c::<R>(0.0);
     let one = c::<R>(1.0);
-
-    // Basic quantities, Book (4.E1 - 4.E8), and the pure longitudinal force
-    let (phi, a_star, g_star, cos_alpha_prime, fx0) = k.run(
-        #[inline(always)]
-        || {
-            let phi = if ts { spin(m, o, pre, pre.alpha) } else { zero };
-            let a_star = alpha_star(o, pre, pre.alpha);
-            let g_star = gamma_star(o, pre);
-            (phi, a_star, g_star, cos_alpha_prime(pre), fx0::<R>(m, o, pre, phi, ts, None))
-        },
-    );
-    let Fx0 { fx0, mux, kxk, .. } = fx0;
-    // The lateral chain runs once, on dual numbers: values and the exact dFy/dalpha together.
-    let alpha_d = Dual::var(pre.alpha);
-    let latd = k.run(
-        #[inline(always)]
-        || fy0::<Dual<R>>(m, o, ver, pre, alpha_d, g_star, ts, None),
-    );
-    let latd = &latd;
-    let lat = latd.re();
-
-    // Aligning moment coefficients (calculateMz0)
-    let dfz = pre.dfz;
-    let fz_m = mz_load(o, pre);
-    let (alphar, alphat, trail_f) = k.run(
-        #[inline(always)]
-        || {
-            let sht = trail_shift::<R>(m, pre, g_star, None); // (4.E35)
-            let kya_p = guard(lat.kya); // (4.E39)
-            let shf = lat.shy + lat.svy / kya_p; // (4.E38)
-            let alphar = a_star + shf; // (4.E37)
-            let alphat = a_star + sht; // (4.E34)
-            let zeta5 = if ts { (phi * (m.QDTP1 * r0)).cos_atan() } else { one }; // (4.91)
-            (alphar, alphat, trail_factors::<R>(m, o, pre, fz_m, g_star, alphat, zeta5, None))
-        },
-    );
-    let (dt, bt, ct, et) = trail_f;
-    let kya_p = guard(lat.kya);
-    let gamma = pre.gamma;
-
-    let (fx_c, fy_c, gyk, svyk_main, ikya) = if o.combined {
-        k.run(
-            #[inline(always)]
-            || {
-                let fx = fx_combined::<R>(m, o, pre, a_star, g_star, fx0, None);
-                let (fy, gyk, svyk) = fy_combined(m, o, pre, alpha_star(o, pre, alpha_d), g_star, latd, latd.zeta2, None);
-                (fx, fy.v, gyk.v, svyk.v, fy.d)
-            },
-        )
+    let Pure {
+        phi,
+        a_star,
+        g_star,
+        fz_m,
+        ref lat,
+        ref latd,
+        ..
+    } = *pure;
+    let sht = trail_shift::<R>(m, pre, g_star, None); // (4.E35)
+    let shf = lat.shy + lat.svy / pure.kya_p; // (4.E38)
+    let alphar = a_star + shf; // (4.E37)
+    let alphat = a_star + sht; // (4.E34)
+    let zeta5 = if ts { (phi * (m.QDTP1 * r0)).cos_atan() } else { one }; // (4.91)
+    let trail = trail_factors::<R>(m, o, pre, fz_m, g_star, alphat, zeta5, None);
+    let (fx, fy, gyk, svyk, ikya) = if o.combined {
+        let fx = fx_combined::<R>(m, o, pre, a_star, g_star, pure.fx0.fx0, None);
+        let alpha_d = Dual::var(pre.alpha);
+        let (fy, gyk, svyk) = fy_combined(m, o, pre, alpha_star(o, pre, alpha_d), g_star, latd, latd.zeta2, None);
+        (fx, fy.v, gyk.v, svyk.v, fy.d)
     } else {
-        (fx0, latd.fy0.v, one, zero, latd.fy0.d)
+        (pure.fx0.fx0, latd.fy0.v, one, zero, latd.fy0.d)
     };
-    let zeta2 = lat.zeta2;
-
-    let (zeta0, zeta2_mz, zeta6, zeta7, zeta8) = if ts {
-        k.run(
-            #[inline(always)]
-            || {
-                let zeta6 = (phi * (m.QBRP1 * r0)).cos_atan(); // (4.102)
-                let phit = pre.phit;
-                let mzp_inf = lat.muy.abs() * m.QCRP1 * r0 * fz_m * (fz_m / pre.fz0p).sqrt() * m.LMP; // (4.95)
-                let mzp_inf = R::select(mzp_inf.is_lt(zero), c(1e-6), mzp_inf);
-                let cdrp = m.QDRP1; // (4.96)
-                let ddrp = mzp_inf / (0.5 * PI * cdrp).sin(); // (4.94)
-                let kzgr0 = fz_m * r0 * (dfz * (m.QDZ8 * m.QDZ9) + (dfz * gamma.abs() * m.QDZ11 + m.QDZ10)) * m.LKZC; // (4.99) as MFeval
-                let bdrp = kzgr0 / (ddrp * cdrp * (-pre.epsilong + 1.0)); // Manual
-                let drp = ddrp * ((bdrp * r0 * phit).atan() * cdrp).sin(); // Manual
-                                                                           // Gyk of the combined Fy at the same inputs (pure-slip option: 1)
-                let mzp90 = mzp_inf * (2.0 / PI) * (phit.abs() * (m.QCRP2 * r0)).atan() * gyk; // (4.103)
-                                                                                               // limit phit -> 0 of Mzp90/|Drp|
-                let limit = mzp_inf * (2.0 / PI) * m.QCRP2 * gyk * (-pre.epsilong + 1.0) / kzgr0.abs();
-                let ratio = R::select(drp.is_eq(zero), limit, mzp90 / drp.abs());
-                // MFeval goes complex (and returns +-Inf or NaN) where the ratio exceeds 1, e.g. when
-                // Kzgr0 = 0; we clamp the argument so that zeta7 = 0 there.
-                let clamped = R::select(ratio.is_lt(c(-1.0)), c(-1.0), R::select(ratio.is_gt(one), one, ratio));
-                let zeta7 = clamped.map(f64::acos) * (2.0 / PI); // Manual
-                (zero, zeta2, zeta6, zeta7, drp + 1.0)
-            },
-        )
+    let zetas = if ts {
+        let dfz = pre.dfz;
+        let gamma = pre.gamma;
+        let zeta6 = (phi * (m.QBRP1 * r0)).cos_atan(); // (4.102)
+        let phit = pre.phit;
+        let mzp_inf = lat.muy.abs() * m.QCRP1 * r0 * fz_m * (fz_m / pre.fz0p).sqrt() * m.LMP; // (4.95)
+        let mzp_inf = R::select(mzp_inf.is_lt(zero), c(1e-6), mzp_inf);
+        let cdrp = m.QDRP1; // (4.96)
+        let ddrp = mzp_inf / (0.5 * PI * cdrp).sin(); // (4.94)
+        let kzgr0 = fz_m * r0 * (dfz * (m.QDZ8 * m.QDZ9) + (dfz * gamma.abs() * m.QDZ11 + m.QDZ10)) * m.LKZC; // (4.99) as MFeval
+        let bdrp = kzgr0 / (ddrp * cdrp * (-pre.epsilong + 1.0)); // Manual
+        let drp = ddrp * ((bdrp * r0 * phit).atan() * cdrp).sin(); // Manual
+                                                                   // Gyk of the combined Fy at the same inputs (pure-slip option: 1)
+        let mzp90 = mzp_inf * (2.0 / PI) * (phit.abs() * (m.QCRP2 * r0)).atan() * gyk; // (4.103)
+                                                                                       // limit phit -> 0 of Mzp90/|Drp|
+        let limit = mzp_inf * (2.0 / PI) * m.QCRP2 * gyk * (-pre.epsilong + 1.0) / kzgr0.abs();
+        let ratio = R::select(drp.is_eq(zero), limit, mzp90 / drp.abs());
+        // MFeval goes complex (and returns +-Inf or NaN) where the ratio exceeds 1, e.g.
+        // when Kzgr0 = 0; we clamp the argument so that zeta7 = 0 there.
+        let clamped = R::select(ratio.is_lt(c(-1.0)), c(-1.0), R::select(ratio.is_gt(one), one, ratio));
+        let zeta7 = clamped.map(f64::acos) * (2.0 / PI); // Manual
+        (zero, lat.zeta2, zeta6, zeta7, drp + 1.0)
     } else {
         (one, one, one, one, one)
     };
+    Combined {
+        alphar,
+        alphat,
+        trail,
+        fx,
+        fy,
+        gyk,
+        svyk,
+        ikya,
+        zetas,
+    }
+}
 
-    let (mx, my, mz, t, mzr) = k.run(
-        #[inline(always)]
-        || {
-            let (dr, br) = residual_factors::<R>(m, pre, fz_m, g_star, a_star, lat.by * lat.cy, [zeta0, zeta2_mz, zeta6, zeta8], None);
-            let cr = zeta7; // (4.E46)
-            let mx = mx::<R>(m, pre, fy_c, None);
-            let my = my::<R>(m, ver, pre, fx_c, None);
+/// The moments (Mx, My, the combined Mz), the loaded radius, and the 30 outputs.
+#[inline(always)]
+pub(crate) fn moments<R: Real>(
+    m: &MfParams,
+    o: &MfOptions,
+    ver: MfVersion,
+    inp: &Inputs<R>,
+    pre: &Pre<R>,
+    pure: &Pure<R>,
+    comb: &Combined<R>,
+) -> Outputs<R> {
+    let ts = o.turn_slip;
+    let zero = c::<R>(0.0);
+    let Pure {
+        a_star,
+        g_star,
+        cos_alpha_prime,
+        fz_m,
+        kya_p,
+        ref lat,
+        ..
+    } = *pure;
+    let Combined {
+        alphar,
+        alphat,
+        trail: (dt, bt, ct, et),
+        fx: fx_c,
+        fy: fy_c,
+        gyk,
+        zetas: (zeta0, zeta2_mz, zeta6, zeta7, zeta8),
+        ..
+    } = *comb;
+    let kxk = pure.fx0.kxk;
+    let (dr, br) = residual_factors::<R>(m, pre, fz_m, g_star, a_star, lat.by * lat.cy, [zeta0, zeta2_mz, zeta6, zeta8], None);
+    let cr = zeta7; // (4.E46)
+    let mx = mx::<R>(m, pre, fy_c, None);
+    let my = my::<R>(m, ver, pre, fx_c, None);
 
-            // Combined aligning moment (calculateMz), Book (4.E71 - 4.E78) with Paper (A54 - A56)
-            let kappa = pre.kappa;
-            let kk = (kxk / kya_p).sq() * kappa * kappa;
-            let alphar_eq = (alphar.tan().sq() + kk).sqrt().atan() * alphar.sign(); // (A54)
-            let alphat_eq = (alphat.tan().sq() + kk).sqrt().atan() * alphat.sign(); // (A55)
-            let mzr = dr * (cr * (br * alphar_eq).atan()).cos(); // (4.E75)
-                                                                 // Fy0 at gamma = 0 (turn slip as the mode says), MFeval's choice of gamma* in Gyk
-            let flat = g_star.is_eq(zero);
-            let fy0_g0 = if flat.all() {
-                lat.fy0
-            } else {
-                R::select(flat, lat.fy0, fy0::<R>(m, o, ver, pre, pre.alpha, zero, ts, None).fy0)
-            };
-            // Gyk at gamma = 0 with MFeval's gamma* is the Gyk of the combined Fy itself (it
-            // depends on kappa, alpha*, gamma* and load only).
-            let fy_prime = gyk * fy0_g0; // (4.E74)
-            let t = trail(dt, bt, ct, et, alphat_eq, cos_alpha_prime); // (4.E73)
-            let t = t * m.LFZO; // empirically discovered (MFeval)
-            let t = t * pre.rs;
-            let mzr = mzr * pre.rs;
-            let sfx = if o.combined {
-                mz_fx_moment::<R>(m, pre, fx_c, fy_c, None)
-            } else {
-                zero
-            };
-            let mz = if ver == MfVersion::Mf52 {
-                -t * (fy_c - svyk_main) + mzr + sfx
-            } else {
-                -t * fy_prime + mzr + sfx // (4.E71), (4.E72)
-            };
-            (mx, my, mz, t, mzr)
-        },
-    );
+    // Combined aligning moment (calculateMz), Book (4.E71 - 4.E78) with Paper (A54 - A56)
+    let kappa = pre.kappa;
+    let kk = (kxk / kya_p).sq() * kappa * kappa;
+    let alphar_eq = (alphar.tan().sq() + kk).sqrt().atan() * alphar.sign(); // (A54)
+    let alphat_eq = (alphat.tan().sq() + kk).sqrt().atan() * alphat.sign(); // (A55)
+    let mzr = dr * (cr * (br * alphar_eq).atan()).cos(); // (4.E75)
+                                                         // Fy0 at gamma = 0 (turn slip as the mode says), MFeval's choice of gamma* in Gyk
+    let flat = g_star.is_eq(zero);
+    let fy0_g0 = if flat.all() {
+        lat.fy0
+    } else {
+        R::select(flat, lat.fy0, fy0::<R>(m, o, ver, pre, pre.alpha, zero, ts, None).fy0)
+    };
+    // Gyk at gamma = 0 with MFeval's gamma* is the Gyk of the combined Fy itself (it
+    // depends on kappa, alpha*, gamma* and load only).
+    let fy_prime = gyk * fy0_g0; // (4.E74)
+    let t = trail(dt, bt, ct, et, alphat_eq, cos_alpha_prime); // (4.E73)
+    let t = t * m.LFZO; // empirically discovered (MFeval)
+    let t = t * pre.rs;
+    let mzr = mzr * pre.rs;
+    let sfx = if o.combined {
+        mz_fx_moment::<R>(m, pre, fx_c, fy_c, None)
+    } else {
+        zero
+    };
+    let mz = if ver == MfVersion::Mf52 {
+        -t * (fy_c - comb.svyk) + mzr + sfx
+    } else {
+        -t * fy_prime + mzr + sfx // (4.E71), (4.E72)
+    };
 
     // Extras (doExtras)
-    let ((rho, rl, cz), (a, b), (cx, cy, sigmax, sigmay)) = k.run(
-        #[inline(always)]
-        || {
-            let radii = if ver == MfVersion::Mf61 {
-                rho_rl_61(m, pre, fx_c, fy_c, pre.romega)
-            } else {
-                rho_rl_62(m, pre, fx_c, fy_c, pre.romega)
-            };
-            (radii, contact_patch(m, ver, pre), relax(m, ver, pre, kxk, lat.kya))
-        },
-    );
-
+    let (rho, rl, cz) = if ver == MfVersion::Mf61 {
+        rho_rl_61(m, pre, fx_c, fy_c, pre.romega)
+    } else {
+        rho_rl_62(m, pre, fx_c, fy_c, pre.romega)
+    };
+    let (a, b) = pure.patch;
+    let (cx, cy, sigmax, sigmay) = pure.relax;
     let muy_out = if o.limits { lat.muy.abs() } else { lat.muy };
     Outputs {
         v: [
@@ -1313,7 +1399,7 @@ where
             rho,
             a * 2.0,
             t,
-            mux,
+            pure.fx0.mux,
             muy_out,
             pre.omega,
             rl,
@@ -1325,7 +1411,7 @@ where
             lat.kya,
             sigmax,
             sigmay,
-            ikya,
+            comb.ikya,
             kxk,
         ],
     }
