@@ -1,9 +1,6 @@
 //! `cargo bench -p kingpin-mf`: nanoseconds per point, full combined slip, MF 6.1 sample.
 //! Divide the reported time by `POINTS` for ns/point (divan also prints items/s throughput).
-//! Measured here (2 cores, Sapphire Rapids Xeon, AVX-512 kernel chosen; fastest / median of a
-//! noisy machine, three rounds): 141 / 145 ns per point on one thread (the kernel alone 142 /
-//! 145), 74 / 78-94 on both (columns 67 / 71-87); the AVX2 kernel 213 / 215-219, one point at a
-//! time 701 / 704-848; pure slip 115 / 117. The target is 150 ns per point per core.
+//! The figures, with the CPU, commit and command, are in BENCHMARKS.md.
 
 use kingpin_mf::{MagicFormula, MfOptions};
 use kingpin_tire::{OperatingPoint, TireOutput};
@@ -77,6 +74,7 @@ fn combined_one_thread_kernel(b: divan::Bencher, kernel: &str) {
     let o = MfOptions::default();
     b.counter(divan::counter::ItemsCount::new(POINTS)).bench_local(|| {
         // None (nothing measured but the check) where this CPU lacks the kernel's instructions
+        // or the build lacks the kernel (avx512 without the feature)
         mf.evaluate_batch_on(kernel, divan::black_box(&pts), &o, &mut out)
             .map(|r| r.expect("finite"))
     });

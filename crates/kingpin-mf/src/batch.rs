@@ -1,21 +1,30 @@
 //! The batch kernels: points in blocks through [`solver::evaluate_lanes`], compiled for the best
-//! vector instruction set the CPU offers, chosen at run time: AVX-512 ([`AVX512_LANES`] points
-//! per block), AVX2 with FMA ([`AVX2_LANES`] points), or, without either, one point at a time.
+//! vector instruction set the CPU offers, chosen at run time: AVX2 with FMA ([`AVX2_LANES`]
+//! points per block), AVX-512 (sixteen points, with the `avx512` cargo feature only), or,
+//! without either, one point at a time.
 //!
 //! All paths run the same equations in the same order; they differ only in the elementary
 //! functions (`kingpin_tire::math` in lanes, libm one point at a time), by a few ulp (tested).
-//! The only `unsafe` in the crate is the call of a kernel compiled for an instruction set after
-//! the CPU has been asked whether it has it, and the cache prefetch of [`prefetch`].
+//! The only `unsafe` in the crate is the call of a kernel or a stage compiled for an
+//! instruction set after the CPU has been asked whether it has it, and the cache prefetch of
+//! [`prefetch`].
 //!
-//! ## Lane counts (measured on this project's 2-core Xeon, MF 6.1, full combined slip)
+//! ## Stages and build time
+//! A vector kernel is its stages ([`solver::Stages`]): the solver's four stage functions, each
+//! compiled once per instruction set as its own out-of-line function (`Avx2::run`). Inlined
+//! into one function of about 29k instructions, the AVX2 kernel alone took 317 s to build in
+//! release and the sixteen-lane AVX-512 one about 950 s more (2-core AMD EPYC); as stages the
+//! crate builds in about 30 s, for about 4 % of the AVX2 kernel's speed (BENCHMARKS.md).
+//!
+//! ## Lane counts (measured on an earlier 2-core Xeon, MF 6.1, full combined slip)
 //! The kernels are bound by the latency of long dependency chains (atan of atan of sin ...), so
 //! more independent lanes per operation help until the registers run out. AVX2 with eight lanes
 //! (two registers per value): about 220 ns per point; four lanes: 410 ns. AVX-512 with eight
 //! lanes (one register): no faster than AVX2; with sixteen (two registers): about 150 ns; with
-//! 32 (four registers): 144-146 against 152-156 (fastest of 15-20 alternating runs), but the
-//! release build of the crate took 30 min instead of 12, so sixteen it is. Each kernel is one
-//! large inlined function: the lane count is paid in build time too (the AVX-512 kernel takes
-//! about as long to compile as the rest of the workspace).
+//! 32 (four registers): 144-146 against 152-156 (fastest of 15-20 alternating runs), at twice
+//! the build time. The sixteen-lane kernel is behind the off-by-default `avx512` feature: it
+//! runs only on CPUs with AVX-512, and the machines this project is built and tested on now
+//! have none, so it could not be tested or timed there since it was split into stages.
 //!
 //! ## Memory
 //! Each point writes 240 bytes of outputs. Written to memory (100k points, 24 MB) that cost
@@ -153,8 +162,8 @@ fn run<const N: usize, K: Stages>(
             col[k..].fill(last);
         }
         check_block(cols.as_flattened(), i, k, N)?;
-        let out = solver::evaluate_lanes::<Lanes<N>, K>(m, ver, o, &Inputs::from_array(cols.map(Lanes)), st);
-        store(i, k, N, out.v.map(|l| l.0).as_flattened());
+        let inputs = Inputs::from_array(cols.map(Lanes));
+        solver::evaluate_lanes(m, ver, o, &inputs, st, |out| store(i, k, N, out.v.map(|l| l.0).as_flattened()));
         i += N;
     }
     Ok(())
@@ -273,12 +282,7 @@ pub(crate) fn evaluate_with(
         let mut p = [0.0; 7];
         load(i, 1, 1, &mut p);
         check_block(&p, i, 1, 1)?;
-        store(
-            i,
-            1,
-            1,
-            &solver::evaluate_lanes::<f64, _>(m, ver, o, &Inputs::from_array(p), Inline).v,
-        );
+        solver::evaluate_lanes(m, ver, o, &Inputs::from_array(p), Inline, |out| store(i, 1, 1, &out.v));
     }
     Ok(())
 }

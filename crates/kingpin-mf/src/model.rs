@@ -438,8 +438,8 @@ impl MagicFormula {
     }
 
     /// Evaluate many points in parallel into `out` (same length as `inputs`), in blocks of
-    /// sixteen or eight with the CPU's vector instructions (AVX-512 or AVX2; one at a time
-    /// without), within a few ulp of [`Self::evaluate`].
+    /// eight with the CPU's AVX2 (sixteen with AVX-512 when built with the `avx512` feature;
+    /// one at a time without either), within a few ulp of [`Self::evaluate`].
     /// No allocation per point. The first non-finite input is an error naming its 1-based row
     /// (`out` is then partly written: the kernels test each block's inputs as they load them,
     /// in parallel, and stop at the first bad one).
@@ -532,7 +532,7 @@ impl MagicFormula {
 
     /// [`Self::evaluate_batch_serial`] on a chosen kernel (for tests and benchmarks): `avx512`
     /// (sixteen lanes), `avx2` (eight lanes) or `baseline` (one point at a time); `None` when
-    /// this CPU cannot run it.
+    /// this CPU cannot run it or this build does not have it (`avx512` without the feature).
     #[doc(hidden)]
     pub fn evaluate_batch_on(
         &self,

@@ -41,6 +41,9 @@
 //! ## One point or eight
 //! Every function is generic over the real type `R` ([`Real`]: `f64` for one point,
 //! [`kingpin_tire::lanes::Lanes`] for several) and the scalar `S` over it (`R` itself, or [`Dual`] for derivatives).
+//! [`evaluate_lanes`] runs the equations in four stages ([`parse_inputs`], [`pure_forces`],
+//! [`combined_forces`], [`moments`]) through [`Stages`], so that a vector kernel compiles each
+//! as a function of its own (see `batch`, "Stages and build time").
 //! Data-dependent branches are selects, so each lane of an eight-point evaluation runs the
 //! operations of the one-point evaluation of that point; only the elementary functions differ
 //! (libm for one point, `kingpin_tire::math` for lanes), by a few ulp (tested against each other
@@ -1112,7 +1115,7 @@ pub(crate) struct Outputs<R> {
 
 /// Evaluate one point. Inputs are assumed finite (checked by the caller).
 pub(crate) fn evaluate(m: &MfParams, ver: MfVersion, o: &MfOptions, op: &OperatingPoint) -> TireOutput {
-    TireOutput::from_array(&evaluate_lanes::<f64, _>(m, ver, o, &Inputs::from(op), Inline).v)
+    evaluate_lanes(m, ver, o, &Inputs::from(op), Inline, |out| TireOutput::from_array(&out.v))
 }
 
 /// How the stages of [`evaluate_lanes`] are compiled. Each stage is a closure handed to
@@ -1140,14 +1143,22 @@ impl Stages for Inline {
     }
 }
 
-/// Evaluate one point or several (the batch kernel's body), its stages compiled as `k` says:
+/// Evaluate one point or several (the batch kernel's body), its stages compiled as `k` says,
+/// the 30 outputs handed to `sink` in the last stage (returned, they were copied once more):
 /// the inputs ([`parse_inputs`]), the pure forces ([`pure_forces`]), combined slip
 /// ([`combined_forces`]), the moments and the outputs ([`moments`]). Each stage's results stay
 /// where the stage wrote them and the later stages read them there (moved into new locals
 /// between stages, they were copied: 8 % more instructions). Inputs are assumed finite
 /// (checked by the caller).
 #[inline(always)]
-pub(crate) fn evaluate_lanes<R: Real, K: Stages>(m: &MfParams, ver: MfVersion, o: &MfOptions, inp: &Inputs<R>, k: K) -> Outputs<R>
+pub(crate) fn evaluate_lanes<R: Real, K: Stages, T>(
+    m: &MfParams,
+    ver: MfVersion,
+    o: &MfOptions,
+    inp: &Inputs<R>,
+    k: K,
+    sink: impl FnOnce(&Outputs<R>) -> T,
+) -> T
 where
     Dual<R>: Scalar<Real = R>,
 {
@@ -1165,7 +1176,7 @@ where
     );
     k.run(
         #[inline(always)]
-        || moments(m, o, ver, inp, pre, pure, comb),
+        || sink(&moments(m, o, ver, inp, pre, pure, comb)),
     )
 }
 
