@@ -169,58 +169,56 @@ fn run<const N: usize, K: Stages>(
     Ok(())
 }
 
-/// The stages of the AVX2 kernel: each an out-of-line function compiled for AVX2 and FMA.
-/// Only [`evaluate_with`] makes one, after the CPU has said it has both.
-#[cfg(target_arch = "x86_64")]
-#[derive(Debug, Clone, Copy)]
-struct Avx2(());
+/// A token whose [`Stages`] compile each stage as an out-of-line function for an instruction
+/// set: `$name(())`, made only by [`evaluate_with`] after the CPU has said it has `$features`,
+/// and `$kernel`, [`run`] with `$lanes` lanes compiled for them.
+macro_rules! isa_stages {
+    ($(#[$cfg:meta])* $name:ident, $kernel:ident, $lanes:expr, $features:literal, $what:literal) => {
+        #[doc = concat!("The stages of the ", $what, " kernel: each an out-of-line function compiled for it.")]
+        $(#[$cfg])*
+        #[derive(Debug, Clone, Copy)]
+        struct $name(());
 
-#[cfg(target_arch = "x86_64")]
-impl Stages for Avx2 {
-    #[inline(always)]
-    fn run<T>(self, f: impl FnOnce() -> T) -> T {
-        /// `f` compiled for AVX2 and FMA, out of line (its own function per stage).
-        #[target_feature(enable = "avx2,avx,fma,sse4.2")]
-        #[inline(never)]
-        fn stage<T>(f: impl FnOnce() -> T) -> T {
-            f()
+        $(#[$cfg])*
+        impl Stages for $name {
+            #[inline(always)]
+            fn run<T>(self, f: impl FnOnce() -> T) -> T {
+                #[target_feature(enable = $features)]
+                #[inline(never)]
+                fn stage<T>(f: impl FnOnce() -> T) -> T {
+                    f()
+                }
+                // SAFETY: a token exists only where the CPU has these features (made by
+                // evaluate_with after Isa::available).
+                unsafe { stage(f) }
+            }
         }
-        // SAFETY: an `Avx2` exists only where the CPU has AVX2 and FMA (and so AVX, SSE4.2).
-        unsafe { stage(f) }
-    }
-}
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,avx,fma,sse4.2")]
-fn run_avx2(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store, k: Avx2) -> Result<(), NonFinite> {
-    run::<AVX2_LANES, _>(m, ver, o, n, load, store, k)
-}
-
-/// The stages of the AVX-512 kernel, as [`Avx2`]'s.
-#[cfg(all(target_arch = "x86_64", feature = "avx512"))]
-#[derive(Debug, Clone, Copy)]
-struct Avx512(());
-
-#[cfg(all(target_arch = "x86_64", feature = "avx512"))]
-impl Stages for Avx512 {
-    #[inline(always)]
-    fn run<T>(self, f: impl FnOnce() -> T) -> T {
-        /// `f` compiled for AVX-512, out of line.
-        #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,avx,fma,sse4.2")]
-        #[inline(never)]
-        fn stage<T>(f: impl FnOnce() -> T) -> T {
-            f()
+        #[doc = concat!("[`run`] compiled for ", $what, ", its stages through `k`.")]
+        $(#[$cfg])*
+        #[target_feature(enable = $features)]
+        fn $kernel(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store, k: $name) -> Result<(), NonFinite> {
+            run::<$lanes, _>(m, ver, o, n, load, store, k)
         }
-        // SAFETY: an `Avx512` exists only where the CPU has AVX-512 F/DQ/VL, AVX2 and FMA.
-        unsafe { stage(f) }
-    }
+    };
 }
 
-#[cfg(all(target_arch = "x86_64", feature = "avx512"))]
-#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,avx,fma,sse4.2")]
-fn run_avx512(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store, k: Avx512) -> Result<(), NonFinite> {
-    run::<AVX512_LANES, _>(m, ver, o, n, load, store, k)
-}
+isa_stages!(
+    #[cfg(target_arch = "x86_64")]
+    Avx2,
+    run_avx2,
+    AVX2_LANES,
+    "avx2,avx,fma,sse4.2",
+    "AVX2 (with FMA)"
+);
+isa_stages!(
+    #[cfg(all(target_arch = "x86_64", feature = "avx512"))]
+    Avx512,
+    run_avx512,
+    AVX512_LANES,
+    "avx512f,avx512dq,avx512vl,avx2,avx,fma,sse4.2",
+    "AVX-512 (F, DQ, VL, with AVX2 and FMA)"
+);
 
 /// Ask the CPU to bring the memory of `data` into its caches, one request per 64-byte line: a
 /// hint that changes no result. The batch stores call it on the next block's outputs, so that
@@ -276,8 +274,8 @@ pub(crate) fn evaluate_with(
         }
     }
     let _ = isa;
-    // Baseline: one point at a time (the same equations; an eight-lane kernel compiled for the
-    // baseline would add minutes of build time for little gain over SSE2)
+    // Baseline: one point at a time (the same equations; an eight-lane kernel for SSE2 without
+    // FMA has not been written or measured)
     for i in 0..n {
         let mut p = [0.0; 7];
         load(i, 1, 1, &mut p);
