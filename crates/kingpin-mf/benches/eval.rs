@@ -67,14 +67,21 @@ fn combined_columns_all_threads(b: divan::Bencher) {
     });
 }
 
-/// Each kernel: sixteen lanes (AVX-512), eight (AVX2), one point at a time (baseline).
-#[divan::bench(args = ["avx512", "avx2", "baseline"], sample_count = 10)]
+/// The kernels this build has: sixteen lanes (AVX-512, with the `avx512` feature), eight
+/// (AVX2), one point at a time (baseline).
+#[cfg(feature = "avx512")]
+const KERNELS: [&str; 3] = ["avx512", "avx2", "baseline"];
+/// The kernels this build has: eight lanes (AVX2), one point at a time (baseline).
+#[cfg(not(feature = "avx512"))]
+const KERNELS: [&str; 2] = ["avx2", "baseline"];
+
+/// Each kernel of [`KERNELS`].
+#[divan::bench(args = KERNELS, sample_count = 10)]
 fn combined_one_thread_kernel(b: divan::Bencher, kernel: &str) {
     let (mf, pts, mut out) = setup();
     let o = MfOptions::default();
     b.counter(divan::counter::ItemsCount::new(POINTS)).bench_local(|| {
         // None (nothing measured but the check) where this CPU lacks the kernel's instructions
-        // or the build lacks the kernel (avx512 without the feature)
         mf.evaluate_batch_on(kernel, divan::black_box(&pts), &o, &mut out)
             .map(|r| r.expect("finite"))
     });
