@@ -138,20 +138,24 @@ fn check_block(cols: &[f64], i: usize, k: usize, stride: usize) -> Result<(), No
     Ok(())
 }
 
-/// Evaluate points `0..n` in blocks of `N` through `load` and `store` (one call of each per
+/// What a kernel evaluates: points `0..n` of a tyre (parameters, version, options), read by
+/// `load` and written by `store`.
+pub(crate) struct Job<'a> {
+    pub(crate) m: &'a MfParams,
+    pub(crate) ver: MfVersion,
+    pub(crate) o: &'a MfOptions,
+    pub(crate) n: usize,
+    pub(crate) load: Load<'a>,
+    pub(crate) store: Store<'a>,
+}
+
+/// Evaluate the job's points in blocks of `N` through `load` and `store` (one call of each per
 /// block), the solver's stages compiled as `st` says. A short last block is padded with its
 /// last point. A block with a non-finite input stops the run before it is evaluated, with the
 /// first such input.
 #[inline(always)]
-fn run<const N: usize, K: Stages>(
-    m: &MfParams,
-    ver: MfVersion,
-    o: &MfOptions,
-    n: usize,
-    load: Load,
-    store: Store,
-    st: K,
-) -> Result<(), NonFinite> {
+fn run<const N: usize, K: Stages>(job: Job, st: K) -> Result<(), NonFinite> {
+    let Job { m, ver, o, n, load, store } = job;
     let mut i = 0;
     while i < n {
         let k = (n - i).min(N);
@@ -197,8 +201,8 @@ macro_rules! isa_stages {
         #[doc = concat!("[`run`] compiled for ", $what, ", its stages through `k`.")]
         $(#[$cfg])*
         #[target_feature(enable = $features)]
-        fn $kernel(m: &MfParams, ver: MfVersion, o: &MfOptions, n: usize, load: Load, store: Store, k: $name) -> Result<(), NonFinite> {
-            run::<$lanes, _>(m, ver, o, n, load, store, k)
+        fn $kernel(job: Job, k: $name) -> Result<(), NonFinite> {
+            run::<$lanes, _>(job, k)
         }
     };
 }
@@ -249,31 +253,24 @@ pub(crate) fn prefetch_next<T>(data: &[T], from: usize, len: usize) {
 }
 
 /// [`run`] compiled for `isa`, which the caller has checked with [`Isa::available`] (the
-/// baseline otherwise): points `0..n` evaluated and stored, up to the first block with a
+/// baseline otherwise): the job's points evaluated and stored, up to the first block with a
 /// non-finite input, which is returned.
-pub(crate) fn evaluate_with(
-    isa: Isa,
-    m: &MfParams,
-    ver: MfVersion,
-    o: &MfOptions,
-    n: usize,
-    load: Load,
-    store: Store,
-) -> Result<(), NonFinite> {
+pub(crate) fn evaluate_with(isa: Isa, job: Job) -> Result<(), NonFinite> {
     #[cfg(target_arch = "x86_64")]
     {
         #[cfg(feature = "avx512")]
         if isa == Isa::Avx512 && isa.available() {
             // SAFETY: the CPU has AVX-512 F/DQ/VL, AVX2 and FMA (and so AVX, SSE4.2), checked
             // just above.
-            return unsafe { run_avx512(m, ver, o, n, load, store, Avx512(())) };
+            return unsafe { run_avx512(job, Avx512(())) };
         }
         if isa == Isa::Avx2 && isa.available() {
             // SAFETY: the CPU has AVX2 and FMA (and so AVX, SSE4.2), checked just above.
-            return unsafe { run_avx2(m, ver, o, n, load, store, Avx2(())) };
+            return unsafe { run_avx2(job, Avx2(())) };
         }
     }
     let _ = isa;
+    let Job { m, ver, o, n, load, store } = job;
     // Baseline: one point at a time (the same equations; an eight-lane kernel for SSE2 without
     // FMA has not been written or measured)
     for i in 0..n {

@@ -490,7 +490,7 @@ impl MagicFormula {
                     batch::prefetch_next(piece, i + len, len);
                 }
             };
-            let done = batch::evaluate_with(isa, &self.params, self.version, opts, len, &load, &mut store);
+            let done = batch::evaluate_with(isa, self.job(opts, len, &load, &mut store));
             done.err().map(|e| non_finite(e, start, inputs[e.input][start + e.point]))
         });
         bad.map_or(Ok(()), Err)
@@ -526,8 +526,20 @@ impl MagicFormula {
             // the next block's 240 bytes a point, fetched while the kernel computes it
             batch::prefetch_next(out, i + len, len);
         };
-        let done = batch::evaluate_with(isa, &self.params, self.version, opts, inputs.len(), &load, &mut store);
+        let done = batch::evaluate_with(isa, self.job(opts, inputs.len(), &load, &mut store));
         done.map_err(|e| non_finite(e, before, input_values(&inputs[e.point])[e.input]))
+    }
+
+    /// A kernel's job: `n` points of this tyre with `opts`, read by `load`, written by `store`.
+    fn job<'a>(&'a self, opts: &'a MfOptions, n: usize, load: batch::Load<'a>, store: batch::Store<'a>) -> batch::Job<'a> {
+        batch::Job {
+            m: &self.params,
+            ver: self.version,
+            o: opts,
+            n,
+            load,
+            store,
+        }
     }
 
     /// [`Self::evaluate_batch_serial`] on a chosen kernel (for tests and benchmarks): `avx512`
