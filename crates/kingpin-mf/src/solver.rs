@@ -1122,11 +1122,15 @@ pub(crate) fn evaluate(m: &MfParams, ver: MfVersion, o: &MfOptions, op: &Operati
 /// [`Stages::run`]: the vector kernels run it as one out-of-line function compiled for their
 /// instruction set (`batch::Avx2`), one point at a time inlines it ([`Inline`]).
 ///
-/// Why: a kernel compiled as one inlined function of some 20k instructions took about as long
-/// to build as the rest of the workspace (the optimiser's passes grow faster than linearly
-/// with a function's size, and one function cannot be spread over codegen units). Stages of a
-/// few thousand instructions each build in a fraction of that, on both cores, and cost a few
-/// stores and loads of their results at each boundary (BENCHMARKS.md has the figures).
+/// Why: compiled as one inlined function (about 29k instructions), the AVX2 kernel took 317 s
+/// to build in release and the AVX-512 one about 950 s more (the optimiser's passes grow faster
+/// than linearly with a function's size, and one function cannot be spread over codegen
+/// units). As stages of 2-12k instructions the crate builds in about 30 s, and the results
+/// stored and loaded at each boundary cost about 4 % of the AVX2 kernel's speed (BENCHMARKS.md).
+///
+/// Each closure handed to `run` is `#[inline(always)]`: the out-of-line stage must take its
+/// body in, or the body would be compiled for the baseline instruction set (no FMA: every
+/// `mul_add` a call).
 pub(crate) trait Stages: Copy {
     /// `f()`, compiled as this kernel's stages are.
     fn run<T>(self, f: impl FnOnce() -> T) -> T;
