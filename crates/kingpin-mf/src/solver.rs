@@ -1184,7 +1184,9 @@ where
     )
 }
 
-/// The pure forces and what depends on the inputs alone.
+/// The pure forces and what depends on the inputs alone. `lat` (the values of `latd`), `kya_p`
+/// and `fz_m` could be derived again in the later stages, but that cost the one-point path 4 %
+/// more instructions (callgrind, 6027 against 5787 a point) and the AVX2 kernel nothing.
 pub(crate) struct Pure<R> {
     phi: R,
     a_star: R,
