@@ -5,7 +5,7 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
-use kingpin_steer::eps::{eps_map, LinearTyre};
+use kingpin_steer::eps::{eps_map, LinearTire};
 use kingpin_steer::vehicle::Vehicle;
 use std::path::{Path, PathBuf};
 
@@ -113,7 +113,7 @@ pub fn run(a: EpsArgs) -> Result<i32> {
     v.column.friction_torque = a.column_friction.unwrap_or(v.column.friction_torque);
     let base = a.vehicle.parent().unwrap_or(Path::new("."));
     let (mf, tir) = crate::steer::vehicle_tyre(&v, base)?;
-    let seed = kingpin_steer::eps::LinearTyre::seed_003(mf.as_ref())?;
+    let seed = kingpin_steer::eps::LinearTire::seed_003(mf.as_ref())?;
     let coef = a.cornering_coefficient.unwrap_or(seed.cornering_coefficient);
     for (name, val, ok) in [
         ("--cornering-coefficient", coef, coef > 0.0),
@@ -134,7 +134,7 @@ pub fn run(a: EpsArgs) -> Result<i32> {
     if let Some(s) = a.speeds_kph.iter().find(|s| !(s.is_finite() && **s > 0.5)) {
         bail!("--speeds-kph: {s} is not a speed above 0.5 km/h (standstill is the parking case, not built yet)");
     }
-    let tyre = LinearTyre {
+    let tyre = LinearTire {
         cornering_coefficient: coef,
         trail_zero: a.trail_zero,
         trail_zero_slip: a.trail_zero_slip_deg / DEG,

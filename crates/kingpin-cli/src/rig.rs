@@ -3,7 +3,7 @@
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use kingpin_physics::brush::BrushTyre;
+use kingpin_physics::brush::BrushTire;
 use kingpin_physics::rig::{cornering, footprint, modal, vertical_stiffness, Drum};
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
@@ -57,7 +57,7 @@ pub struct RigArgs {
 
 pub fn run(a: RigArgs) -> Result<i32> {
     let text = std::fs::read_to_string(&a.tyre).with_context(|| format!("cannot read {}", a.tyre.display()))?;
-    let t = BrushTyre::from_toml(&text, &a.tyre.display().to_string())?;
+    let t = BrushTire::from_toml(&text, &a.tyre.display().to_string())?;
     let p0 = t.p.nominal_pressure_pa;
     for (name, v) in [
         ("--loads-kn", &a.loads_kn),

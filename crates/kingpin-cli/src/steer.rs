@@ -154,7 +154,7 @@ pub(crate) fn vehicle_tyre(v: &Vehicle, base: &Path) -> Result<(Box<dyn kingpin_
 pub(crate) fn load_tyre(path: &Path) -> Result<Box<dyn kingpin_tire::TireModel>> {
     if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {
         let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-        Ok(Box::new(kingpin_physics::brush::BrushTyre::from_toml(
+        Ok(Box::new(kingpin_physics::brush::BrushTire::from_toml(
             &text,
             &path.display().to_string(),
         )?))

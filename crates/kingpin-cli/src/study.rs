@@ -61,7 +61,7 @@ pub struct StudyArgs {
 struct StudyFile {
     name: String,
     vehicle: PathBuf,
-    tyre: Vec<TyreEntry>,
+    tyre: Vec<TireEntry>,
     #[serde(default)]
     selection: Selection,
     column: Option<ColumnSpec>,
@@ -78,7 +78,7 @@ struct DoeSpec {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct TyreEntry {
+struct TireEntry {
     name: String,
     tir: Option<PathBuf>,
     #[serde(default)]
@@ -266,7 +266,7 @@ pub fn run(a: StudyArgs) -> Result<i32> {
             .map(|v| v / 3.6)
             .collect();
         let steer_max = e.map_or_else(eps_steer, |e| e.steer_max_deg);
-        let lin = kingpin_steer::eps::LinearTyre::seed_003(tyre)?;
+        let lin = kingpin_steer::eps::LinearTire::seed_003(tyre)?;
         let n = (steer_max / 10.0).ceil() as i64;
         let angles: Vec<f64> = (0..=n).map(|k| (k as f64 * 10.0).min(steer_max) / DEG).collect();
         kingpin_steer::eps::eps_map(&v, &lin, &speeds, &angles).map_err(anyhow::Error::from)

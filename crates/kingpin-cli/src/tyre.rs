@@ -126,7 +126,7 @@ fn load_models(files: &[PathBuf], a: &SweepArgs) -> Result<Vec<Loaded>> {
             let name = f
                 .file_name()
                 .map_or_else(|| f.display().to_string(), |n| n.to_string_lossy().into_owned());
-            let t = kingpin_fit::sweep::SweepTyre::from_sweeps(
+            let t = kingpin_fit::sweep::SweepTire::from_sweeps(
                 &name,
                 &fits,
                 &seg,

@@ -83,7 +83,7 @@ pub fn fit_sweeps(run: &Run, seg: &Segmentation, poly_order: Option<usize>, incl
         .collect()
 }
 
-/// Which per-sweep curve a [`SweepTyre`] uses.
+/// Which per-sweep curve a [`SweepTire`] uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub enum CurveChoice {
     /// The polynomial of each sweep (seed 001's polyfit); needs the sweeps fitted with an order.
@@ -122,7 +122,7 @@ impl Curve {
 /// the slip ratio only), no camber or pressure sensitivity (one condition), and holds each curve
 /// at its end value outside the slip range the sweep covered.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct SweepTyre {
+pub struct SweepTire {
     /// Name (the source and the condition).
     pub name: String,
     /// The condition's pressure \[Pa\] and inclination \[rad\].
@@ -134,7 +134,7 @@ pub struct SweepTyre {
     radius: f64,
 }
 
-impl SweepTyre {
+impl SweepTire {
     /// From the sweep fits of a run: the sweeps (not warm-ups) within 3 kPa and 0.3 deg of the
     /// condition asked (default: the median pressure of the slip-angle sweeps and the inclination
     /// nearest zero), one per load level (the first). None if no slip-angle sweep matches, or
@@ -147,7 +147,7 @@ impl SweepTyre {
         pressure: Option<f64>,
         inclination: Option<f64>,
         radius: f64,
-    ) -> Option<SweepTyre> {
+    ) -> Option<SweepTire> {
         let lat: Vec<&SweepFit> = sweeps
             .iter()
             .filter(|f| f.swept == Swept::SlipAngle && f.kind != Kind::Warmup)
@@ -194,7 +194,7 @@ impl SweepTyre {
                 .collect(),
         )
         .unwrap_or_default();
-        Some(SweepTyre {
+        Some(SweepTire {
             name: format!(
                 "{name} ({} sweeps, {:.1} kPa, IA {:.1} deg)",
                 match choice {
@@ -234,7 +234,7 @@ impl SweepTyre {
     }
 }
 
-impl kingpin_tire::TireModel for SweepTyre {
+impl kingpin_tire::TireModel for SweepTire {
     fn evaluate(&self, op: &kingpin_tire::OperatingPoint) -> Result<kingpin_tire::TireOutput, kingpin_tire::ModelError> {
         if !op.is_finite() {
             return Err(kingpin_tire::ModelError::Other("input is not finite".into()));

@@ -82,7 +82,7 @@ fn sweep_curves_recover_stiffness_and_peak() {
 /// measured loads match the truth's, and it interpolates between loads.
 #[test]
 fn a_tyre_of_sweep_curves_gives_the_truths_characteristics() {
-    use kingpin_fit::sweep::{CurveChoice, SweepTyre};
+    use kingpin_fit::sweep::{CurveChoice, SweepTire};
     use kingpin_tire::characteristics::{characteristics, Spec};
     use kingpin_tire::TireModel;
     let mf = MagicFormula::from_file(
@@ -102,7 +102,7 @@ fn a_tyre_of_sweep_curves_gives_the_truths_characteristics() {
     spec.points = 61;
     let truth = characteristics(&mf, &spec).expect("truth");
     for choice in [CurveChoice::Magic, CurveChoice::Poly] {
-        let t = SweepTyre::from_sweeps("virtual", &fits, &seg, choice, None, None, 0.3).expect("sweep tyre");
+        let t = SweepTire::from_sweeps("virtual", &fits, &seg, choice, None, None, 0.3).expect("sweep tyre");
         assert_eq!(t.loads().len(), 4, "one sweep per load at zero camber");
         assert!(t.inclination_rad.abs() < 1e-3 && (t.pressure_pa - 260e3).abs() < 3000.0);
         let ch = characteristics(&t, &spec).expect("characteristics");
@@ -149,5 +149,5 @@ fn a_tyre_of_sweep_curves_gives_the_truths_characteristics() {
         assert!((h - 0.5 * l0).abs() < 1e-9 * l0.abs());
     }
     // a condition with no sweeps: none
-    assert!(SweepTyre::from_sweeps("virtual", &fits, &seg, CurveChoice::Magic, Some(100e3), None, 0.3).is_none());
+    assert!(SweepTire::from_sweeps("virtual", &fits, &seg, CurveChoice::Magic, Some(100e3), None, 0.3).is_none());
 }

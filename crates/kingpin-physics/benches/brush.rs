@@ -3,7 +3,7 @@
 //! 1 s on 2 cores. Measured here: 0.66 us pure side slip and 1.56 us combined slip with the
 //! carcass twist, 0.82 us with a rigid carcass; 100k points 0.09 s.
 
-use kingpin_physics::brush::BrushTyre;
+use kingpin_physics::brush::BrushTire;
 use kingpin_tire::{OperatingPoint, TireModel};
 use rayon::prelude::*;
 
@@ -11,8 +11,8 @@ fn main() {
     divan::main();
 }
 
-fn truck() -> BrushTyre {
-    BrushTyre::from_toml(include_str!("../../../examples/truck_315_80R22.5.toml"), "truck").expect("params")
+fn truck() -> BrushTire {
+    BrushTire::from_toml(include_str!("../../../examples/truck_315_80R22.5.toml"), "truck").expect("params")
 }
 
 fn point(i: usize) -> OperatingPoint {

@@ -15,7 +15,7 @@
 //!   q_z = (3 Fz / 4 a)(1 - (x/a)^2), or trapezoidal (flat in the middle, falling linearly to
 //!   zero over the fraction e of the half-length at each end, q_z = Fz / (a (2 - e)) on the flat),
 //!   shaped by load and pressure through the deflection: e = e_nom sqrt(rho_nom / rho) (a deeper
-//!   deflection flattens it; [`BrushTyre::ramp_fraction`]).
+//!   deflection flattens it; [`BrushTire::ramp_fraction`]).
 //! * Slip: theoretical slips sigma_x = kappa / (1 + kappa), sigma_y = tan(alpha_e) / (1 + kappa)
 //!   plus c_gamma gamma (camber as an extra side slip, a linear camber thrust that saturates with
 //!   the rest); alpha_e = alpha - Mz / c_psi, the slip left after the carcass twists under the
@@ -102,7 +102,7 @@ pub struct BrushParams {
     #[serde(default)]
     pub vertical_stiffness_per_speed_s_per_m: f64,
     /// Contact-length factor q_a [-] (1: the chord of the deflected circle).
-    #[serde(default = "one")]
+    #[serde(default = "chord_length_factor")]
     pub contact_length_factor: f64,
     /// Tread width w \[m\].
     pub tread_width_m: f64,
@@ -149,7 +149,7 @@ pub struct BrushParams {
     pub ring: Option<RingParams>,
 }
 
-fn one() -> f64 {
+fn chord_length_factor() -> f64 {
     1.0
 }
 fn pref() -> f64 {
@@ -199,7 +199,7 @@ pub struct BrushState {
 
 /// A brush tyre.
 #[derive(Debug, Clone, PartialEq)]
-pub struct BrushTyre {
+pub struct BrushTire {
     /// Its parameters.
     pub p: BrushParams,
 }
@@ -230,9 +230,9 @@ struct Contact {
     dfy_dsy: f64,
 }
 
-impl BrushTyre {
+impl BrushTire {
     /// From a TOML parameter file's text; `file` names it in messages.
-    pub fn from_toml(text: &str, file: &str) -> Result<BrushTyre, BrushError> {
+    pub fn from_toml(text: &str, file: &str) -> Result<BrushTire, BrushError> {
         let p: BrushParams = toml::from_str(text).map_err(|e| BrushError::File {
             file: file.into(),
             message: e.to_string(),
@@ -303,7 +303,7 @@ impl BrushTyre {
                 return Err(bad("[ring]: masses and stiffnesses must be positive, 0 <= damping_ratio < 1".into()));
             }
         }
-        Ok(BrushTyre { p })
+        Ok(BrushTire { p })
     }
 
     /// Vertical stiffness at pressure `p`, standing still [N/m] (the quasi-static rig's).
@@ -543,7 +543,7 @@ impl BrushTyre {
 /// travelled distances `s` \[m\]: the first-order (string model) response of the slip angle,
 /// alpha'(s) = alpha (1 - exp(-s / sigma_alpha)), through the steady-state force
 /// (Pacejka 2012 section 7.2, the non-lagging part left out). A rigid carcass responds at once.
-pub fn lateral_transient(t: &BrushTyre, op: &OperatingPoint, s: &[f64]) -> Vec<f64> {
+pub fn lateral_transient(t: &BrushTire, op: &OperatingPoint, s: &[f64]) -> Vec<f64> {
     let a = t.state(op).half_length;
     let (_, sigma) = t.relaxation_lengths(a);
     s.iter()
@@ -558,7 +558,7 @@ pub fn lateral_transient(t: &BrushTyre, op: &OperatingPoint, s: &[f64]) -> Vec<f
         .collect()
 }
 
-impl TireModel for BrushTyre {
+impl TireModel for BrushTire {
     fn evaluate(&self, op: &OperatingPoint) -> Result<TireOutput, ModelError> {
         if !op.is_finite() {
             return Err(ModelError::Other("input is not finite".into()));
@@ -625,9 +625,9 @@ impl TireModel for BrushTyre {
 mod tests {
     use super::*;
 
-    pub(crate) fn truck() -> BrushTyre {
+    pub(crate) fn truck() -> BrushTire {
         let text = include_str!("../../../examples/truck_315_80R22.5.toml");
-        BrushTyre::from_toml(text, "truck").expect("params")
+        BrushTire::from_toml(text, "truck").expect("params")
     }
 
     fn op(fz: f64, alpha: f64) -> OperatingPoint {
@@ -643,7 +643,7 @@ mod tests {
     }
 
     /// The rigid-carcass, parabolic-pressure brush without speed effects (Fiala).
-    fn fiala() -> BrushTyre {
+    fn fiala() -> BrushTire {
         let mut t = truck();
         t.p.carcass_lateral_stiffness_n_per_m = None;
         t.p.carcass_torsional_stiffness_nm_per_rad = None;
@@ -882,7 +882,7 @@ mod tests {
             ),
         ] {
             assert!(text.contains(from), "{from}");
-            let e = BrushTyre::from_toml(&text.replace(from, to), "t.toml").expect_err(key).to_string();
+            let e = BrushTire::from_toml(&text.replace(from, to), "t.toml").expect_err(key).to_string();
             assert!(e.contains(key) && e.contains("t.toml"), "{e}");
         }
     }

@@ -178,7 +178,7 @@ pub struct Modal {
 /// plane). The equations m z'' = -k_sv z - c_z z' - k_cz (z - h_e) (and the same in x) are
 /// integrated with RK4 at 20 kHz for 1 s; the hub forces k_s q + c q' after the cleat leaves the
 /// contact are transformed (a DFT at 0.1 Hz steps, 5-300 Hz) and the peak is the mode.
-pub fn modal(t: &crate::brush::BrushTyre, pressures: &[f64], drum: &Drum) -> Result<Vec<Modal>, ModelError> {
+pub fn modal(t: &crate::brush::BrushTire, pressures: &[f64], drum: &Drum) -> Result<Vec<Modal>, ModelError> {
     let ring =
         t.p.ring
             .ok_or_else(|| ModelError::Other(format!("{}: the modal test needs the [ring] parameters", t.p.name)))?;
@@ -282,13 +282,13 @@ pub fn modal(t: &crate::brush::BrushTyre, pressures: &[f64], drum: &Drum) -> Res
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::brush::BrushTyre;
+    use crate::brush::BrushTire;
 
-    fn truck() -> BrushTyre {
+    fn truck() -> BrushTire {
         let text =
             std::fs::read_to_string(std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/truck_315_80R22.5.toml"))
                 .expect("example");
-        BrushTyre::from_toml(&text, "truck").expect("params")
+        BrushTire::from_toml(&text, "truck").expect("params")
     }
 
     /// The modal test finds the rigid ring's modes in the spectra of the hub forces (within the

@@ -4,7 +4,7 @@
 //! apart.
 //!
 //! ## Model (seed 003's choices, as its summary states them)
-//! * Tyre: [`LinearTyre`], Fy = -C_alpha Fz alpha + C_gamma Fz gamma (ISO-W: a positive slip
+//! * Tyre: [`LinearTire`], Fy = -C_alpha Fz alpha + C_gamma Fz gamma (ISO-W: a positive slip
 //!   angle gives a negative force), pneumatic trail t_p = t_p0 (1 - |alpha| / alpha_0), zero
 //!   beyond alpha_0 (t_p0 = 0.03 m), Mz = -t_p Fy, rolling resistance Fx = -f_r Fz (f_r =
 //!   0.011), forces capped at mu Fz.
@@ -34,7 +34,7 @@ use serde::{Deserialize, Serialize};
 
 /// Seed 003's linear tyre.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct LinearTyre {
+pub struct LinearTire {
     /// Cornering stiffness per unit load [1/rad] (C_alpha = this x Fz).
     pub cornering_coefficient: f64,
     /// Camber thrust per unit load [1/rad], ISO-W sign (Fy += this x Fz x gamma).
@@ -71,10 +71,10 @@ fn mu() -> f64 {
     0.375
 }
 
-impl LinearTyre {
+impl LinearTire {
     /// Seed 003's defaults (t_p0 0.03 m to zero at 10 deg, f_r 0.011, mu 0.375, no camber thrust)
     /// with the cornering stiffness per unit load of `model` at its nominal load, |Kya| / Fz.
-    pub fn seed_003(model: &dyn TireModel) -> Result<LinearTyre, ModelError> {
+    pub fn seed_003(model: &dyn TireModel) -> Result<LinearTire, ModelError> {
         let f0 = model.nominal_load();
         let o = model.evaluate(&OperatingPoint {
             fz: f0,
@@ -85,7 +85,7 @@ impl LinearTyre {
             vx: model.nominal_speed().unwrap_or(16.7),
             p: 0.0,
         })?;
-        Ok(LinearTyre {
+        Ok(LinearTire {
             cornering_coefficient: o.kya.abs() / f0,
             camber_coefficient: 0.0,
             trail_zero: tp0(),
@@ -98,7 +98,7 @@ impl LinearTyre {
     }
 }
 
-impl TireModel for LinearTyre {
+impl TireModel for LinearTire {
     fn evaluate(&self, op: &OperatingPoint) -> Result<TireOutput, ModelError> {
         if !op.is_finite() {
             return Err(ModelError::Other("input is not finite".into()));
@@ -267,7 +267,7 @@ impl Bicycle {
 }
 
 /// The resistant torque over steering-wheel angles at each speed, for any tyre model (seed 003
-/// uses [`LinearTyre`]): the slip angles from the steady-state bicycle model with the tyre's
+/// uses [`LinearTire`]): the slip angles from the steady-state bicycle model with the tyre's
 /// [`Bicycle`] stiffnesses, the wheel torques through the vehicle's [`crate::loads::Column`].
 pub fn eps_map(v: &Vehicle, tyre: &dyn TireModel, speeds: &[f64], angles: &[f64]) -> Result<Vec<EpsPoint>, KinematicsError> {
     let c = &v.chassis;
@@ -360,8 +360,8 @@ pub(crate) mod tests {
         Vehicle::parse(&text, "passenger.toml").expect("vehicle")
     }
 
-    pub(crate) fn tyre() -> LinearTyre {
-        LinearTyre {
+    pub(crate) fn tyre() -> LinearTire {
+        LinearTire {
             cornering_coefficient: 12.0,
             camber_coefficient: 0.0,
             trail_zero: 0.03,

@@ -460,10 +460,10 @@ pub fn parking(v: &Vehicle, tyre: &dyn TireModel, angles: &[f64], mu: f64) -> Re
 mod tests {
     use super::*;
     use crate::eps::tests::{passenger, tyre as linear};
-    use crate::eps::LinearTyre;
+    use crate::eps::LinearTire;
 
     /// The linear tyre with a contact patch (length 0.16 m, width 0.18 m), for parking.
-    struct Patch(LinearTyre);
+    struct Patch(LinearTire);
     impl TireModel for Patch {
         fn evaluate(&self, op: &OperatingPoint) -> Result<TireOutput, kingpin_tire::ModelError> {
             let mut o = self.0.evaluate(op)?;

@@ -69,7 +69,7 @@ pub struct VehicleFile {
     /// Roll.
     pub roll: RollSpec,
     /// Tyre.
-    pub tyre: TyreSpec,
+    pub tyre: TireSpec,
     /// The front corner's hardpoints.
     pub front_corner: CornerSpec,
     /// Steering.
@@ -135,13 +135,13 @@ pub struct RollSpec {
 /// `[tyre]`.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct TyreSpec {
+pub struct TireSpec {
     /// Property file (`.tir`) or physical tyre (`.toml`), relative to the vehicle file.
     pub file: Option<String>,
     /// Or seed 003's linear tyre, inline: `linear = { cornering_coefficient = 12.0,
     /// nominal_load = 4000.0, radius = 0.3 }` (and optionally trail_zero, trail_zero_slip,
     /// rolling_resistance, friction, camber_coefficient).
-    pub linear: Option<crate::eps::LinearTyre>,
+    pub linear: Option<crate::eps::LinearTire>,
     /// Inclination of the front wheels for the tyre forces \[deg\].
     #[serde(default)]
     pub inclination_deg: f64,
@@ -239,19 +239,19 @@ fn yield_mpa() -> f64 {
 #[serde(deny_unknown_fields)]
 pub struct AnalysisSpec {
     /// Smallest turn radius \[m\].
-    #[serde(default = "d8")]
+    #[serde(default = "default_radius_min")]
     pub radius_min_m: f64,
     /// Largest turn radius \[m\].
-    #[serde(default = "d14")]
+    #[serde(default = "default_radius_max")]
     pub radius_max_m: f64,
     /// Radii.
-    #[serde(default = "d13")]
+    #[serde(default = "default_radius_steps")]
     pub radius_steps: usize,
     /// Bump travel each way \[mm\].
-    #[serde(default = "d25")]
+    #[serde(default = "default_bump")]
     pub bump_mm: f64,
     /// Roll angle each way \[deg\].
-    #[serde(default = "d2")]
+    #[serde(default = "default_roll")]
     pub roll_deg: f64,
     /// The transfer form behind the loads of the toe need.
     #[serde(default)]
@@ -263,7 +263,7 @@ pub struct AnalysisSpec {
     #[serde(default)]
     pub optimise: Option<ShiftPoint>,
     /// Largest shift tried each way \[mm\].
-    #[serde(default = "d20")]
+    #[serde(default = "default_shift_range")]
     pub shift_range_mm: f64,
 }
 
@@ -298,23 +298,24 @@ pub enum ShiftPoint {
     Rack,
 }
 
-fn d8() -> f64 {
-    8.0
+// serde defaults: the values of `AnalysisSpec::default()`
+fn default_radius_min() -> f64 {
+    AnalysisSpec::default().radius_min_m
 }
-fn d14() -> f64 {
-    14.0
+fn default_radius_max() -> f64 {
+    AnalysisSpec::default().radius_max_m
 }
-fn d13() -> usize {
-    13
+fn default_radius_steps() -> usize {
+    AnalysisSpec::default().radius_steps
 }
-fn d25() -> f64 {
-    25.0
+fn default_bump() -> f64 {
+    AnalysisSpec::default().bump_mm
 }
-fn d2() -> f64 {
-    2.0
+fn default_roll() -> f64 {
+    AnalysisSpec::default().roll_deg
 }
-fn d20() -> f64 {
-    20.0
+fn default_shift_range() -> f64 {
+    AnalysisSpec::default().shift_range_mm
 }
 
 impl Default for AnalysisSpec {
@@ -386,7 +387,7 @@ pub struct Vehicle {
     /// The tyre's file (as written, relative to the vehicle file), if the tyre is a file.
     pub tyre_file: Option<String>,
     /// The inline linear tyre, if the tyre is one.
-    pub linear_tyre: Option<crate::eps::LinearTyre>,
+    pub linear_tyre: Option<crate::eps::LinearTire>,
     /// Front inclination \[rad\].
     pub inclination: f64,
     /// The analysis ranges.
