@@ -6,6 +6,7 @@
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
+use kingpin::data::DataOptions;
 use kingpin_mf::check::{check, Severity};
 use kingpin_mf::{MagicFormula, MfOptions};
 use kingpin_tire::{OperatingPoint, TireOutput, OUTPUT_NAMES};
@@ -15,7 +16,6 @@ use std::path::{Path, PathBuf};
 mod data;
 mod doe;
 mod eps;
-mod fitreport;
 mod rig;
 mod steer;
 mod study;
@@ -132,21 +132,56 @@ Steps: 1 read, segment and fit the tyres given as data; 2 load the others; 3 cha
 comparison and the choice by the study's weights; 4 DOE on the chosen tyre ([doe]); 5-6 load transfer,\n\
 peak lateral acceleration, Ackermann and the static toe the tyres ask for; 7 kingpin moments,\n\
 tie-rod force, column torque and stress at the tightest radius; 8 EPS resistant torque; 9 report.\n\
-The study file format is in the kingpin-cli study module docs and examples/fsae/study.toml.")]
+The report goes into --report, or a `report` folder beside the study; the fitted tyres too.\n\
+The study file format is in the kingpin::study module docs and examples/fsae/study.toml.")]
     Study(study::StudyArgs),
 }
 
-#[derive(Args, Default)]
-pub(crate) struct DataIn {
-    /// Sign convention of the input (default: SAE for .dat/.mat, ISO-W otherwise).
+/// The output options every analysis command shares.
+#[derive(Args)]
+pub(crate) struct OutputArgs {
+    /// Print the results as JSON on standard output instead of the summary.
     #[arg(long)]
-    convention: Option<kingpin_tire::axes::Convention>,
-    /// TOML column mapping for CSV input (units, channel names, convention).
+    pub(crate) json: bool,
+    /// Write an HTML report (index.html, each chart as SVG and CSV) into this folder.
     #[arg(long)]
-    map: Option<PathBuf>,
-    /// Units of every CSV column, comma-separated (instead of a units row).
-    #[arg(long, value_delimiter = ',')]
-    units: Vec<String>,
+    report: Option<PathBuf>,
+    /// With --report: each chart as PNG too.
+    #[arg(long, requires = "report")]
+    png: bool,
+}
+
+impl OutputArgs {
+    /// The JSON or the text summary on standard output, then the report if asked for.
+    pub(crate) fn emit(
+        &self,
+        json: impl FnOnce() -> Result<serde_json::Value>,
+        text: impl FnOnce() -> Result<String>,
+        report: impl FnOnce() -> Result<kingpin_report::Report>,
+    ) -> Result<()> {
+        if self.json {
+            let mut s = serde_json::to_string_pretty(&json()?)?;
+            s.push('\n');
+            print_out(&s)?;
+        } else {
+            print_out(&text()?)?;
+        }
+        if let Some(dir) = &self.report {
+            let p = report()?.write_with(dir, self.png)?;
+            eprintln!("report written to {}", p.display());
+        }
+        Ok(())
+    }
+}
+
+/// Write to standard output; a closed pipe (`kingpin ... | head`) ends the program quietly.
+pub(crate) fn print_out(text: &str) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        Err(e) => Err(anyhow::Error::from(e).context("writing standard output")),
+    }
 }
 
 #[derive(Args)]
@@ -155,10 +190,10 @@ struct InspectArgs {
     #[arg(required = true)]
     files: Vec<PathBuf>,
     #[command(flatten)]
-    input: DataIn,
+    input: DataOptions,
     /// JSON output.
     #[arg(long)]
-    json: bool,
+    pub(crate) json: bool,
 }
 
 #[derive(Args)]
@@ -169,26 +204,13 @@ struct ConvertArgs {
     #[arg(long, short)]
     output: PathBuf,
     #[command(flatten)]
-    input: DataIn,
+    input: DataOptions,
     /// Sign convention of the output (default: the output format's).
     #[arg(long)]
     to_convention: Option<kingpin_tire::axes::Convention>,
     /// Drop rows with NaN in a known channel (they are reported either way).
     #[arg(long)]
     drop_nan: bool,
-}
-
-/// What `kingpin fit` fits.
-#[derive(Clone, Copy, PartialEq, Eq, Debug, clap::ValueEnum)]
-enum FitModel {
-    /// Magic Formula 6.1
-    Mf61,
-    /// Magic Formula 6.2
-    Mf62,
-    /// Magic Formula 5.2 (no pressure terms: data at several pressures is fitted as one)
-    Mf52,
-    /// Polynomial per sweep
-    Poly,
 }
 
 #[derive(Args)]
@@ -200,46 +222,9 @@ pub(crate) struct FitArgs {
     #[arg(long, short)]
     output: PathBuf,
     #[command(flatten)]
-    input: DataIn,
-    /// Model: mf61, mf62 or mf52 (staged Magic Formula, a .tir), poly (a polynomial of --order
-    /// per sweep with the basic Magic Formula curve, a .csv).
-    #[arg(long, value_enum, default_value_t = FitModel::Mf61)]
-    model: FitModel,
-    /// Polynomial order for --model poly.
-    #[arg(long, default_value_t = 7)]
-    order: usize,
-    /// Template .tir for dimensions and the coefficients not fitted (default: MF 6.1 defaults).
-    #[arg(long)]
-    template: Option<PathBuf>,
-    /// Stages, comma-separated: fy0, mz0, mx, fx0, my, fx, fy, mz (default: those the data supports).
-    #[arg(long, value_delimiter = ',')]
-    stages: Vec<String>,
-    /// Unloaded radius R0 [m] (default: the template's; without a template, the loaded radius of
-    /// the data extrapolated to zero load).
-    #[arg(long)]
-    unloaded_radius: Option<f64>,
-    /// Include warm-up sweeps.
-    #[arg(long)]
-    include_warmup: bool,
-    /// Nominal load FNOMIN [N] (default: the median load level of the data).
-    #[arg(long)]
-    nominal_load: Option<f64>,
-    /// Nominal pressure NOMPRES [Pa] (default: the median pressure level of the data).
-    #[arg(long)]
-    nominal_pressure: Option<f64>,
-    /// Validate on held-out sweeps: a second fit leaves about one sweep in K out (whole sweeps,
-    /// chosen by --seed) and reports each stage's quality on them; the written .tir is fitted on
-    /// all sweeps. About doubles the time.
-    #[arg(long, value_name = "K")]
-    holdout: Option<usize>,
-    /// Seed of the held-out choice and the multistart (same inputs and seed give the same
-    /// report and file).
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// Start points of each family's first stage (the staged start and seeded perturbations;
-    /// the best is kept).
-    #[arg(long, default_value_t = kingpin_fit::mf::DEFAULT_STARTS)]
-    starts: usize,
+    input: DataOptions,
+    #[command(flatten)]
+    job: kingpin::fit::FitJob,
     /// Write a JSON fit report here.
     #[arg(long)]
     json: Option<PathBuf>,
@@ -252,31 +237,6 @@ pub(crate) struct FitArgs {
     png: bool,
 }
 
-impl FitArgs {
-    /// The defaults of `kingpin fit DATA... -o OUT` (MF 6.1, every stage the data supports).
-    pub(crate) fn for_study(files: Vec<PathBuf>, output: PathBuf) -> FitArgs {
-        FitArgs {
-            files,
-            output,
-            input: DataIn::default(),
-            model: FitModel::Mf61,
-            order: 5,
-            template: None,
-            stages: Vec::new(),
-            unloaded_radius: None,
-            include_warmup: false,
-            nominal_load: None,
-            nominal_pressure: None,
-            holdout: None,
-            seed: 0,
-            starts: kingpin_fit::mf::DEFAULT_STARTS,
-            json: None,
-            report: None,
-            png: false,
-        }
-    }
-}
-
 #[derive(Args)]
 struct SynthArgs {
     /// Property file (.tir) of the tyre.
@@ -284,30 +244,8 @@ struct SynthArgs {
     /// Output file (.dat, .mat, .tdx or .csv).
     #[arg(long, short)]
     output: PathBuf,
-    /// Protocol: cornering (slip-angle sweeps) or drive-brake (slip-ratio sweeps).
-    #[arg(long, default_value = "cornering")]
-    protocol: String,
-    /// Loads [N], comma-separated (default: 0.5, 1 and 1.5 x FNOMIN).
-    #[arg(long, value_delimiter = ',')]
-    loads: Vec<f64>,
-    /// Pressures [kPa] (default: NOMPRES).
-    #[arg(long, value_delimiter = ',')]
-    pressures_kpa: Vec<f64>,
-    /// Inclinations [deg] (default: 0, 2, 4).
-    #[arg(long, value_delimiter = ',')]
-    inclinations_deg: Vec<f64>,
-    /// Fixed slip angles [deg] of a drive-brake protocol (default: 0, 3, 6).
-    #[arg(long, value_delimiter = ',')]
-    slip_angles_deg: Vec<f64>,
-    /// Noise seed.
-    #[arg(long, default_value_t = 42)]
-    seed: u64,
-    /// No measurement noise.
-    #[arg(long)]
-    no_noise: bool,
-    /// Ramp between settings instead of jumping in time.
-    #[arg(long)]
-    continuous: bool,
+    #[command(flatten)]
+    synth: kingpin::data::SynthOptions,
     /// Sign convention of the output (default: the output format's).
     #[arg(long)]
     to_convention: Option<kingpin_tire::axes::Convention>,
@@ -340,7 +278,7 @@ struct EvalArgs {
     pure: bool,
     /// Write JSON (an array of objects) instead of CSV.
     #[arg(long)]
-    json: bool,
+    pub(crate) json: bool,
 }
 
 #[derive(Subcommand)]
@@ -642,4 +580,41 @@ fn show(mf: &MagicFormula) -> serde_json::Value {
         "slip_stiffness_at_nominal_N": free.kxk,
         "defaulted_keys": mf.defaulted.len(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The flags' defaults are the library options' `Default` (one source for the CLI and Python).
+    #[test]
+    fn flag_defaults_are_the_library_defaults() {
+        let parse = |args: &[&str]| Cli::try_parse_from(args).expect("parses").command;
+        let dbg = |x: &dyn std::fmt::Debug| format!("{x:?}");
+        let Command::Eps(a) = parse(&["kingpin", "eps", "v.toml"]) else {
+            panic!("eps")
+        };
+        assert_eq!(dbg(&a.options), dbg(&kingpin::eps::EpsOptions::default()));
+        let Command::Steer(a) = parse(&["kingpin", "steer", "v.toml"]) else {
+            panic!("steer")
+        };
+        assert_eq!(dbg(&a.options), dbg(&kingpin::steer::SteerOptions::default()));
+        let Command::Fit(a) = parse(&["kingpin", "fit", "d.dat", "-o", "x.tir"]) else {
+            panic!("fit")
+        };
+        assert_eq!(dbg(&a.job), dbg(&kingpin::fit::FitJob::default()));
+        let Command::Analyze(a) = parse(&["kingpin", "analyze", "a.tir"]) else {
+            panic!("analyze")
+        };
+        assert_eq!(dbg(&a.sweep), dbg(&kingpin::characteristics::SweepOptions::default()));
+        let Command::Synth(a) = parse(&["kingpin", "synth", "a.tir", "-o", "x.dat"]) else {
+            panic!("synth")
+        };
+        assert_eq!(dbg(&a.synth), dbg(&kingpin::data::SynthOptions::default()));
+        // and a flag given is the value used
+        let Command::Eps(a) = parse(&["kingpin", "eps", "v.toml", "--friction", "0.5"]) else {
+            panic!("eps")
+        };
+        assert_eq!(a.options.friction, 0.5);
+    }
 }

@@ -35,6 +35,7 @@
 use crate::curve::{quality, Quality};
 use crate::lm::{LevenbergMarquardt, LmReport};
 use crate::problem::Problem;
+
 use crate::sweep::SweepFit;
 use kingpin_data::segment::{Kind, Segmentation, Swept};
 use kingpin_data::{Run, Signal};
@@ -574,24 +575,35 @@ pub fn fit_pure_holdout(
 ) -> Option<PureFit> {
     let o = FitOptions {
         set_nominal,
-        holdout_every,
+        holdout: holdout_every,
         starts: DEFAULT_STARTS,
         ..FitOptions::default()
     };
     fit_pure_with(which, run, seg, sweeps, template, &o)
 }
 
-/// Options of [`fit_pure_with`].
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// The options of the Magic Formula fit: one type for the staged fit of whole runs
+/// ([`crate::staged::fit_runs`]) and for one family's fit ([`fit_pure_with`]).
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct FitOptions {
-    /// Set FNOMIN, NOMPRES (and INFLPRES), LONGVL from the data's levels (medians), LFZO = 1.
+    /// Families to fit ([`crate::staged::fit_runs`]); empty: every family the data supports. A
+    /// family asked for that the data cannot support is an error.
+    pub stages: Vec<crate::staged::Stage>,
+    /// Unloaded radius R0 \[m\]; None: the template's if `template_given`, else from the data.
+    pub unloaded_radius: Option<f64>,
+    /// The template is the user's (its R0 and coefficients count).
+    pub template_given: bool,
+    /// Set FNOMIN, NOMPRES (and INFLPRES), LONGVL from the data's levels (medians), LFZO = 1
+    /// ([`fit_pure_with`]; [`crate::staged::fit_runs`] sets it for its first family).
     pub set_nominal: bool,
-    /// With `set_nominal`: this FNOMIN \[N\] instead of the median load level.
+    /// FNOMIN \[N\] instead of the median load level.
     pub nominal_load: Option<f64>,
-    /// With `set_nominal`: this NOMPRES \[Pa\] instead of the median pressure level.
+    /// NOMPRES \[Pa\] instead of the median pressure level.
     pub nominal_pressure: Option<f64>,
-    /// Hold out one sweep in k (see [`fit_pure_holdout`]).
-    pub holdout_every: Option<usize>,
+    /// About one sweep in k held out (whole sweeps, chosen by `seed`). [`fit_pure_with`] fits
+    /// without them and reports its quality on them; [`crate::staged::fit_runs`] fits each
+    /// family on all sweeps and once more without them, for the hold-out quality.
+    pub holdout: Option<usize>,
     /// Seed of the choice of held-out sweeps and of the multistart perturbations.
     pub seed: u64,
     /// Start points of each family's first (nominal) stage; 0 or 1: the staged start only.
@@ -630,7 +642,7 @@ pub fn fit_pure_observed(
     on_stage: &dyn Fn(&str),
 ) -> Option<PureFit> {
     use ParamId as P;
-    let (set_nominal, holdout_every) = (fo.set_nominal, fo.holdout_every);
+    let (set_nominal, holdout_every) = (fo.set_nominal, fo.holdout);
     // every 2nd sample, thinned further to at most about MAX_SAMPLES (dense logs add time, not
     // information: neighbouring samples are nearly the same measurement)
     let mut all_samples = pure_samples(run, seg, which, 2);

@@ -14,38 +14,99 @@ use kingpin_data::segment::{Segmentation, Swept};
 use kingpin_data::{Run, Signal};
 use kingpin_mf::{MagicFormula, PureForce};
 
-/// The families in the order they are fitted, with their names and the sweeps they use.
-pub const FAMILIES: [(PureForce, Swept, &str); 8] = [
-    (PureForce::Fy0, Swept::SlipAngle, "fy0"),
-    (PureForce::Mz0, Swept::SlipAngle, "mz0"),
-    (PureForce::Mx, Swept::SlipAngle, "mx"),
-    (PureForce::Fx0, Swept::SlipRatio, "fx0"),
-    (PureForce::My, Swept::SlipRatio, "my"),
-    (PureForce::Fx, Swept::SlipRatio, "fx"),
-    (PureForce::Fy, Swept::SlipRatio, "fy"),
-    (PureForce::Mz, Swept::SlipRatio, "mz"),
-];
+/// A family of the staged fit: what it fits, on which sweeps, by the name `--stages` takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase", try_from = "String")]
+pub enum Stage {
+    /// Pure lateral force Fy0, on the slip-angle sweeps.
+    Fy0,
+    /// Pure-slip aligning moment Mz0 (trail and residual torque, on the fitted Fy0).
+    Mz0,
+    /// Overturning moment Mx (on the fitted Fy0).
+    Mx,
+    /// Pure longitudinal force Fx0, on the slip-ratio sweeps at zero slip angle.
+    Fx0,
+    /// Rolling resistance My (on the fitted Fx0).
+    My,
+    /// Combined-slip Fx weighting Gxa, on the slip-ratio sweeps at all slip angles.
+    Fx,
+    /// Combined-slip Fy weighting Gyk and SVyk.
+    Fy,
+    /// Combined-slip aligning moment (the arm of Fx, SSZ1..4).
+    Mz,
+}
 
-/// How to run the staged fit.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct StagedOptions {
-    /// Families to fit by name (see [`FAMILIES`]); empty: every family the data supports. A
-    /// family asked for by name that the data cannot support is an error.
-    pub stages: Vec<String>,
-    /// Unloaded radius R0 \[m\]; None: the template's if `template_given`, else from the data.
-    pub unloaded_radius: Option<f64>,
-    /// The template is the user's (its R0 and coefficients count).
-    pub template_given: bool,
-    /// FNOMIN \[N\] instead of the median load level.
-    pub nominal_load: Option<f64>,
-    /// NOMPRES \[Pa\] instead of the median pressure level.
-    pub nominal_pressure: Option<f64>,
-    /// Validate each family on held-out sweeps: a second fit leaves about one sweep in k out.
-    pub holdout: Option<usize>,
-    /// Seed of the held-out choice and the multistart.
-    pub seed: u64,
-    /// Start points of each family's first stage.
-    pub starts: usize,
+impl Stage {
+    /// The families in the order they are fitted.
+    pub const ALL: [Stage; 8] = [
+        Stage::Fy0,
+        Stage::Mz0,
+        Stage::Mx,
+        Stage::Fx0,
+        Stage::My,
+        Stage::Fx,
+        Stage::Fy,
+        Stage::Mz,
+    ];
+
+    /// The name `--stages` takes and reports print.
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Fy0 => "fy0",
+            Stage::Mz0 => "mz0",
+            Stage::Mx => "mx",
+            Stage::Fx0 => "fx0",
+            Stage::My => "my",
+            Stage::Fx => "fx",
+            Stage::Fy => "fy",
+            Stage::Mz => "mz",
+        }
+    }
+
+    /// The quantity the family fits.
+    pub fn quantity(self) -> PureForce {
+        match self {
+            Stage::Fy0 => PureForce::Fy0,
+            Stage::Mz0 => PureForce::Mz0,
+            Stage::Mx => PureForce::Mx,
+            Stage::Fx0 => PureForce::Fx0,
+            Stage::My => PureForce::My,
+            Stage::Fx => PureForce::Fx,
+            Stage::Fy => PureForce::Fy,
+            Stage::Mz => PureForce::Mz,
+        }
+    }
+
+    /// The sweeps it is fitted on.
+    pub fn swept(self) -> Swept {
+        match self {
+            Stage::Fy0 | Stage::Mz0 | Stage::Mx => Swept::SlipAngle,
+            _ => Swept::SlipRatio,
+        }
+    }
+}
+
+impl std::fmt::Display for Stage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl TryFrom<String> for Stage {
+    type Error = StagedError;
+    fn try_from(s: String) -> Result<Stage, StagedError> {
+        s.parse()
+    }
+}
+
+impl std::str::FromStr for Stage {
+    type Err = StagedError;
+    fn from_str(s: &str) -> Result<Stage, StagedError> {
+        Stage::ALL
+            .into_iter()
+            .find(|x| x.name().eq_ignore_ascii_case(s.trim()))
+            .ok_or_else(|| StagedError::UnknownStage(s.to_string()))
+    }
 }
 
 /// What the fit tells its caller as it goes (for progress display and logs).
@@ -110,7 +171,7 @@ pub struct StagedFit {
 /// Why the staged fit could not run.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum StagedError {
-    /// A family name not in [`FAMILIES`].
+    /// A family name that is not a [`Stage`].
     #[error("unknown or not yet supported stage {0:?}; supported: fy0, mz0, mx, fx0, my, fx, fy, mz")]
     UnknownStage(String),
     /// A family asked for by name that the data cannot support.
@@ -133,16 +194,9 @@ pub enum StagedError {
 pub fn fit_runs(
     runs: &[(String, &Run, &Segmentation)],
     template: &MagicFormula,
-    o: &StagedOptions,
+    o: &FitOptions,
     on: &mut dyn FnMut(Event),
 ) -> Result<StagedFit, StagedError> {
-    if let Some(bad) = o
-        .stages
-        .iter()
-        .find(|s| !FAMILIES.iter().any(|(_, _, k)| k.eq_ignore_ascii_case(s)))
-    {
-        return Err(StagedError::UnknownStage(bad.clone()));
-    }
     let mut model = template.clone();
     if let Some(r0) = o.unloaded_radius {
         model.params.UNLOADED_RADIUS = r0;
@@ -162,7 +216,7 @@ pub fn fit_runs(
         }
     }
     let asked = !o.stages.is_empty();
-    let want = |s: &str| !asked || o.stages.iter().any(|x| x.eq_ignore_ascii_case(s));
+    let want = |s: Stage| !asked || o.stages.contains(&s);
     let unsupported = |stage: &str, why: String| StagedError::Unsupported {
         stage: stage.to_string(),
         why,
@@ -170,10 +224,11 @@ pub fn fit_runs(
     let mut families: Vec<FamilyFit> = Vec::new();
     let mut sweep_cache: Vec<Option<Vec<SweepFit>>> = vec![None; runs.len()];
     let mut nominal_set = false;
-    for (which, swept, name) in FAMILIES {
-        if !want(name) {
+    for stage in Stage::ALL {
+        if !want(stage) {
             continue;
         }
+        let (which, swept, name) = (stage.quantity(), stage.swept(), stage.name());
         let moment = match which {
             PureForce::Mz0 | PureForce::Mz => Some((Signal::Mz, "aligning")),
             PureForce::Mx => Some((Signal::Mx, "overturning")),
@@ -233,12 +288,10 @@ pub fn fit_runs(
             )));
         }
         let fo = FitOptions {
+            stages: Vec::new(),
             set_nominal: !nominal_set,
-            nominal_load: o.nominal_load,
-            nominal_pressure: o.nominal_pressure,
-            holdout_every: None,
-            seed: o.seed,
-            starts: o.starts,
+            holdout: None,
+            ..o.clone()
         };
         let lv = &seg.levels;
         let subs = 1
@@ -272,8 +325,8 @@ pub fn fit_runs(
                 sweeps,
                 &model,
                 &FitOptions {
-                    holdout_every: Some(k),
-                    ..fo
+                    holdout: Some(k),
+                    ..fo.clone()
                 },
                 &sub(true),
             );

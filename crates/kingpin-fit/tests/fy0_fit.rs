@@ -160,7 +160,7 @@ fn the_held_out_choice_is_seeded_and_deterministic() {
     let fit = |seed: u64| {
         let o = FitOptions {
             set_nominal: true,
-            holdout_every: Some(2),
+            holdout: Some(2),
             seed,
             ..FitOptions::default()
         };

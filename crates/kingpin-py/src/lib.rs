@@ -25,8 +25,17 @@ pyo3::create_exception!(
     "An error of Kingpin (bad file, bad input, a fit that cannot run)."
 );
 
-fn err(e: impl std::fmt::Display) -> PyErr {
-    KingpinError::new_err(e.to_string())
+/// The error with its causes, as the CLI prints it after `error:` ("context: cause: ...").
+fn err(e: impl Into<Box<dyn std::error::Error>>) -> PyErr {
+    let e = e.into();
+    let mut msg = e.to_string();
+    let mut src = e.source();
+    while let Some(s) = src {
+        msg.push_str(": ");
+        msg.push_str(&s.to_string());
+        src = s.source();
+    }
+    KingpinError::new_err(msg)
 }
 
 /// A Magic Formula tyre (a `.tir` property file).
@@ -242,88 +251,101 @@ fn read_run<'py>(
     ))
 }
 
-/// The staged Magic Formula fit of test-data files (as `kingpin fit`): (tyre, report JSON).
+/// The staged Magic Formula fit of test-data files (as `kingpin fit`, through the same front
+/// end, `kingpin::fit`): (tyre, report JSON). `job` is a JSON object of `kingpin::fit::FitJob`'s
+/// fields (model, stages, unloaded_radius, nominal_load, ...; absent ones take their defaults).
 #[pyfunction]
-#[pyo3(signature = (paths, model="mf61", stages=Vec::new(), template=None, unloaded_radius=None, nominal_load=None, nominal_pressure=None, holdout=None, seed=0, starts=None, include_warmup=false))]
-#[allow(clippy::too_many_arguments)]
-fn fit_files(
-    py: Python<'_>,
-    paths: Vec<PathBuf>,
-    model: &str,
-    stages: Vec<String>,
-    template: Option<Tire>,
-    unloaded_radius: Option<f64>,
-    nominal_load: Option<f64>,
-    nominal_pressure: Option<f64>,
-    holdout: Option<usize>,
-    seed: u64,
-    starts: Option<usize>,
-    include_warmup: bool,
-) -> PyResult<(Tire, String)> {
-    let fittyp = match model.to_ascii_lowercase().as_str() {
-        "mf61" => 61,
-        "mf62" => 62,
-        "mf52" => 6,
-        m => return Err(err(format!("model {m:?}: one of mf61, mf62, mf52"))),
-    };
-    let template_given = template.is_some();
-    let template = match template {
-        Some(t) => t.mf,
-        None => MagicFormula::from_tir_str(&format!("[MODEL]\nFITTYP = {fittyp}\n")).map_err(err)?,
-    };
-    for (name, v) in [
-        ("nominal_load", nominal_load),
-        ("nominal_pressure", nominal_pressure),
-        ("unloaded_radius", unloaded_radius),
-    ] {
-        if let Some(x) = v {
-            if !(x.is_finite() && x > 0.0) {
-                return Err(err(format!("{name} must be positive, got {x}")));
-            }
-        }
-    }
-    if holdout.is_some_and(|k| k < 2) {
-        return Err(err("holdout K needs K >= 2 (every K-th sweep is held out)"));
-    }
-    let o = kingpin_fit::staged::StagedOptions {
-        stages,
-        unloaded_radius,
-        template_given,
-        nominal_load,
-        nominal_pressure,
-        holdout,
-        seed,
-        starts: starts.unwrap_or(kingpin_fit::mf::DEFAULT_STARTS),
-    };
-    let (tire, report) = py.allow_threads(|| -> Result<(Tire, String), String> {
-        let mut runs = Vec::new();
-        for p in &paths {
-            let run = kingpin_data::io::read(p, None, None).map_err(|e| e.to_string())?;
-            let mut seg = kingpin_data::segment::segment(&run, &kingpin_data::segment::SegmentOptions::default());
-            if include_warmup {
-                seg.include_warmups();
-            }
-            runs.push((p.display().to_string(), run, seg));
-        }
-        let named: Vec<_> = runs.iter().map(|(n, r, s)| (n.clone(), r, s)).collect();
-        let mut warnings = Vec::new();
-        let mut on = |e: kingpin_fit::staged::Event| {
-            if let kingpin_fit::staged::Event::Warning(w) = e {
-                warnings.push(w);
-            }
-        };
-        let fit = kingpin_fit::staged::fit_runs(&named, &template, &o, &mut on).map_err(|e| e.to_string())?;
-        let check = kingpin_mf::check::check(&fit.model);
-        let report = serde_json::json!({
-            "usable": check.usable(),
-            "warnings": warnings,
-            "stages": fit.families.iter().flat_map(|f| { let file = runs[f.run].0.clone(); f.fit.stages.iter().map(move |s| serde_json::json!({"file": file, "family": f.name, "report": s})) }).collect::<Vec<_>>(),
-            "conditions": fit.families.iter().map(|f| serde_json::json!({"file": runs[f.run].0, "family": f.name, "conditions": f.fit.conditions, "holdout_conditions": f.fit.holdout_conditions})).collect::<Vec<_>>(),
-        });
-        Ok((Tire { mf: fit.model }, report.to_string()))
-    })
-    .map_err(err)?;
+#[pyo3(signature = (paths, job="{}", template=None))]
+fn fit_files(py: Python<'_>, paths: Vec<PathBuf>, job: &str, template: Option<Tire>) -> PyResult<(Tire, String)> {
+    let job: kingpin::fit::FitJob = serde_json::from_str(job).map_err(|e| err(format!("fit options: {e}")))?;
+    let (tire, report) = py
+        .allow_threads(|| -> kingpin::Result<(Tire, String)> {
+            kingpin::fit::validate(&job)?;
+            let given = template.is_some();
+            let template = match template {
+                Some(t) => t.mf,
+                None => kingpin::fit::template(&job)?,
+            };
+            let data = kingpin::data::DataOptions::default();
+            let runs = kingpin::fit::read_runs(&paths, &data, job.include_warmup, &mut |_| {})?;
+            let fit = kingpin::fit::fit_runs(runs, template, given, &job, &mut |_| {})?;
+            let report = fit.to_json(None).to_string();
+            Ok((Tire { mf: fit.model }, report))
+        })
+        .map_err(err)?;
     Ok((tire, report))
+}
+
+/// Options from a JSON object (absent fields take their defaults), naming the command on error.
+fn options<T: serde::de::DeserializeOwned>(what: &str, json: &str) -> PyResult<T> {
+    serde_json::from_str(json).map_err(|e| err(format!("{what} options: {e}")))
+}
+
+/// `kingpin steer VEHICLE --json` (the analyses, and with `loads` the torque chain), as JSON
+/// text; `options` is a JSON object of `kingpin::steer::SteerOptions`'s fields.
+#[pyfunction]
+#[pyo3(signature = (vehicle, options="{}"))]
+fn steer(py: Python<'_>, vehicle: PathBuf, options: &str) -> PyResult<String> {
+    let o: kingpin::steer::SteerOptions = self::options("steer", options)?;
+    py.allow_threads(|| -> kingpin::Result<String> {
+        let s = kingpin::steer::Steering::run(&vehicle, &o)?;
+        Ok(s.to_json()?.to_string())
+    })
+    .map_err(err)
+}
+
+/// `kingpin eps VEHICLE --json`, as JSON text; `options` is a JSON object of
+/// `kingpin::eps::EpsOptions`'s fields.
+#[pyfunction]
+#[pyo3(signature = (vehicle, options="{}"))]
+fn eps(py: Python<'_>, vehicle: PathBuf, options: &str) -> PyResult<String> {
+    let o: kingpin::eps::EpsOptions = self::options("eps", options)?;
+    py.allow_threads(|| -> kingpin::Result<String> { Ok(kingpin::eps::EpsRun::run(&vehicle, &o)?.to_json().to_string()) })
+        .map_err(err)
+}
+
+/// `kingpin doe STUDY --json`, as JSON text.
+#[pyfunction]
+fn doe(py: Python<'_>, study: PathBuf) -> PyResult<String> {
+    py.allow_threads(|| -> kingpin::Result<String> {
+        let e = kingpin::doe::evaluate(&study, None, &|_, _| {})?;
+        Ok(e.to_json()?.to_string())
+    })
+    .map_err(err)
+}
+
+/// `kingpin rig TYRE --json` (for `test = "protocol"` the run is written to `output`), as JSON
+/// text; `options` is a JSON object of `kingpin::rig::RigOptions`'s fields.
+#[pyfunction]
+#[pyo3(signature = (tyre, options, output=None))]
+fn rig(py: Python<'_>, tyre: PathBuf, options: &str, output: Option<PathBuf>) -> PyResult<String> {
+    let o: kingpin::rig::RigOptions = self::options("rig", options)?;
+    py.allow_threads(|| -> kingpin::Result<String> {
+        if o.test == kingpin::rig::RigTest::Protocol && output.is_none() {
+            return Err(kingpin::Error::invalid("test = \"protocol\" writes a data file: give output"));
+        }
+        let mut r = kingpin::rig::RigRun::run(&tyre, &o)?;
+        if let (Some((run, _)), Some(out)) = (&r.run, &output) {
+            kingpin_data::io::write(run, out, None)?;
+            r.protocol_written(out);
+        }
+        Ok(r.json.to_string())
+    })
+    .map_err(err)
+}
+
+/// `kingpin study STUDY --json`: the whole chain, the report written into `report` (default:
+/// a `report` folder beside the study), as JSON text.
+#[pyfunction]
+#[pyo3(signature = (study, report=None))]
+fn study(py: Python<'_>, study: PathBuf, report: Option<PathBuf>) -> PyResult<String> {
+    py.allow_threads(|| -> kingpin::Result<String> {
+        let out_dir = report.unwrap_or_else(|| study.parent().unwrap_or(std::path::Path::new(".")).join("report"));
+        let s = kingpin::study::Study::run(&study, &out_dir, &mut |_| {})?;
+        let page = s.report().write(&out_dir)?;
+        Ok(s.to_json(&page).to_string())
+    })
+    .map_err(err)
 }
 
 /// For the benchmark script: seconds the Rust batch API (`MagicFormula::evaluate_batch`, all
@@ -376,6 +398,11 @@ fn _kingpin(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Tire>()?;
     m.add_function(wrap_pyfunction!(read_run, m)?)?;
     m.add_function(wrap_pyfunction!(fit_files, m)?)?;
+    m.add_function(wrap_pyfunction!(steer, m)?)?;
+    m.add_function(wrap_pyfunction!(eps, m)?)?;
+    m.add_function(wrap_pyfunction!(doe, m)?)?;
+    m.add_function(wrap_pyfunction!(rig, m)?)?;
+    m.add_function(wrap_pyfunction!(study, m)?)?;
     m.add_function(wrap_pyfunction!(output_names, m)?)?;
     m.add_function(wrap_pyfunction!(bench_batch, m)?)?;
     m.add("KingpinError", m.py().get_type::<KingpinError>())?;

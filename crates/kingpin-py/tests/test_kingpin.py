@@ -197,3 +197,66 @@ def test_characteristics_match_analyze():
         for k in ("fy_peak", "alpha_fy_peak", "cornering_stiffness", "mu_y", "mz_peak", "camber_stiffness", "energy_to_peak"):
             assert m[k] == pytest.approx(l[k], rel=1e-12), k
     assert c["load_sensitivity_y"] == a["tyres"][0]["load_sensitivity_y"]
+
+
+def same(a, b, path="$"):
+    """The Python result equals the CLI's JSON (arrays where the JSON has lists of numbers)."""
+    if isinstance(a, np.ndarray):
+        np.testing.assert_allclose(a, np.asarray(b, dtype=np.float64), rtol=1e-12, atol=0, err_msg=path)
+    elif isinstance(a, dict):
+        assert a.keys() == b.keys(), path
+        for k in a:
+            same(a[k], b[k], f"{path}.{k}")
+    elif isinstance(a, list):
+        assert len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            same(x, y, f"{path}[{i}]")
+    elif isinstance(a, float) and isinstance(b, (int, float)):
+        assert a == pytest.approx(b, rel=1e-12, abs=0), path
+    else:
+        assert a == b, path
+
+
+VEHICLE = ROOT / "examples/vehicles/passenger.toml"
+
+
+def test_steer_matches_the_cli():
+    mine = kingpin.steer(VEHICLE, loads=True, speed_kph=40.0)
+    theirs = json.loads(cli("steer", VEHICLE, "--loads", "--speed-kph", "40", "--json").stdout)
+    same(mine, theirs)
+    assert isinstance(mine["bump"], np.ndarray) and mine["bump"].ndim == 2
+    with pytest.raises(kingpin.KingpinError, match="ay_g|unknown field"):
+        kingpin.steer(VEHICLE, ay=1.0)
+
+
+def test_eps_matches_the_cli_and_gives_columns():
+    mine = kingpin.eps(VEHICLE, speeds_kph=[30.0], steer_max_deg=30.0, model="tyre")
+    theirs = json.loads(cli("eps", VEHICLE, "--speeds-kph", "30", "--steer-max-deg", "30", "--model", "tyre", "--json").stdout)
+    same(mine, theirs)
+    cols = kingpin.columns(mine["map"])
+    assert cols["wheel_torque"].shape == (13,)
+    np.testing.assert_array_equal(cols["rack_parts_0"], [p["rack_parts"][0] for p in theirs["map"]])
+    with pytest.raises(kingpin.KingpinError, match="--friction"):
+        kingpin.eps(VEHICLE, friction=-1.0)
+
+
+def test_doe_matches_the_cli():
+    f = ROOT / "examples/doe/fsae_camber_pressure.toml"
+    same(kingpin.doe(f), json.loads(cli("doe", f, "--json").stdout))
+
+
+def test_rig_matches_the_cli(tmp_path):
+    truck = ROOT / "examples/truck_315_80R22.5.toml"
+    for test in ("footprint", "stiffness"):
+        same(kingpin.rig(truck, test), json.loads(cli("rig", truck, "--test", test, "--json").stdout))
+    with pytest.raises(kingpin.KingpinError, match="output"):
+        kingpin.rig(truck, "protocol")
+
+
+def test_study_matches_the_cli(tmp_path):
+    f = ROOT / "examples/fsae/study.toml"
+    mine = kingpin.study(f, report=tmp_path / "py")
+    theirs = json.loads(cli("study", f, "--report", tmp_path / "cli", "--json").stdout)
+    assert mine["report"].endswith("index.html") and pathlib.Path(mine["report"]).exists()
+    mine.pop("report"), theirs.pop("report")
+    same(mine, theirs)

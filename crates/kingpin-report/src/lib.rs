@@ -2,8 +2,9 @@
 //!
 //! Plots and reports. [`chart`] draws line charts as SVG (our own writer: axes with nice ticks,
 //! unit labels, legends, gaps at NaN); [`html`] assembles self-contained HTML pages (charts
-//! inlined, the bundled font embedded, no script or network); [`tyre`] turns tyre
-//! characteristics ([`kingpin_tire::characteristics`]) into report sections and ranks tyres.
+//! inlined, the bundled font embedded, no script or network). What each job's report shows (the
+//! tyre, fit, DOE, steering, EPS, rig and study reports) is built in the `kingpin` crate's
+//! `report` module; this crate only draws.
 //!
 //! ## What it is for, and not for
 //! For reports a person reads on a laptop and numbers a script reads beside them (every chart's
@@ -17,7 +18,6 @@
 pub mod chart;
 pub mod html;
 mod png;
-pub mod tyre;
 
 pub use chart::{Chart, Series};
 pub use html::{Report, ReportError, Section, Table};

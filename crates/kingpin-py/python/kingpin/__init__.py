@@ -1,4 +1,6 @@
-"""Kingpin from Python: Magic Formula tyres, test data, fitting and tyre characteristics.
+"""Kingpin from Python: the whole chain, from Magic Formula tyres, test data, fitting and tyre
+characteristics to the DOE set-up, steering geometry and loads, the EPS torque, the virtual rig
+and the study.
 
 Everything is SI and ISO-W (angles in radians), as inside Kingpin and MFeval. The heavy work runs
 in Rust (the same library code as the ``kingpin`` command), with the GIL released.
@@ -22,7 +24,10 @@ import numpy as np
 from . import _kingpin
 from ._kingpin import KingpinError
 
-__all__ = ["Tire", "Data", "KingpinError", "OUTPUTS", "read", "fit", "characteristics"]
+__all__ = [
+    "Tire", "Data", "KingpinError", "OUTPUTS", "read", "fit", "characteristics",
+    "steer", "eps", "doe", "rig", "study", "columns",
+]
 
 #: The 30 output names of :meth:`Tire.eval`, in MFeval's order (the CLI's columns).
 OUTPUTS: Tuple[str, ...] = tuple(_kingpin.output_names())
@@ -188,11 +193,9 @@ def fit(
     """
     items = data if isinstance(data, (list, tuple)) else [data]
     paths = [d.path if isinstance(d, Data) else os.fspath(d) for d in items]
-    tire, report = _kingpin.fit_files(
-        paths,
+    job = _options(
         model=model,
         stages=list(stages or []),
-        template=None if template is None else template._t,
         unloaded_radius=unloaded_radius,
         nominal_load=nominal_load,
         nominal_pressure=nominal_pressure,
@@ -201,6 +204,7 @@ def fit(
         starts=starts,
         include_warmup=include_warmup,
     )
+    tire, report = _kingpin.fit_files(paths, job, None if template is None else template._t)
     return Tire(tire), json.loads(report)
 
 
@@ -231,3 +235,78 @@ def characteristics(
         points=points,
     )
     return json.loads(text)
+
+
+def _options(**kwargs: Any) -> str:
+    """The options as the JSON object the library reads (None: the default)."""
+    return json.dumps({k: v for k, v in kwargs.items() if v is not None})
+
+
+def _arrays(x: Any) -> Any:
+    """JSON values with every list of numbers (or of such lists) as a float64 array, and every
+    list of objects with numeric fields also as columns under the same key + "_columns"."""
+    if isinstance(x, dict):
+        return {k: _arrays(v) for k, v in x.items()}
+    if isinstance(x, list):
+        if x and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in x):
+            return np.asarray(x, dtype=np.float64)
+        if x and all(isinstance(v, list) and v and all(isinstance(e, (int, float)) and not isinstance(e, bool) for e in v) for v in x):
+            try:
+                return np.asarray(x, dtype=np.float64)
+            except ValueError:
+                pass
+        return [_arrays(v) for v in x]
+    return x
+
+
+def columns(rows: Sequence[Dict[str, Any]]) -> Dict[str, np.ndarray]:
+    """A list of records (e.g. ``eps(...)["map"]``) as one float64 array per numeric field; a
+    field holding a pair or triple (left/right, by source) gives one array per element, named
+    ``field_0``, ``field_1``, ..."""
+    out: Dict[str, List[float]] = {}
+    for r in rows:
+        for k, v in r.items():
+            if isinstance(v, (int, float)) and not isinstance(v, bool):
+                out.setdefault(k, []).append(float(v))
+            elif isinstance(v, (list, tuple, np.ndarray)) and len(v) and all(isinstance(e, (int, float, np.floating)) for e in v):
+                for i, e in enumerate(v):
+                    out.setdefault(f"{k}_{i}", []).append(float(e))
+    return {k: np.asarray(v, dtype=np.float64) for k, v in out.items() if len(v) == len(rows)}
+
+
+def steer(vehicle: PathLike, **options: Any) -> Dict[str, Any]:
+    """The analyses of ``kingpin steer VEHICLE --json``: static kingpin geometry, bump and roll
+    steer, Ackermann, load transfer, peak lateral acceleration, the toe the tyres ask for; with
+    ``loads=True`` the torque chain and parking. ``options`` are the CLI's flags with
+    underscores (``transfer="milliken"``, ``ay_g=1.2``, ``optimise="steering-arm"``,
+    ``speed_kph=40``, ...). Lists of numbers come back as float64 arrays."""
+    return _arrays(json.loads(_kingpin.steer(os.fspath(vehicle), _options(**options))))
+
+
+def eps(vehicle: PathLike, **options: Any) -> Dict[str, Any]:
+    """The EPS resistant torque of ``kingpin eps VEHICLE --json`` by source, with the boost
+    curve, the motor and parking. ``options`` as the CLI's flags (``speeds_kph=[10, 50]``,
+    ``steer_max_deg=90``, ``model="tyre"``, ...). :func:`columns` turns ``["map"]`` into
+    arrays."""
+    return _arrays(json.loads(_kingpin.eps(os.fspath(vehicle), _options(**options))))
+
+
+def doe(study: PathLike) -> Dict[str, Any]:
+    """``kingpin doe STUDY --json``: the runs, a quadratic response surface per response and the
+    objective's optimum."""
+    return _arrays(json.loads(_kingpin.doe(os.fspath(study))))
+
+
+def rig(tyre: PathLike, test: str, output: Optional[PathLike] = None, **options: Any) -> Dict[str, Any]:
+    """``kingpin rig TYRE --test TEST --json`` on a physical tyre: footprint, stiffness,
+    cornering, modal, or protocol (a virtual run written to ``output``). ``options``:
+    ``loads_kn``, ``pressures_kpa``, ``speeds_kph``."""
+    out = None if output is None else os.fspath(output)
+    return _arrays(json.loads(_kingpin.rig(os.fspath(tyre), _options(test=test, **options), out)))
+
+
+def study(path: PathLike, report: Optional[PathLike] = None) -> Dict[str, Any]:
+    """``kingpin study STUDY --json``: fit, compare and choose, DOE, steering, loads, EPS; the
+    report is written into ``report`` (default: a ``report`` folder beside the study)."""
+    rep = None if report is None else os.fspath(report)
+    return _arrays(json.loads(_kingpin.study(os.fspath(path), rep)))

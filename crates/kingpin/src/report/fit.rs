@@ -1,9 +1,10 @@
-//! `kingpin fit --report DIR`: the fitted model against the data per segment, residuals, the
+//! The fit report (`kingpin fit --report DIR`): the fitted model against the data per segment, residuals, the
 //! stage and condition tables.
 
 use kingpin_data::segment::{Segmentation, Swept};
 use kingpin_data::Run;
 use kingpin_fit::mf::{pure_samples, ConditionQuality, StageReport};
+use kingpin_fit::staged::FamilyFit;
 use kingpin_mf::{MagicFormula, MfOptions, PureForce};
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
@@ -19,15 +20,6 @@ fn deg0(r: f64) -> f64 {
     } else {
         d
     }
-}
-
-/// One fitted family: which quantity, its name, the run it was fitted on, its conditions.
-pub struct Family {
-    pub which: PureForce,
-    pub name: &'static str,
-    pub run: usize,
-    pub conditions: Vec<ConditionQuality>,
-    pub holdout_conditions: Vec<ConditionQuality>,
 }
 
 fn quantity(which: PureForce) -> (&'static str, &'static str) {
@@ -51,10 +43,10 @@ fn swept(which: PureForce) -> Swept {
 }
 
 /// The report of a fit: `model` is the final model, `runs` the data, `families` what was fitted.
-pub fn report(
+pub fn fit_report(
     model: &MagicFormula,
-    runs: &[(PathBuf, Run, Segmentation)],
-    families: &[Family],
+    runs: &[(PathBuf, &Run, &Segmentation)],
+    families: &[FamilyFit],
     stages: &[(String, StageReport)],
     output: &std::path::Path,
 ) -> Report {
@@ -215,8 +207,8 @@ pub fn report(
                 })
                 .collect()
         };
-        let mut rows = cond_rows(&fam.conditions, "fit");
-        rows.extend(cond_rows(&fam.holdout_conditions, "held out"));
+        let mut rows = cond_rows(&fam.fit.conditions, "fit");
+        rows.extend(cond_rows(&fam.fit.holdout_conditions, "held out"));
         let coefficients = stages
             .iter()
             .rev()

@@ -2,8 +2,9 @@
 //! (seed 001's tyre selection): the same axes for every tyre, a table of key numbers with the
 //! differences to the first tyre in percent.
 
-use crate::chart::{Chart, Series};
-use crate::html::{fmt_num, Section, Table};
+use kingpin_report::html::fmt_num;
+use kingpin_report::{Chart, Series};
+use kingpin_report::{Section, Table};
 use kingpin_tire::characteristics::{Characteristics, LoadSummary};
 use serde::Serialize;
 

@@ -1,0 +1,408 @@
+//! `analyze` and `compare`: the characteristics of tyres on the same sweeps (peaks,
+//! stiffnesses, sensitivities, trail), the differences to the first, the ranking by weighted
+//! criteria, and their JSON, text and reports.
+
+use crate::error::{bail, Context, Result};
+use crate::report::tyre::{at_load, rank, ranking_section, sections, Criterion, Ranked};
+use crate::tyre::{Curve, FromData};
+use kingpin_report::Report;
+use kingpin_tire::characteristics::{characteristics, Characteristics, Spec};
+use kingpin_tire::TireModel;
+use serde_json::{json, Value};
+use std::path::PathBuf;
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// Picks one number out of a load summary.
+type Pick = fn(&kingpin_tire::characteristics::LoadSummary) -> f64;
+
+/// The sweeps of `analyze` and `compare`.
+#[derive(Clone, Debug, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+pub struct SweepOptions {
+    /// Loads [N], comma-separated (default: 0.25 to 1.5 x the first tyre's nominal load, six).
+    #[cfg_attr(feature = "clap", arg(long, value_delimiter = ','))]
+    pub loads: Vec<f64>,
+    /// Inflation pressure [kPa] (default: each tyre's own).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub pressure_kpa: Option<f64>,
+    /// Inclination [deg].
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = SweepOptions::default().inclination_deg, allow_negative_numbers = true))]
+    pub inclination_deg: f64,
+    /// Speed [km/h] (default: the first tyre's nominal speed).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub speed_kph: Option<f64>,
+    /// Largest slip angle of the lateral sweeps [deg].
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = SweepOptions::default().alpha_max_deg))]
+    pub alpha_max_deg: f64,
+    /// Largest slip ratio of the longitudinal sweeps [-].
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = SweepOptions::default().kappa_max))]
+    pub kappa_max: f64,
+    /// For test-data inputs: the per-sweep curve the tyre is made of (magic: the basic Magic
+    /// Formula curve of each sweep; poly: seed 001's polynomial of --order).
+    #[cfg_attr(feature = "clap", arg(long, value_enum, default_value_t = SweepOptions::default().curve))]
+    pub curve: Curve,
+    /// Polynomial order with --curve poly.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = SweepOptions::default().order))]
+    pub order: usize,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        SweepOptions {
+            loads: Vec::new(),
+            pressure_kpa: None,
+            inclination_deg: 0.0,
+            speed_kph: None,
+            alpha_max_deg: 15.0,
+            kappa_max: 0.3,
+            curve: Curve::Magic,
+            order: 7,
+        }
+    }
+}
+
+/// The sweep specification the options ask for, around the first tyre's defaults.
+pub fn spec(a: &SweepOptions, first: &dyn TireModel) -> Result<Spec> {
+    let mut s = Spec::for_model(first);
+    if !a.loads.is_empty() {
+        if let Some(bad) = a.loads.iter().find(|l| !(l.is_finite() && **l > 0.0)) {
+            bail!("--loads must be positive loads in N, got {bad}");
+        }
+        s.loads.clone_from(&a.loads);
+    }
+    if let Some(p) = a.pressure_kpa {
+        if !(p.is_finite() && p > 0.0) {
+            bail!("--pressure-kpa must be a positive pressure, got {p}");
+        }
+        s.pressure = p * 1e3;
+    }
+    if !a.inclination_deg.is_finite() || a.inclination_deg.abs() > 30.0 {
+        bail!("--inclination-deg must be within +-30 deg, got {}", a.inclination_deg);
+    }
+    s.inclination = a.inclination_deg / DEG;
+    if let Some(v) = a.speed_kph {
+        if !(v.is_finite() && v > 0.0) {
+            bail!("--speed-kph must be a positive speed, got {v}");
+        }
+        s.speed = v / 3.6;
+    }
+    if !(a.alpha_max_deg > 0.5 && a.alpha_max_deg <= 80.0) {
+        bail!("--alpha-max-deg must be in (0.5, 80], got {}", a.alpha_max_deg);
+    }
+    s.alpha_max = a.alpha_max_deg / DEG;
+    if !(a.kappa_max > 0.005 && a.kappa_max <= 1.0) {
+        bail!("--kappa-max must be in (0.005, 1], got {}", a.kappa_max);
+    }
+    s.kappa_max = a.kappa_max;
+    Ok(s)
+}
+
+/// The characteristics of the tyres in `files` on the same sweeps, with the sweep
+/// specification and the first tyre's nominal load.
+pub fn compute(files: &[PathBuf], a: &SweepOptions) -> Result<(Spec, Vec<Characteristics>, f64)> {
+    let from = FromData {
+        curve: a.curve,
+        order: a.order,
+        pressure: a.pressure_kpa.map(|p| p * 1e3),
+        inclination: a.inclination_deg / DEG,
+    };
+    let models: Vec<crate::tyre::Loaded> = files.iter().map(|f| crate::tyre::load(f, &from)).collect::<Result<_>>()?;
+    let mut s = spec(a, models[0].model.as_ref())?;
+    if a.loads.is_empty() {
+        // a tyre of test data first: its measured loads
+        if let Some(l) = &models[0].measured_loads {
+            s.loads.clone_from(l);
+        }
+    }
+    let chars = models
+        .iter()
+        .zip(files)
+        .map(|(m, f)| characteristics(m.model.as_ref(), &s).with_context(|| format!("{}: characteristics", f.display())))
+        .collect::<Result<Vec<_>>>()?;
+    Ok((s, chars, models[0].model.nominal_load()))
+}
+
+/// The table `kingpin analyze` prints for one tyre.
+pub fn table_text(c: &Characteristics) -> String {
+    let mut out = String::new();
+    outln!(out, "{}", c.name);
+    outln!(
+        out,
+        "  {:>8} {:>9} {:>7} {:>6} {:>9} {:>8} {:>8} {:>8} {:>7} {:>7} {:>9} {:>6}",
+        "Fz N",
+        "Fy pk N",
+        "a pk °",
+        "mu_y",
+        "Ca N/°",
+        "Ca/Fz",
+        "Cg N/°",
+        "Mz pk Nm",
+        "aMz °",
+        "t0 mm",
+        "Fx pk N",
+        "mu_x"
+    );
+    for l in &c.loads {
+        outln!(
+            out,
+            "  {:>8.0} {:>9.1} {:>7.2} {:>6.3} {:>9.1} {:>8.4} {:>8.2} {:>8.2} {:>7.2} {:>7.2} {:>9.1} {:>6.3}{}",
+            l.load,
+            l.fy_peak,
+            l.alpha_fy_peak * DEG,
+            l.mu_y,
+            l.cornering_stiffness / DEG,
+            l.cornering_coefficient / DEG,
+            l.camber_stiffness / DEG,
+            l.mz_peak,
+            l.alpha_mz_peak * DEG,
+            l.trail_zero * 1e3,
+            l.fx_peak,
+            l.mu_x,
+            if l.fy_peak_inside { "" } else { "  (Fy still rising at alpha max)" }
+        );
+    }
+    outln!(
+        out,
+        "  load sensitivity d(mu_y)/dFz = {:.4} 1/kN (R^2 {:.4}); energy to peak at the middle load {:.1} N deg",
+        c.load_sensitivity_y.slope * 1e3,
+        c.load_sensitivity_y.r2,
+        c.loads.get(c.loads.len() / 2).map_or(f64::NAN, |l| l.energy_to_peak * DEG)
+    );
+    out
+}
+
+/// The characteristics without the dense curves (key numbers, load sensitivity, conditions).
+pub fn summary_json(c: &Characteristics) -> serde_json::Value {
+    json!({
+        "name": c.name,
+        "loads": c.loads,
+        "load_sensitivity_y": c.load_sensitivity_y,
+        "load_sensitivity_x": c.load_sensitivity_x,
+    })
+}
+
+/// The report's inputs table.
+pub fn inputs(files: &[PathBuf], s: &Spec) -> Vec<(String, String)> {
+    let mut v: Vec<(String, String)> = files
+        .iter()
+        .enumerate()
+        .map(|(i, f)| (format!("tyre {}", i + 1), f.display().to_string()))
+        .collect();
+    v.push((
+        "loads [N]".into(),
+        s.loads.iter().map(|l| format!("{l:.0}")).collect::<Vec<_>>().join(", "),
+    ));
+    v.push((
+        "pressure".into(),
+        if s.pressure > 0.0 {
+            format!("{:.1} kPa", s.pressure / 1e3)
+        } else {
+            "each tyre's own".into()
+        },
+    ));
+    v.push(("inclination".into(), format!("{:.2} deg", s.inclination * DEG)));
+    v.push(("speed".into(), format!("{:.1} km/h", s.speed * 3.6)));
+    v.push((
+        "sweeps".into(),
+        format!(
+            "alpha to {:.1} deg, kappa to {:.2}, {} points a side",
+            s.alpha_max * DEG,
+            s.kappa_max,
+            s.points
+        ),
+    ));
+    v
+}
+
+/// The ranking weights from NAME=WEIGHT texts (criteria not named keep their default).
+pub fn weights(specs: &[String]) -> Result<Vec<(Criterion, f64)>> {
+    let mut w: Vec<(Criterion, f64)> = Criterion::ALL.iter().map(|c| (*c, c.default_weight())).collect();
+    for s in specs {
+        let (k, v) = s.split_once('=').with_context(|| format!("--weights: '{s}' is not NAME=WEIGHT"))?;
+        let c = Criterion::from_key(k.trim()).with_context(|| {
+            format!(
+                "--weights: unknown criterion '{k}' (known: {})",
+                Criterion::ALL.iter().map(|c| c.key()).collect::<Vec<_>>().join(", ")
+            )
+        })?;
+        let x: f64 = v
+            .trim()
+            .parse()
+            .ok()
+            .filter(|x: &f64| x.is_finite())
+            .with_context(|| format!("--weights: '{v}' is not a number"))?;
+        if let Some(e) = w.iter_mut().find(|(k, _)| *k == c) {
+            e.1 = x;
+        }
+    }
+    if w.iter().all(|(_, x)| *x == 0.0) {
+        bail!("--weights: every weight is zero");
+    }
+    Ok(w)
+}
+
+/// `kingpin analyze`: the characteristics of each tyre.
+pub struct Analysis {
+    /// The files.
+    pub files: Vec<PathBuf>,
+    /// The sweeps.
+    pub spec: Spec,
+    /// Each tyre's characteristics.
+    pub tyres: Vec<Characteristics>,
+}
+
+impl Analysis {
+    /// Compute (see [`compute`]).
+    pub fn run(files: &[PathBuf], sweep: &SweepOptions) -> Result<Analysis> {
+        let (spec, tyres, _) = compute(files, sweep)?;
+        Ok(Analysis {
+            files: files.to_vec(),
+            spec,
+            tyres,
+        })
+    }
+
+    /// `kingpin analyze --json`.
+    pub fn to_json(&self) -> Value {
+        json!({
+            "spec": self.spec,
+            "tyres": self.tyres.iter().map(summary_json).collect::<Vec<_>>(),
+        })
+    }
+
+    /// The tables `kingpin analyze` prints.
+    pub fn text(&self) -> String {
+        self.tyres.iter().map(table_text).collect()
+    }
+
+    /// The HTML report.
+    pub fn report(&self) -> Report {
+        let chars = &self.tyres;
+        Report {
+            title: if chars.len() == 1 {
+                format!("Tyre characteristics: {}", chars[0].name)
+            } else {
+                format!("Tyre characteristics: {} tyres", chars.len())
+            },
+            subtitle: "Seed 001's reading of a tyre: grip, stiffness, load and camber sensitivity, aligning moment, trail".into(),
+            inputs: inputs(&self.files, &self.spec),
+            sections: sections(chars),
+        }
+    }
+}
+
+/// `kingpin compare`: characteristics, differences to the first tyre, ranking.
+pub struct Comparison {
+    /// The tyres' characteristics.
+    pub analysis: Analysis,
+    /// The reference load of the ranking and the differences \[N\].
+    pub load: f64,
+    /// The ranking weights.
+    pub weights: Vec<(Criterion, f64)>,
+    /// The tyres, best first.
+    pub ranked: Vec<Ranked>,
+}
+
+impl Comparison {
+    /// Compare `files` at `load` (default: the first tyre's nominal load) by `weights`.
+    pub fn run(files: &[PathBuf], sweep: &SweepOptions, weights: Vec<(Criterion, f64)>, load: Option<f64>) -> Result<Comparison> {
+        let (spec, tyres, nominal) = compute(files, sweep)?;
+        let load = match load {
+            Some(l) if l.is_finite() && l > 0.0 => l,
+            Some(l) => bail!("--load must be a positive load in N, got {l}"),
+            None => nominal,
+        };
+        let ranked = rank(&tyres, load, &weights);
+        Ok(Comparison {
+            analysis: Analysis {
+                files: files.to_vec(),
+                spec,
+                tyres,
+            },
+            load,
+            weights,
+            ranked,
+        })
+    }
+
+    /// `kingpin compare --json`.
+    pub fn to_json(&self) -> Value {
+        let w = &self.weights;
+        json!({
+            "spec": self.analysis.spec,
+            "reference_load_n": self.load,
+            "weights": w.iter().map(|(c, x)| (c.key(), *x)).collect::<std::collections::BTreeMap<_, _>>(),
+            "tyres": self.analysis.tyres.iter().map(summary_json).collect::<Vec<_>>(),
+            "ranking": self.ranked.iter().map(|r| json!({
+                "index": r.index,
+                "name": r.name,
+                "score": r.score,
+                "values": r.values.iter().map(|(c, v)| (c.key(), *v)).collect::<std::collections::BTreeMap<_, _>>(),
+            })).collect::<Vec<_>>(),
+        })
+    }
+
+    /// The tables `kingpin compare` prints.
+    pub fn text(&self) -> Result<String> {
+        let mut out = String::new();
+        let chars = &self.analysis.tyres;
+        let (load, w, ranked) = (self.load, &self.weights, &self.ranked);
+        let at: Vec<_> = chars.iter().map(|c| at_load(c, load)).collect();
+        let Some(b) = at[0] else {
+            bail!("no load to compare at");
+        };
+        outln!(out, "at Fz = {:.0} N (differences to {}):", b.load, chars[0].name);
+        let rows: [(&str, Pick); 7] = [
+            ("peak Fy [N]", |l| l.fy_peak),
+            ("mu_y [-]", |l| l.mu_y),
+            ("alpha at peak [deg]", |l| l.alpha_fy_peak * DEG),
+            ("C_alpha [N/deg]", |l| l.cornering_stiffness / DEG),
+            ("camber stiffness [N/deg]", |l| l.camber_stiffness / DEG),
+            ("Mz peak [N m]", |l| l.mz_peak),
+            ("energy to peak [N deg]", |l| l.energy_to_peak * DEG),
+        ];
+        for (name, f) in rows {
+            let base = f(b);
+            let cells: Vec<String> = at
+                .iter()
+                .enumerate()
+                .map(|(i, l)| {
+                    let v = l.map_or(f64::NAN, f);
+                    if i == 0 || base == 0.0 {
+                        format!("{v:>10.3}")
+                    } else {
+                        format!("{v:>10.3} ({:+.1} %)", 100.0 * (v - base) / base.abs())
+                    }
+                })
+                .collect();
+            outln!(out, "  {name:<26}{}", cells.join("  "));
+        }
+        outln!(
+            out,
+            "ranking (weights {}):",
+            w.iter().map(|(c, x)| format!("{}={x}", c.key())).collect::<Vec<_>>().join(", ")
+        );
+        for (i, r) in ranked.iter().enumerate() {
+            outln!(out, "  {}. {}  score {:.3}", i + 1, r.name, r.score);
+        }
+        Ok(out)
+    }
+
+    /// The HTML report.
+    pub fn report(&self) -> Report {
+        let chars = &self.analysis.tyres;
+        let mut secs = vec![ranking_section(&self.ranked, self.load, &self.weights)];
+        secs.extend(sections(chars));
+        Report {
+            title: format!(
+                "Tyre comparison: {}",
+                chars.iter().map(|c| c.name.clone()).collect::<Vec<_>>().join(" vs ")
+            ),
+            subtitle: "The same characteristics on the same axes; differences to the first tyre; ranking by weighted criteria".into(),
+            inputs: inputs(&self.analysis.files, &self.analysis.spec),
+            sections: secs,
+        }
+    }
+}

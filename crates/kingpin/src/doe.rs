@@ -1,0 +1,639 @@
+//! `kingpin doe STUDY.toml`: camber, pressure and caster by design of experiments (seed 001,
+//! §2.5 and §2.6) on a tyre model.
+
+use crate::error::{bail, Context, Error, Result};
+use kingpin_fit::doe::{self, Design, Factor, Goal, Surface};
+use kingpin_report::html::fmt_num;
+use kingpin_report::{Chart, Report, Section, Series, Table};
+use kingpin_tire::characteristics::{responses, Responses, Setup};
+use kingpin_tire::{OperatingPoint, TireModel};
+use serde::Deserialize;
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Study {
+    tyre: PathBuf,
+    load_n: f64,
+    speed_kph: Option<f64>,
+    #[serde(default = "default_alpha_max")]
+    alpha_max_deg: f64,
+    /// Fixed values of the factors not varied.
+    #[serde(default)]
+    camber_deg: f64,
+    pressure_kpa: Option<f64>,
+    #[serde(default)]
+    caster_trail_mm: f64,
+    factor: Vec<FactorSpec>,
+    design: DesignSpec,
+    objective: Option<Objective>,
+}
+
+fn default_alpha_max() -> f64 {
+    15.0
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FactorSpec {
+    name: String,
+    #[serde(default)]
+    levels: Vec<f64>,
+    range: Option<[f64; 2]>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct DesignSpec {
+    kind: String,
+    points: Option<usize>,
+    seed: Option<u64>,
+    alpha: Option<f64>,
+    centre: Option<usize>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Objective {
+    response: String,
+    #[serde(default = "default_goal")]
+    goal: String,
+    target: Option<f64>,
+}
+
+fn default_goal() -> String {
+    "max".into()
+}
+
+/// The factors a study can vary, with their units.
+const FACTORS: [(&str, &str); 4] = [("camber", "deg"), ("pressure", "kPa"), ("caster", "deg"), ("caster_trail", "mm")];
+
+/// The responses, their units and how to read them (natural units as reported).
+const RESPONSES: [(&str, &str); 10] = [
+    ("peak_fy", "N"),
+    ("peak_fy_neg", "N"),
+    ("mu_y", "-"),
+    ("alpha_fy_peak", "deg"),
+    ("cornering_stiffness", "N/deg"),
+    ("mz_peak", "N m"),
+    ("alpha_mz_peak", "deg"),
+    ("steer_moment_peak", "N m"),
+    ("alpha_steer_peak", "deg"),
+    ("steer_peak_ratio", "-"),
+];
+
+fn response(r: &Responses, name: &str) -> f64 {
+    match name {
+        "peak_fy" => r.peak_fy,
+        "peak_fy_neg" => r.peak_fy_neg,
+        "mu_y" => r.mu_y,
+        "alpha_fy_peak" => r.alpha_fy_peak * DEG,
+        "cornering_stiffness" => r.cornering_stiffness / DEG,
+        "mz_peak" => r.mz_peak,
+        "alpha_mz_peak" => r.alpha_mz_peak * DEG,
+        "steer_moment_peak" => r.steer_moment_peak,
+        "alpha_steer_peak" => r.alpha_steer_peak * DEG,
+        _ => r.steer_peak_ratio,
+    }
+}
+
+struct Prepared {
+    model: Box<dyn TireModel>,
+    study: Study,
+    factors: Vec<Factor>,
+    design: Design,
+    goal: Goal,
+    objective: String,
+}
+
+fn prepare(path: &Path, tyre_override: Option<&Path>) -> Result<Prepared> {
+    let text = crate::error::read_text(path)?;
+    let study: Study = toml::from_str(&text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
+    let base = path.parent().unwrap_or(Path::new("."));
+    let tyre = crate::tyre::relative_to(base, &study.tyre);
+    let model = crate::tyre::load_model(tyre_override.unwrap_or(&tyre))?;
+    if !(study.load_n.is_finite() && study.load_n > 0.0) {
+        bail!("{}: load_n must be a positive load in N, got {}", path.display(), study.load_n);
+    }
+    if study.factor.is_empty() {
+        bail!("{}: no [[factor]]: name one of {}", path.display(), FACTORS.map(|f| f.0).join(", "));
+    }
+    let mut factors = Vec::new();
+    for f in &study.factor {
+        let Some((name, unit)) = FACTORS.iter().find(|(n, _)| *n == f.name) else {
+            bail!(
+                "{}: unknown factor '{}' (known: {})",
+                path.display(),
+                f.name,
+                FACTORS.map(|f| f.0).join(", ")
+            );
+        };
+        if factors.iter().any(|x: &Factor| x.name == *name) {
+            bail!("{}: factor '{name}' given twice", path.display());
+        }
+        if f.name == "caster" && study.factor.iter().any(|g| g.name == "caster_trail") {
+            bail!("{}: give caster or caster_trail, not both", path.display());
+        }
+        let (lo, hi) = match (f.range, f.levels.is_empty()) {
+            (Some([a, b]), _) => (a, b),
+            (None, false) => (
+                f.levels.iter().copied().fold(f64::INFINITY, f64::min),
+                f.levels.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            ),
+            (None, true) => bail!("{}: factor '{name}' needs levels = [...] or range = [low, high]", path.display()),
+        };
+        factors.push(Factor::new(name, unit, lo, hi, f.levels.clone()).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?);
+    }
+    let d = &study.design;
+    let design = match d.kind.as_str() {
+        "full-factorial" => Design::FullFactorial,
+        "latin-hypercube" => Design::LatinHypercube {
+            points: d.points.unwrap_or(10 * factors.len()),
+            seed: d.seed.unwrap_or(1),
+        },
+        "central-composite" => Design::CentralComposite {
+            alpha: d.alpha.unwrap_or(1.0),
+            centre: d.centre.unwrap_or(3),
+        },
+        k => bail!(
+            "{}: design kind '{k}' is not one of full-factorial, latin-hypercube, central-composite",
+            path.display()
+        ),
+    };
+    let (objective, goal) = match &study.objective {
+        None => ("peak_fy".to_string(), Goal::Max),
+        Some(o) => {
+            if !RESPONSES.iter().any(|(n, _)| *n == o.response) {
+                bail!(
+                    "{}: unknown response '{}' (known: {})",
+                    path.display(),
+                    o.response,
+                    RESPONSES.map(|r| r.0).join(", ")
+                );
+            }
+            let goal = match (o.goal.as_str(), o.target) {
+                ("max", _) => Goal::Max,
+                ("min", _) => Goal::Min,
+                ("target", Some(t)) if t.is_finite() => Goal::Target(t),
+                ("target", _) => bail!("{}: goal = \"target\" needs target = <value>", path.display()),
+                (g, _) => bail!("{}: goal '{g}' is not max, min or target", path.display()),
+            };
+            (o.response.clone(), goal)
+        }
+    };
+    Ok(Prepared {
+        model,
+        study,
+        factors,
+        design,
+        goal,
+        objective,
+    })
+}
+
+/// The set-up of a design point (factor values in natural units) on the study's fixed values.
+fn setup(p: &Prepared, v: &[f64]) -> Setup {
+    let s = &p.study;
+    let mut camber = s.camber_deg;
+    let mut pressure = s.pressure_kpa.map_or(0.0, |k| k * 1e3);
+    let mut trail = s.caster_trail_mm * 1e-3;
+    let mut caster = None;
+    for (f, x) in p.factors.iter().zip(v) {
+        match f.name.as_str() {
+            "camber" => camber = *x,
+            "pressure" => pressure = x * 1e3,
+            "caster" => caster = Some(*x),
+            _ => trail = x * 1e-3,
+        }
+    }
+    let speed = s.speed_kph.map_or_else(|| p.model.nominal_speed().unwrap_or(16.7), |v| v / 3.6);
+    if let Some(c) = caster {
+        // mechanical trail at the ground of an axis through the wheel centre: R_l tan(caster)
+        let rl = TireModel::evaluate(
+            p.model.as_ref(),
+            &OperatingPoint {
+                fz: s.load_n,
+                kappa: 0.0,
+                alpha: 0.0,
+                gamma: camber / DEG,
+                phit: 0.0,
+                vx: speed,
+                p: pressure,
+            },
+        )
+        .map(|o| o.rl)
+        .ok()
+        .filter(|r| *r > 0.0)
+        .unwrap_or(p.model.unloaded_radius());
+        trail = rl * (c / DEG).tan();
+    }
+    Setup {
+        load: s.load_n,
+        inclination: camber / DEG,
+        pressure,
+        speed,
+        caster_trail: trail,
+    }
+}
+
+/// A design evaluated: the responses at every run, a surface per response, the objective's
+/// optimum and best run.
+pub struct Evaluated {
+    study: PathBuf,
+    p: Prepared,
+    pts: Vec<Vec<f64>>,
+    res: Vec<Responses>,
+    surfaces: Vec<(&'static str, Surface)>,
+    x_opt: Vec<f64>,
+    y_opt: f64,
+    best_run: usize,
+}
+
+impl Evaluated {
+    /// The objective, the optimum of its surface ("name value unit" per factor) and its value.
+    pub fn decision(&self) -> (String, String, f64, f64) {
+        let at: Vec<String> = self
+            .p
+            .factors
+            .iter()
+            .zip(&self.x_opt)
+            .map(|(f, v)| format!("{} {} {}", f.name, fmt_num(*v), f.unit))
+            .collect();
+        let r2 = self
+            .surfaces
+            .iter()
+            .find(|(n, _)| *n == self.p.objective)
+            .map_or(f64::NAN, |s| s.1.r2);
+        (self.p.objective.clone(), at.join(", "), self.y_opt, r2)
+    }
+
+    /// The report of the design.
+    pub fn report(&self) -> Report {
+        report(
+            &self.study,
+            &self.p,
+            &self.pts,
+            &self.res,
+            &self.surfaces,
+            &self.x_opt,
+            self.y_opt,
+            self.best_run,
+        )
+    }
+}
+
+/// Evaluate a DOE study file, on `tyre_override` instead of the file's tyre when given;
+/// `tick(done, total)` is called once per design point evaluated (from any thread).
+pub fn evaluate(study: &Path, tyre_override: Option<&Path>, tick: &(dyn Fn(usize, usize) + Sync)) -> Result<Evaluated> {
+    let p = prepare(study, tyre_override)?;
+    let pts = doe::points(&p.factors, &p.design).map_err(|e| Error::invalid(format!("{}: {e}", study.display())))?;
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let alpha_max = p.study.alpha_max_deg / DEG;
+    if !(alpha_max > 0.0 && alpha_max < 1.4) {
+        bail!("{}: alpha_max_deg must be in (0, 80)", study.display());
+    }
+    let res = doe::run(&pts, |v| responses(p.model.as_ref(), &setup(&p, v), alpha_max, 121), &|| {
+        tick(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, pts.len())
+    })
+    .with_context(|| format!("{}: evaluating the design", study.display()))?;
+    let mut surfaces = Vec::new();
+    for (name, _) in RESPONSES {
+        let y: Vec<f64> = res.iter().map(|r| response(r, name)).collect();
+        surfaces.push((
+            name,
+            Surface::fit(&p.factors, &pts, &y).map_err(|e| Error::invalid(format!("{}: {e}", study.display())))?,
+        ));
+    }
+    let obj = surfaces
+        .iter()
+        .find(|(n, _)| *n == p.objective)
+        .map(|(_, s)| s)
+        .context("objective surface")?;
+    let (x_opt, y_opt) = obj.optimum(p.goal);
+    let ys: Vec<f64> = res.iter().map(|r| response(r, &p.objective)).collect();
+    let best_run = (0..ys.len())
+        .reduce(|b, i| {
+            let better = match p.goal {
+                Goal::Max => ys[i] > ys[b],
+                Goal::Min => ys[i] < ys[b],
+                Goal::Target(t) => (ys[i] - t).abs() < (ys[b] - t).abs(),
+            };
+            if better {
+                i
+            } else {
+                b
+            }
+        })
+        .unwrap_or(0);
+    Ok(Evaluated {
+        study: study.to_path_buf(),
+        p,
+        pts,
+        res,
+        surfaces,
+        x_opt,
+        y_opt,
+        best_run,
+    })
+}
+
+impl Evaluated {
+    /// `kingpin doe --json`.
+    pub fn to_json(&self) -> Result<Value> {
+        let Evaluated {
+            p,
+            pts,
+            res,
+            surfaces,
+            x_opt,
+            y_opt,
+            best_run,
+            ..
+        } = self;
+        let (x_opt, y_opt, best_run) = (x_opt.as_slice(), *y_opt, *best_run);
+        let obj = &surfaces.iter().find(|(n, _)| *n == p.objective).context("objective surface")?.1;
+        let ys: Vec<f64> = res.iter().map(|r| response(r, &p.objective)).collect();
+        let unit_of = |r: &str| RESPONSES.iter().find(|(n, _)| *n == r).map_or("", |x| x.1);
+        let _ = (obj, &ys, unit_of);
+        let v = json!({
+            "study": self.study.display().to_string(),
+            "factors": p.factors,
+            "runs": pts.iter().zip(res.iter()).map(|(x, r)| json!({"factors": x, "responses": r})).collect::<Vec<_>>(),
+            "surfaces": surfaces.iter().map(|(n, s)| json!({
+                "response": n,
+                "terms": s.terms.iter().map(|t| t.label(&s.factors)).collect::<Vec<_>>(),
+                "coef": s.coef, "se": s.se, "r2": s.r2, "adj_r2": s.adj_r2, "rmse": s.rmse,
+                "main_effects": s.main_effects(),
+            })).collect::<Vec<_>>(),
+            "objective": {"response": p.objective, "goal": p.goal, "optimum": x_opt, "value": y_opt, "best_run": best_run + 1},
+        });
+        Ok(v)
+    }
+
+    /// The tables `kingpin doe` prints.
+    pub fn text(&self) -> Result<String> {
+        let Evaluated {
+            p,
+            pts,
+            res,
+            surfaces,
+            x_opt,
+            y_opt,
+            best_run,
+            ..
+        } = self;
+        let (x_opt, y_opt, best_run) = (x_opt.as_slice(), *y_opt, *best_run);
+        let obj = &surfaces.iter().find(|(n, _)| *n == p.objective).context("objective surface")?.1;
+        let ys: Vec<f64> = res.iter().map(|r| response(r, &p.objective)).collect();
+        let unit_of = |r: &str| RESPONSES.iter().find(|(n, _)| *n == r).map_or("", |x| x.1);
+        let mut out = String::new();
+        let head: Vec<String> = p.factors.iter().map(|f| format!("{} [{}]", f.name, f.unit)).collect();
+        outln!(out, "{} runs ({:?}) on {}:", pts.len(), p.design, p.model.name());
+        outln!(out, "  run  {}  {} [{}]", head.join("  "), p.objective, unit_of(&p.objective));
+        for (i, (x, y)) in pts.iter().zip(&ys).enumerate() {
+            let xs: Vec<String> = x
+                .iter()
+                .zip(&head)
+                .map(|(v, h)| format!("{:>w$}", fmt_num(*v), w = h.len()))
+                .collect();
+            outln!(out, "  {:>3}  {}  {}", i + 1, xs.join("  "), fmt_num(*y));
+        }
+        outln!(
+            out,
+            "surface of {}: R^2 {:.5}, adjusted {:.5}, RMSE {} {}",
+            p.objective,
+            obj.r2,
+            obj.adj_r2,
+            fmt_num(obj.rmse),
+            unit_of(&p.objective)
+        );
+        for (f, e) in p.factors.iter().zip(obj.main_effects()) {
+            outln!(
+                out,
+                "  main effect of {} ({} to {} {}): {}",
+                f.name,
+                fmt_num(f.low),
+                fmt_num(f.high),
+                f.unit,
+                fmt_num(e)
+            );
+        }
+        for (i, j, c) in obj.interactions() {
+            outln!(
+                out,
+                "  interaction {} x {}: {} (coded)",
+                p.factors[i].name,
+                p.factors[j].name,
+                fmt_num(c)
+            );
+        }
+        let at: Vec<String> = p
+            .factors
+            .iter()
+            .zip(x_opt.iter())
+            .map(|(f, v)| format!("{} {} {}", f.name, fmt_num(*v), f.unit))
+            .collect();
+        outln!(
+            out,
+            "optimum ({:?}) of the surface: {} -> {} {}",
+            p.goal,
+            at.join(", "),
+            fmt_num(y_opt),
+            unit_of(&p.objective)
+        );
+        let bx: Vec<String> = p
+            .factors
+            .iter()
+            .zip(&pts[best_run])
+            .map(|(f, v)| format!("{} {} {}", f.name, fmt_num(*v), f.unit))
+            .collect();
+        outln!(out, "best run: {} ({}) -> {}", best_run + 1, bx.join(", "), fmt_num(ys[best_run]));
+        Ok(out)
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn report(
+    study: &Path,
+    p: &Prepared,
+    pts: &[Vec<f64>],
+    res: &[Responses],
+    surfaces: &[(&str, Surface)],
+    x_opt: &[f64],
+    y_opt: f64,
+    best_run: usize,
+) -> Report {
+    let mut header = vec!["run".to_string()];
+    header.extend(p.factors.iter().map(|f| format!("{} [{}]", f.name, f.unit)));
+    header.extend(RESPONSES.iter().map(|(n, u)| format!("{n} [{u}]")));
+    let runs = Table {
+        caption: "Runs and responses".into(),
+        header,
+        rows: pts
+            .iter()
+            .zip(res)
+            .enumerate()
+            .map(|(i, (x, r))| {
+                let mut row = vec![(i + 1).to_string()];
+                row.extend(x.iter().map(|v| fmt_num(*v)));
+                row.extend(RESPONSES.iter().map(|(n, _)| fmt_num(response(r, n))));
+                row
+            })
+            .collect(),
+    };
+    let fit_table = Table {
+        caption: "Quadratic response surfaces (coded factors): goodness of fit and main effects (low to high, others at their centres)"
+            .into(),
+        header: {
+            let mut h = vec!["response".to_string(), "R^2".into(), "adjusted R^2".into(), "RMSE".into()];
+            h.extend(p.factors.iter().map(|f| format!("effect of {}", f.name)));
+            h
+        },
+        rows: surfaces
+            .iter()
+            .map(|(n, s)| {
+                let mut r = vec![n.to_string(), format!("{:.5}", s.r2), format!("{:.5}", s.adj_r2), fmt_num(s.rmse)];
+                r.extend(s.main_effects().iter().map(|e| fmt_num(*e)));
+                r
+            })
+            .collect(),
+    };
+    let obj = &surfaces.iter().find(|(n, _)| *n == p.objective).expect("objective").1;
+    let coef_table = Table {
+        caption: format!("Surface of {}: coefficients in coded units with standard errors", p.objective),
+        header: vec!["term".into(), "coefficient".into(), "standard error".into()],
+        rows: obj
+            .terms
+            .iter()
+            .zip(obj.coef.iter().zip(&obj.se))
+            .map(|(t, (c, e))| vec![t.label(&p.factors), fmt_num(*c), fmt_num(*e)])
+            .collect(),
+    };
+    let unit = RESPONSES.iter().find(|(n, _)| *n == p.objective).map_or("", |x| x.1);
+    // main effects: the surface along each factor with the others at the optimum
+    let mut charts = Vec::new();
+    for (i, f) in p.factors.iter().enumerate() {
+        let xs: Vec<f64> = (0..=40).map(|k| f.low + (f.high - f.low) * k as f64 / 40.0).collect();
+        let ys: Vec<f64> = xs
+            .iter()
+            .map(|x| {
+                let mut v = x_opt.to_vec();
+                v[i] = *x;
+                obj.predict(&v)
+            })
+            .collect();
+        let mut c = Chart::new(
+            format!("Effect of {} on {} (surface: others at the optimum)", f.name, p.objective),
+            format!("{} [{}]", f.name, f.unit),
+            format!("{} [{unit}]", p.objective),
+        )
+        .with(Series::line("surface", xs, ys));
+        c.series.push(
+            Series::line(
+                "runs",
+                pts.iter().map(|x| x[i]).collect(),
+                res.iter().map(|r| response(r, &p.objective)).collect(),
+            )
+            .with_markers(),
+        );
+        // markers only: break the line between runs
+        if let Some(s) = c.series.last_mut() {
+            let (x, y) = (s.x.clone(), s.y.clone());
+            s.x = x.iter().flat_map(|v| [*v, f64::NAN]).collect();
+            s.y = y.iter().flat_map(|v| [*v, f64::NAN]).collect();
+        }
+        charts.push(c);
+    }
+    // interaction: the objective against the first factor at the low, centre and high second
+    if p.factors.len() >= 2 {
+        let (f0, f1) = (&p.factors[0], &p.factors[1]);
+        let mut c = Chart::new(
+            format!("Interaction of {} and {}", f0.name, f1.name),
+            format!("{} [{}]", f0.name, f0.unit),
+            format!("{} [{unit}]", p.objective),
+        );
+        for lvl in [f1.low, 0.5 * (f1.low + f1.high), f1.high] {
+            let xs: Vec<f64> = (0..=40).map(|k| f0.low + (f0.high - f0.low) * k as f64 / 40.0).collect();
+            let ys = xs
+                .iter()
+                .map(|x| {
+                    let mut v = x_opt.to_vec();
+                    v[0] = *x;
+                    v[1] = lvl;
+                    obj.predict(&v)
+                })
+                .collect();
+            c.series
+                .push(Series::line(format!("{} {} {}", f1.name, fmt_num(lvl), f1.unit), xs, ys));
+        }
+        charts.push(c);
+    }
+    let at: Vec<String> = p
+        .factors
+        .iter()
+        .zip(x_opt)
+        .map(|(f, v)| format!("{} {} {}", f.name, fmt_num(*v), f.unit))
+        .collect();
+    let bx: Vec<String> = p
+        .factors
+        .iter()
+        .zip(&pts[best_run])
+        .map(|(f, v)| format!("{} {} {}", f.name, fmt_num(*v), f.unit))
+        .collect();
+    let summary = Section {
+        title: "Decision".into(),
+        text: vec![
+            format!(
+                "Objective: {} ({:?}). Optimum of the fitted surface inside the factor ranges: {} giving {} {unit} (surface R^2 {:.4}).",
+                p.objective,
+                p.goal,
+                at.join(", "),
+                fmt_num(y_opt),
+                obj.r2
+            ),
+            format!("Best run: {} ({}) with {} {unit}.", best_run + 1, bx.join(", "), fmt_num(response(&res[best_run], &p.objective))),
+            "The steering moment is Mz - t_c Fy: aligning moment plus mechanical (caster) trail times the lateral force (seed 001, section 2.6). steer_peak_ratio is the slip angle of its peak over that of the lateral-force peak; the seed's caster rule wants it just under 1.".into(),
+        ],
+        tables: vec![coef_table],
+        charts,
+    };
+    let mut inputs = vec![
+        ("study".to_string(), study.display().to_string()),
+        ("tyre".into(), p.model.name()),
+        ("load".into(), format!("{} N", fmt_num(p.study.load_n))),
+        ("design".into(), format!("{:?}, {} runs", p.design, pts.len())),
+    ];
+    for f in &p.factors {
+        inputs.push((
+            format!("factor {}", f.name),
+            format!(
+                "{} to {} {} (levels {})",
+                fmt_num(f.low),
+                fmt_num(f.high),
+                f.unit,
+                f.levels.iter().map(|v| fmt_num(*v)).collect::<Vec<_>>().join(", ")
+            ),
+        ));
+    }
+    Report {
+        title: format!("Design of experiments: {}", p.model.name()),
+        subtitle: "Camber, pressure and caster chosen from the tyre model by a response surface".into(),
+        inputs,
+        sections: vec![
+            summary,
+            Section {
+                title: "Runs".into(),
+                tables: vec![runs],
+                ..Section::default()
+            },
+            Section {
+                title: "Response surfaces".into(),
+                tables: vec![fit_table],
+                ..Section::default()
+            },
+        ],
+    }
+}

@@ -1,0 +1,478 @@
+//! `kingpin eps VEHICLE.toml`: the EPS resistant torque against steering-wheel angle and speed
+//! (Pfeffer's seed 003 method), with each source apart, the boost curve, the motor and parking.
+
+use crate::error::{bail, Context, Result};
+use kingpin_report::html::fmt_num;
+use kingpin_report::{Chart, Report, Section, Series, Table};
+use kingpin_steer::eps::{eps_map, Boost, EpsPoint, LinearTire};
+use kingpin_steer::manoeuvre::ChainPoint;
+use kingpin_steer::vehicle::Vehicle;
+use kingpin_tire::TireModel;
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+#[derive(Clone, Debug, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+/// The options of `kingpin eps` (the linear tyre, the column, the boost curve).
+pub struct EpsOptions {
+    /// Speeds [km/h], comma-separated.
+    #[cfg_attr(feature = "clap", arg(long, value_delimiter = ',', default_values_t = EpsOptions::default().speeds_kph))]
+    pub speeds_kph: Vec<f64>,
+    /// Largest steering-wheel angle [deg] (swept from minus to plus in 5 deg steps).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().steer_max_deg))]
+    pub steer_max_deg: f64,
+    /// Cornering stiffness per unit load of the linear tyre [1/rad] (default: the vehicle's
+    /// .tir at its nominal load, |Kya| / Fz).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub cornering_coefficient: Option<f64>,
+    /// Pneumatic trail at zero slip [m] (seed 003: 0.03).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().trail_zero))]
+    pub trail_zero: f64,
+    /// Slip angle where the pneumatic trail reaches zero [deg].
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().trail_zero_slip_deg))]
+    pub trail_zero_slip_deg: f64,
+    /// Rolling-resistance coefficient (seed 003: 0.011).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().rolling_resistance))]
+    pub rolling_resistance: f64,
+    /// Friction coefficient capping the forces (seed 003: 0.35 to 0.4).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().friction))]
+    pub friction: f64,
+    /// Tyre forces from: linear (seed 003's linear tyre, C_alpha from the vehicle's tyre or
+    /// --cornering-coefficient) or tyre (the vehicle's tyre model itself).
+    #[cfg_attr(feature = "clap", arg(long, value_enum, default_value_t = EpsOptions::default().model))]
+    pub model: ForceModel,
+    /// Forward efficiency of the column, pinion to steering wheel (default: the vehicle file's
+    /// [steering] column_forward_efficiency, 0.9 unless given).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub efficiency: Option<f64>,
+    /// Backward efficiency of the column (default: the vehicle file's, 0.8 unless given).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub backward_efficiency: Option<f64>,
+    /// Coulomb friction of the column at the steering wheel [N m] (default: the vehicle file's).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub column_friction: Option<f64>,
+    /// Boost curve: driver torque below which there is no assist [N m].
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().assist_threshold))]
+    pub assist_threshold: f64,
+    /// Boost curve: assist gain at standstill [-].
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().assist_gain))]
+    pub assist_gain: f64,
+    /// Boost curve: speed at which the gain has halved [km/h].
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().assist_fade_kph))]
+    pub assist_fade_kph: f64,
+    /// Motor-to-column gear ratio (column assist).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().motor_ratio))]
+    pub motor_ratio: f64,
+    /// Rack assist instead of column assist: rack travel per motor revolution [mm] (ball-screw
+    /// lead over belt ratio).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub screw_lead_mm: Option<f64>,
+    /// Steering-wheel rate for the motor power [deg/s].
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().wheel_rate_deg_s))]
+    pub wheel_rate_deg_s: f64,
+    /// Friction coefficient of the parking (standstill) scrub torque.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().parking_friction))]
+    pub parking_friction: f64,
+}
+
+impl Default for EpsOptions {
+    /// Seed 003's values and the defaults of `kingpin eps`.
+    fn default() -> Self {
+        EpsOptions {
+            speeds_kph: vec![10.0, 30.0, 60.0, 100.0],
+            steer_max_deg: 90.0,
+            cornering_coefficient: None,
+            trail_zero: 0.03,
+            trail_zero_slip_deg: 10.0,
+            rolling_resistance: 0.011,
+            friction: 0.375,
+            model: ForceModel::Linear,
+            efficiency: None,
+            backward_efficiency: None,
+            column_friction: None,
+            assist_threshold: 1.0,
+            assist_gain: 4.0,
+            assist_fade_kph: 60.0,
+            motor_ratio: 16.0,
+            screw_lead_mm: None,
+            wheel_rate_deg_s: 360.0,
+            parking_friction: 0.8,
+        }
+    }
+}
+
+/// `--model`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+pub enum ForceModel {
+    /// Seed 003's linear tyre.
+    Linear,
+    /// The vehicle's tyre model.
+    #[cfg_attr(feature = "clap", value(name = "tyre", alias = "tire"))]
+    #[serde(rename = "tyre", alias = "tire")]
+    Tire,
+}
+
+/// The EPS map of a vehicle.
+pub struct EpsRun {
+    /// The options.
+    pub options: EpsOptions,
+    /// The vehicle file.
+    pub file: PathBuf,
+    /// The vehicle (column values from the options).
+    pub vehicle: Vehicle,
+    /// The vehicle's tyre and its file.
+    pub model: (Box<dyn TireModel>, PathBuf),
+    /// The linear tyre.
+    pub tyre: LinearTire,
+    /// The map over speeds and steering-wheel angles.
+    pub map: Vec<EpsPoint>,
+    /// The boost curve and motor.
+    pub boost: Boost,
+    /// Driver and assist torque, motor torque and power at each map point.
+    pub assist: Vec<Value>,
+    /// Parking from straight ahead to full lock (or why it could not be computed).
+    pub parking: std::result::Result<Vec<ChainPoint>, String>,
+    /// The parking summary (JSON).
+    pub parking_json: Value,
+}
+
+impl EpsRun {
+    /// The EPS map of the vehicle file `path`.
+    pub fn run(path: &Path, a: &EpsOptions) -> Result<EpsRun> {
+        let mut v = crate::steer::read_vehicle(path)?;
+        a.apply_column(&mut v)?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        let (mf, tir) = crate::steer::vehicle_tyre(&v, base)?;
+        let tyre = a.linear_tyre(mf.as_ref())?;
+        let forces: &dyn TireModel = match a.model {
+            ForceModel::Linear => &tyre,
+            ForceModel::Tire => mf.as_ref(),
+        };
+        let map = eps_map(&v, forces, &a.speeds(), &a.angles()).with_context(|| format!("{}: EPS map", path.display()))?;
+        let boost = a.boost()?;
+        let assist = assist(&boost, &map, a.wheel_rate_deg_s / DEG, v.rack_gain);
+        let (parking, parking_json) = parking(&v, mf.as_ref(), &boost, a.parking_friction)?;
+        Ok(EpsRun {
+            options: a.clone(),
+            file: path.to_path_buf(),
+            vehicle: v,
+            model: (mf, tir),
+            tyre,
+            map,
+            boost,
+            assist,
+            parking,
+            parking_json,
+        })
+    }
+
+    /// `kingpin eps --json`.
+    pub fn to_json(&self) -> Value {
+        json!({
+            "tyre": self.tyre,
+            "map": self.map,
+            "assist": self.assist,
+            "boost": self.boost,
+            "parking": self.parking_json,
+            "column": self.vehicle.column,
+        })
+    }
+
+    /// The table `kingpin eps` prints.
+    pub fn text(&self) -> String {
+        let (a, v, map, parking, parking_json) = (&self.options, &self.vehicle, &self.map, &self.parking, &self.parking_json);
+        let (coef, mf) = (self.tyre.cornering_coefficient, &self.model.0);
+        let mut out = String::new();
+        match a.model {
+            ForceModel::Linear => outln!(
+                out,
+                "{}: linear tyre C_alpha/Fz {:.2} 1/rad, t_p0 {} m, f_r {}, mu {}",
+                v.name,
+                coef,
+                a.trail_zero,
+                a.rolling_resistance,
+                a.friction
+            ),
+            ForceModel::Tire => outln!(out, "{}: forces from {}", v.name, mf.name()),
+        }
+        outln!(
+            out,
+            "  column efficiency {} forward, {} backward, friction {} N m",
+            v.column.forward_efficiency,
+            v.column.backward_efficiency,
+            v.column.friction_torque
+        );
+        outln!(
+            out,
+            "  {:>8} {:>8} {:>8} {:>8} {:>10} {:>10} {:>10} {:>10} {:>10}",
+            "V km/h",
+            "SW deg",
+            "RW deg",
+            "Ay m/s2",
+            "rack N",
+            "from Fx",
+            "from Fy+Mz",
+            "from Fz",
+            "wheel Nm"
+        );
+        match &parking {
+        Ok(_) => outln!(out,
+            "  parking (standstill, friction {}): scrub torque {:.1} N m per wheel; with the jacking moments at most {:.2} N m at the wheel ({:.0} deg); driver {:.2} N m with {:.2} N m of assist",
+            a.parking_friction,
+            parking_json["scrub_torque_per_wheel_nm"].as_f64().unwrap_or(f64::NAN),
+            parking_json["wheel_torque_nm"].as_f64().unwrap_or(f64::NAN),
+            parking_json["at_steering_wheel_deg"].as_f64().unwrap_or(f64::NAN),
+            parking_json["driver_torque_nm"].as_f64().unwrap_or(f64::NAN),
+            parking_json["assist_torque_nm"].as_f64().unwrap_or(f64::NAN)
+        ),
+        Err(e) => outln!(out, "  parking: not computed ({e})"),
+    }
+        for p in map
+            .iter()
+            .filter(|p| p.steering_wheel >= 0.0 && (p.steering_wheel * DEG).round() as i64 % 15 == 0)
+        {
+            outln!(
+                out,
+                "  {:>8.0} {:>8.0} {:>8.2} {:>8.2} {:>10.1} {:>10.1} {:>10.1} {:>10.1} {:>10.3}",
+                p.speed * 3.6,
+                p.steering_wheel * DEG,
+                0.5 * (p.road_wheel.0 + p.road_wheel.1) * DEG,
+                p.ay,
+                p.rack_force,
+                p.rack_parts.0,
+                p.rack_parts.1,
+                p.rack_parts.2,
+                p.wheel_torque
+            );
+        }
+        out
+    }
+
+    /// The HTML report.
+    pub fn report(&self) -> Report {
+        let (a, v, map) = (&self.options, &self.vehicle, &self.map);
+        let (coef, tir) = (self.tyre.cornering_coefficient, &self.model.1);
+        let speeds = a.speeds();
+        let mut torque = Chart::new(
+            "Resistant torque at the steering wheel",
+            "steering-wheel angle [deg]",
+            "torque [N m]",
+        );
+        let mut parts = Chart::new(
+            format!("Rack force by source at {:.0} km/h", a.speeds_kph.last().copied().unwrap_or(0.0)),
+            "steering-wheel angle [deg]",
+            "rack force [N]",
+        );
+        for &u in &speeds {
+            let pts: Vec<_> = map.iter().filter(|p| p.speed == u).collect();
+            torque.series.push(Series::line(
+                format!("{:.0} km/h", u * 3.6),
+                pts.iter().map(|p| p.steering_wheel * DEG).collect(),
+                pts.iter().map(|p| p.wheel_torque).collect(),
+            ));
+        }
+        if let Some(&u) = speeds.last() {
+            let pts: Vec<_> = map.iter().filter(|p| p.speed == u).collect();
+            let x: Vec<f64> = pts.iter().map(|p| p.steering_wheel * DEG).collect();
+            parts.series.push(Series::line(
+                "Fx (scrub radius)",
+                x.clone(),
+                pts.iter().map(|p| p.rack_parts.0).collect(),
+            ));
+            parts.series.push(Series::line(
+                "Fy and Mz (trail)",
+                x.clone(),
+                pts.iter().map(|p| p.rack_parts.1).collect(),
+            ));
+            parts.series.push(Series::line(
+                "Fz (kingpin inclination, caster)",
+                x.clone(),
+                pts.iter().map(|p| p.rack_parts.2).collect(),
+            ));
+            parts
+                .series
+                .push(Series::line("total", x, pts.iter().map(|p| p.rack_force).collect()).dashed());
+        }
+        let table = Table {
+            caption: "Linear tyre (seed 003)".into(),
+            header: vec!["parameter".into(), "value".into()],
+            rows: vec![
+                vec!["cornering stiffness per load [1/rad]".into(), fmt_num(coef)],
+                vec!["pneumatic trail at zero slip [m]".into(), fmt_num(a.trail_zero)],
+                vec!["slip of zero trail [deg]".into(), fmt_num(a.trail_zero_slip_deg)],
+                vec!["rolling resistance [-]".into(), fmt_num(a.rolling_resistance)],
+                vec!["friction [-]".into(), fmt_num(a.friction)],
+                vec![
+                    "column forward / backward efficiency [-]".into(),
+                    format!(
+                        "{} / {}",
+                        fmt_num(v.column.forward_efficiency),
+                        fmt_num(v.column.backward_efficiency)
+                    ),
+                ],
+                vec!["column friction [N m]".into(), fmt_num(v.column.friction_torque)],
+            ],
+        };
+        let r = Report {
+        title: format!("EPS resistant torque: {}", v.name),
+        subtitle: "Seed 003: the tyre forces' moments about the kingpin axes, through the rack, at the pinion and the wheel".into(),
+        inputs: vec![("vehicle".into(), self.file.display().to_string()), ("tyre (for C_alpha)".into(), tir.display().to_string())],
+        sections: vec![Section {
+            title: "Resistant torque".into(),
+            text: vec!["Steady-state bicycle model for the slip angles, Milliken's transfer for the wheel loads, the vector kingpin moment at each wheel's steered position, the rack force by virtual work.".into()],
+            tables: vec![table],
+            charts: vec![torque, parts],
+        }],
+    };
+        r
+    }
+}
+
+impl EpsOptions {
+    /// Check the column options and put them into the vehicle.
+    fn apply_column(&self, v: &mut Vehicle) -> Result<()> {
+        let a = self;
+        for (name, val) in [("--efficiency", a.efficiency), ("--backward-efficiency", a.backward_efficiency)] {
+            if let Some(e) = val {
+                if !(e > 0.0 && e <= 1.0) {
+                    bail!("{name} = {e} is out of range (0, 1]");
+                }
+            }
+        }
+        if let Some(f) = a.column_friction {
+            if !(f.is_finite() && f >= 0.0) {
+                bail!("--column-friction = {f} must be >= 0");
+            }
+        }
+        v.column.forward_efficiency = a.efficiency.unwrap_or(v.column.forward_efficiency);
+        v.column.backward_efficiency = a.backward_efficiency.unwrap_or(v.column.backward_efficiency);
+        v.column.friction_torque = a.column_friction.unwrap_or(v.column.friction_torque);
+        Ok(())
+    }
+
+    /// Seed 003's linear tyre with the options' values, C_alpha from `model` unless given.
+    pub fn linear_tyre(&self, model: &dyn TireModel) -> Result<LinearTire> {
+        let a = self;
+        let seed = kingpin_steer::eps::LinearTire::seed_003(model)?;
+        let coef = a.cornering_coefficient.unwrap_or(seed.cornering_coefficient);
+        for (name, val, ok) in [
+            ("--cornering-coefficient", coef, coef > 0.0),
+            ("--trail-zero", a.trail_zero, a.trail_zero >= 0.0),
+            ("--trail-zero-slip-deg", a.trail_zero_slip_deg, a.trail_zero_slip_deg > 0.0),
+            ("--rolling-resistance", a.rolling_resistance, a.rolling_resistance >= 0.0),
+            ("--friction", a.friction, a.friction > 0.0),
+            (
+                "--steer-max-deg",
+                a.steer_max_deg,
+                a.steer_max_deg > 0.0 && a.steer_max_deg <= 1080.0,
+            ),
+        ] {
+            if !(val.is_finite() && ok) {
+                bail!("{name} = {val} is out of range");
+            }
+        }
+        if let Some(s) = a.speeds_kph.iter().find(|s| !(s.is_finite() && **s > 0.5)) {
+            bail!("--speeds-kph: {s} is not a speed above 0.5 km/h (standstill is the parking case, not built yet)");
+        }
+        let tyre = LinearTire {
+            cornering_coefficient: coef,
+            trail_zero: a.trail_zero,
+            trail_zero_slip: a.trail_zero_slip_deg / DEG,
+            rolling_resistance: a.rolling_resistance,
+            friction: a.friction,
+            ..seed
+        };
+        if let Some(s) = a.speeds_kph.iter().find(|s| !(s.is_finite() && **s > 0.5)) {
+            bail!("--speeds-kph: {s} is not a speed above 0.5 km/h (standstill is the parking case, not built yet)");
+        }
+        Ok(tyre)
+    }
+
+    /// The speeds \[m/s\].
+    pub fn speeds(&self) -> Vec<f64> {
+        self.speeds_kph.iter().map(|s| s / 3.6).collect()
+    }
+
+    /// The steering-wheel angles \[rad\]: minus to plus the largest in 5 deg steps.
+    pub fn angles(&self) -> Vec<f64> {
+        let a = self;
+        let n = (a.steer_max_deg / 5.0).ceil() as i64;
+        (-n..=n)
+            .map(|k| (k as f64 * 5.0).clamp(-a.steer_max_deg, a.steer_max_deg) / DEG)
+            .collect()
+    }
+
+    /// The boost curve and motor.
+    pub fn boost(&self) -> Result<Boost> {
+        let a = self;
+        for (name, val) in [
+            ("--assist-gain", a.assist_gain),
+            ("--assist-fade-kph", a.assist_fade_kph),
+            ("--motor-ratio", a.motor_ratio),
+            ("--screw-lead-mm", a.screw_lead_mm.unwrap_or(1.0)),
+        ] {
+            if !(val.is_finite() && val > 0.0) {
+                bail!("{name} = {val} must be positive");
+            }
+        }
+        Ok(Boost {
+            threshold: a.assist_threshold.max(0.0),
+            gain: a.assist_gain,
+            fade_speed: a.assist_fade_kph / 3.6,
+            gear_ratio: a.motor_ratio,
+            placement: match a.screw_lead_mm {
+                Some(l) => kingpin_steer::eps::Placement::Rack { lead: l * 1e-3 },
+                None => kingpin_steer::eps::Placement::Column,
+            },
+        })
+    }
+}
+
+/// Driver and assist torque, motor torque and power at each map point.
+fn assist(boost: &Boost, map: &[EpsPoint], rate: f64, rack_gain: f64) -> Vec<Value> {
+    map.iter()
+        .map(|p| {
+            let (d, t) = boost.split(p.wheel_torque, p.speed);
+            let (tm, pw) = boost.motor(t, rate, rack_gain);
+            json!({"speed": p.speed, "steering_wheel": p.steering_wheel, "driver_torque": d, "assist_torque": t, "motor_torque": tm, "motor_power_w": pw})
+        })
+        .collect()
+}
+
+/// Parking: scrub friction and jacking about the kingpin axes at standstill, static loads,
+/// from straight ahead to full lock, with the contact patch of the vehicle's tyre.
+fn parking(
+    v: &Vehicle,
+    model: &dyn TireModel,
+    boost: &Boost,
+    friction: f64,
+) -> Result<(std::result::Result<Vec<ChainPoint>, String>, Value)> {
+    let park_angles = kingpin_steer::manoeuvre::lock_angles(v, 10);
+    let parking = kingpin_steer::manoeuvre::parking(v, model, &park_angles, friction).map_err(|e| e.to_string());
+    let parking_json = match &parking {
+        Ok(points) => {
+            let worst = points
+                .iter()
+                .max_by(|x, y| x.wheel_torque.0.abs().total_cmp(&y.wheel_torque.0.abs()))
+                .context("parking: no points")?;
+            let park_wheel = worst.wheel_torque.0;
+            let (park_d, park_a) = boost.split(park_wheel, 0.0);
+            json!({
+                "friction": friction,
+                "scrub_torque_per_wheel_nm": points[0].wheels.0.kingpin.mz.abs(),
+                "wheel_torque_nm": park_wheel,
+                "at_steering_wheel_deg": worst.steering_wheel * DEG,
+                "driver_torque_nm": park_d,
+                "assist_torque_nm": park_a,
+                "points": points,
+            })
+        }
+        Err(e) => json!({"error": e}),
+    };
+    Ok((parking, parking_json))
+}

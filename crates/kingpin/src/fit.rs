@@ -1,0 +1,503 @@
+//! The fit front end: test-data files to a Magic Formula tyre (the staged fit of
+//! [`kingpin_fit::staged`]) or to a table of per-sweep polynomials, with typed options, events
+//! for progress, and the report. `kingpin fit`, the study and the Python package all run this.
+
+use crate::data::DataOptions;
+use crate::error::{bail, Result};
+use kingpin_data::segment::{segment, SegmentOptions, Segmentation, Swept};
+use kingpin_data::{Run, Signal};
+use kingpin_fit::mf::{FitOptions, StageReport};
+use kingpin_fit::staged::{Event, FamilyFit, Stage};
+use kingpin_mf::{MagicFormula, MfVersion};
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+
+pub use crate::report::fit::fit_report;
+
+/// What `kingpin fit` fits.
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default, serde::Deserialize)]
+#[serde(try_from = "String")]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+pub enum FitModel {
+    /// Magic Formula 6.1
+    #[default]
+    Mf61,
+    /// Magic Formula 6.2
+    Mf62,
+    /// Magic Formula 5.2 (no pressure terms: data at several pressures is fitted as one)
+    Mf52,
+    /// Polynomial per sweep
+    Poly,
+}
+
+impl FitModel {
+    /// The Magic Formula version fitted (None for the polynomials).
+    pub fn version(self) -> Option<MfVersion> {
+        match self {
+            FitModel::Mf61 => Some(MfVersion::Mf61),
+            FitModel::Mf62 => Some(MfVersion::Mf62),
+            FitModel::Mf52 => Some(MfVersion::Mf52),
+            FitModel::Poly => None,
+        }
+    }
+}
+
+impl TryFrom<String> for FitModel {
+    type Error = crate::Error;
+    fn try_from(s: String) -> Result<FitModel> {
+        s.parse()
+    }
+}
+
+impl std::str::FromStr for FitModel {
+    type Err = crate::Error;
+    fn from_str(s: &str) -> Result<FitModel> {
+        match s.to_ascii_lowercase().as_str() {
+            "mf61" => Ok(FitModel::Mf61),
+            "mf62" => Ok(FitModel::Mf62),
+            "mf52" => Ok(FitModel::Mf52),
+            "poly" => Ok(FitModel::Poly),
+            m => bail!("model {m:?}: one of mf61, mf62, mf52, poly"),
+        }
+    }
+}
+
+/// A fit: the model and every option of the staged fit (one type for the CLI, the study and
+/// Python; the staged fit's own options are made from it).
+#[derive(Clone, Debug, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+pub struct FitJob {
+    /// Model: mf61, mf62 or mf52 (staged Magic Formula, a .tir), poly (a polynomial of --order
+    /// per sweep with the basic Magic Formula curve, a .csv).
+    #[cfg_attr(feature = "clap", arg(long, value_enum, default_value_t = FitJob::default().model))]
+    pub model: FitModel,
+    /// Polynomial order for --model poly.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = FitJob::default().order))]
+    pub order: usize,
+    /// Template .tir for dimensions and the coefficients not fitted (default: MF 6.1 defaults).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub template: Option<PathBuf>,
+    /// Stages, comma-separated: fy0, mz0, mx, fx0, my, fx, fy, mz (default: those the data supports).
+    #[cfg_attr(feature = "clap", arg(long, value_delimiter = ','))]
+    pub stages: Vec<Stage>,
+    /// Unloaded radius R0 [m] (default: the template's; without a template, the loaded radius of
+    /// the data extrapolated to zero load).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub unloaded_radius: Option<f64>,
+    /// Include warm-up sweeps.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub include_warmup: bool,
+    /// Nominal load FNOMIN [N] (default: the median load level of the data).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub nominal_load: Option<f64>,
+    /// Nominal pressure NOMPRES [Pa] (default: the median pressure level of the data).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub nominal_pressure: Option<f64>,
+    /// Validate on held-out sweeps: a second fit leaves about one sweep in K out (whole sweeps,
+    /// chosen by --seed) and reports each stage's quality on them; the written .tir is fitted on
+    /// all sweeps. About doubles the time.
+    #[cfg_attr(feature = "clap", arg(long, value_name = "K"))]
+    pub holdout: Option<usize>,
+    /// Seed of the held-out choice and the multistart (same inputs and seed give the same
+    /// report and file).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = FitJob::default().seed))]
+    pub seed: u64,
+    /// Start points of each family's first stage (the staged start and seeded perturbations;
+    /// the best is kept).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = FitJob::default().starts))]
+    pub starts: usize,
+}
+
+impl Default for FitJob {
+    /// The defaults of `kingpin fit DATA... -o OUT` (MF 6.1, every stage the data supports).
+    fn default() -> Self {
+        FitJob {
+            model: FitModel::Mf61,
+            order: 7,
+            template: None,
+            stages: Vec::new(),
+            unloaded_radius: None,
+            include_warmup: false,
+            nominal_load: None,
+            nominal_pressure: None,
+            holdout: None,
+            seed: 0,
+            starts: kingpin_fit::mf::DEFAULT_STARTS,
+        }
+    }
+}
+
+/// One data file, read and segmented.
+pub struct DataRun {
+    /// The file.
+    pub path: PathBuf,
+    /// Its samples (SI, ISO-W).
+    pub run: Run,
+    /// Its sweeps and condition levels.
+    pub segments: Segmentation,
+}
+
+/// What the fit tells its caller as it goes.
+pub enum Progress<'a> {
+    /// A file was read and segmented in `secs`.
+    Read {
+        /// The file.
+        run: &'a DataRun,
+        /// Seconds.
+        secs: f64,
+    },
+    /// A warning (the fit goes on).
+    Warning(String),
+    /// An event of the staged fit.
+    Fit(Event<'a>),
+}
+
+/// A staged Magic Formula fit.
+pub struct Fitted {
+    /// The fitted tyre, ranges set from all the data.
+    pub model: MagicFormula,
+    /// The data it was fitted to.
+    pub runs: Vec<DataRun>,
+    /// The families in the order fitted.
+    pub families: Vec<FamilyFit>,
+    /// `tir check` of the model.
+    pub check: kingpin_mf::check::CheckReport,
+    /// The warnings the fit gave.
+    pub warnings: Vec<String>,
+}
+
+impl Fitted {
+    /// Every stage report with the file it was fitted on.
+    pub fn stage_reports(&self) -> Vec<(String, StageReport)> {
+        self.families
+            .iter()
+            .flat_map(|fam| {
+                let f = self.runs[fam.run].path.display().to_string();
+                fam.fit.stages.iter().map(move |s| (f.clone(), s.clone()))
+            })
+            .collect()
+    }
+
+    /// The JSON fit report (`kingpin fit --json`); `output` is the written property file.
+    pub fn to_json(&self, output: Option<&Path>) -> Value {
+        let conditions: Vec<Value> = self
+            .families
+            .iter()
+            .map(|fam| {
+                json!({
+                    "file": self.runs[fam.run].path.display().to_string(),
+                    "family": fam.name,
+                    "conditions": fam.fit.conditions,
+                    "holdout_conditions": fam.fit.holdout_conditions,
+                })
+            })
+            .collect();
+        let mut v = json!({
+            "usable": self.check.usable(),
+            "stages": self.families.iter().flat_map(|f| {
+                let file = self.runs[f.run].path.display().to_string();
+                f.fit.stages.iter().map(move |s| json!({"file": file, "family": f.name, "report": s}))
+            }).collect::<Vec<_>>(),
+            "conditions": conditions,
+            "warnings": self.warnings,
+        });
+        if let (Some(o), Some(obj)) = (output, v.as_object_mut()) {
+            obj.insert("output".into(), json!(o.display().to_string()));
+        }
+        v
+    }
+
+    /// The HTML report (data against model per segment, residuals, stage and condition tables).
+    pub fn report(&self, output: &Path) -> kingpin_report::Report {
+        let runs: Vec<(PathBuf, &Run, &Segmentation)> = self.runs.iter().map(|r| (r.path.clone(), &r.run, &r.segments)).collect();
+        fit_report(&self.model, &runs, &self.families, &self.stage_reports(), output)
+    }
+}
+
+/// Check the values of a job before any work.
+pub fn validate(job: &FitJob) -> Result<()> {
+    if let Some(f) = job.nominal_load {
+        if !(f.is_finite() && f > 0.0) {
+            bail!("--nominal-load must be a positive load in N, got {f}");
+        }
+    }
+    if let Some(p) = job.nominal_pressure {
+        if !(p.is_finite() && p > 0.0) {
+            bail!("--nominal-pressure must be a positive pressure in Pa, got {p}");
+        }
+    }
+    if let Some(r) = job.unloaded_radius {
+        if !(r.is_finite() && r > 0.0) {
+            bail!("--unloaded-radius must be a positive radius in m, got {r}");
+        }
+    }
+    if job.holdout.is_some_and(|k| k < 2) {
+        bail!("--holdout K needs K >= 2 (every K-th sweep is held out)");
+    }
+    if job.model == FitModel::Poly && (job.order == 0 || job.order > 15) {
+        bail!("--order must be 1 to 15, got {}", job.order);
+    }
+    Ok(())
+}
+
+/// Read and segment the data files.
+pub fn read_runs(files: &[PathBuf], data: &DataOptions, include_warmup: bool, on: &mut dyn FnMut(Progress)) -> Result<Vec<DataRun>> {
+    let mut runs = Vec::new();
+    for f in files {
+        let t0 = std::time::Instant::now();
+        let run = crate::data::read(f, data)?;
+        let mut seg = segment(&run, &SegmentOptions::default());
+        if include_warmup {
+            seg.include_warmups();
+        }
+        let r = DataRun {
+            path: f.clone(),
+            run,
+            segments: seg,
+        };
+        on(Progress::Read {
+            run: &r,
+            secs: t0.elapsed().as_secs_f64(),
+        });
+        runs.push(r);
+    }
+    Ok(runs)
+}
+
+/// The staged Magic Formula fit of `files` (`job.model` must be a Magic Formula version).
+pub fn fit_files(files: &[PathBuf], data: &DataOptions, job: &FitJob, on: &mut dyn FnMut(Progress)) -> Result<Fitted> {
+    validate(job)?;
+    let template = template(job)?;
+    let runs = read_runs(files, data, job.include_warmup, on)?;
+    fit_runs(runs, template, job.template.is_some(), job, on)
+}
+
+/// The template a job starts from: its `.tir`, else the defaults of its version.
+pub fn template(job: &FitJob) -> Result<MagicFormula> {
+    let Some(want_version) = job.model.version() else {
+        bail!("--model poly makes a table of sweeps, not a tyre: use fit::poly_table");
+    };
+    let template = match &job.template {
+        Some(t) => crate::tyre::load_mf(t)?,
+        None => {
+            let fittyp = match want_version {
+                MfVersion::Mf62 => 62,
+                MfVersion::Mf52 => 6,
+                _ => 61,
+            };
+            MagicFormula::from_tir_str(&format!("[MODEL]\nFITTYP = {fittyp}\n"))?
+        }
+    };
+    if template.version != want_version {
+        bail!(
+            "the template is {} but --model asks for {want_version}: pass a template of that version or the matching --model",
+            template.version
+        );
+    }
+    Ok(template)
+}
+
+/// The staged Magic Formula fit of runs in memory, from `template` (see [`template`]);
+/// `template_given`: it is the user's (its R0 and coefficients count), not the defaults.
+pub fn fit_runs(
+    runs: Vec<DataRun>,
+    template: MagicFormula,
+    template_given: bool,
+    job: &FitJob,
+    on: &mut dyn FnMut(Progress),
+) -> Result<Fitted> {
+    validate(job)?;
+    let Some(want_version) = job.model.version() else {
+        bail!("--model poly makes a table of sweeps, not a tyre: use fit::poly_table");
+    };
+    if template.version != want_version {
+        bail!(
+            "the template is {} but --model asks for {want_version}: pass a template of that version or the matching --model",
+            template.version
+        );
+    }
+    let mut warnings = Vec::new();
+    if want_version == MfVersion::Mf52 {
+        for r in &runs {
+            if r.segments.levels.pressure_pa.len() > 1 {
+                let w = format!(
+                    "{} has {} pressure levels but MF 5.2 has no pressure terms: they are fitted as one tyre",
+                    r.path.display(),
+                    r.segments.levels.pressure_pa.len()
+                );
+                on(Progress::Warning(w.clone()));
+                warnings.push(w);
+            }
+        }
+    }
+    let options = FitOptions {
+        stages: job.stages.clone(),
+        unloaded_radius: job.unloaded_radius,
+        template_given,
+        set_nominal: true,
+        nominal_load: job.nominal_load,
+        nominal_pressure: job.nominal_pressure,
+        holdout: job.holdout,
+        seed: job.seed,
+        starts: job.starts,
+    };
+    let named: Vec<(String, &Run, &Segmentation)> = runs.iter().map(|r| (r.path.display().to_string(), &r.run, &r.segments)).collect();
+    let mut fit_warnings = Vec::new();
+    let staged = kingpin_fit::staged::fit_runs(&named, &template, &options, &mut |e| {
+        if let Event::Warning(w) = &e {
+            fit_warnings.push(w.clone());
+        }
+        on(Progress::Fit(e));
+    })?;
+    warnings.extend(fit_warnings);
+    let check = kingpin_mf::check::check(&staged.model);
+    Ok(Fitted {
+        model: staged.model,
+        runs,
+        families: staged.families,
+        check,
+        warnings,
+    })
+}
+
+/// The per-sweep polynomials of `--model poly` (and each sweep's basic Magic Formula curve) as
+/// a CSV table, with the number of sweeps in it.
+pub fn poly_table(files: &[PathBuf], data: &DataOptions, order: usize, include_warmup: bool) -> Result<(String, usize)> {
+    use std::fmt::Write as _;
+    if order == 0 || order > 15 {
+        bail!("--order must be 1 to 15, got {order}");
+    }
+    let mut out = String::new();
+    let _ = write!(
+        out,
+        "file,segment,kind,swept,load_N,inclination_rad,pressure_Pa,r2_poly,slope_at_zero_poly,slope_at_zero_magic,B,C,D,E,Sh,Sv,peak,peak_at,shift,scale"
+    );
+    for i in 0..=order {
+        let _ = write!(out, ",t{i}");
+    }
+    out.push('\n');
+    let mut n = 0usize;
+    for f in files {
+        let run = crate::data::read(f, data)?;
+        let seg = segment(&run, &SegmentOptions::default());
+        let sweeps = kingpin_fit::sweep::fit_sweeps(&run, &seg, Some(order), include_warmup);
+        for s in &sweeps {
+            let Some(p) = &s.poly else { continue };
+            let sg = &seg.segments[s.segment];
+            let (xs, ys) = match s.swept {
+                Swept::SlipAngle => (run.signal(Signal::SlipAngle), run.signal(Signal::Fy)),
+                Swept::SlipRatio => (run.signal(Signal::SlipRatio), run.signal(Signal::Fx)),
+            };
+            let (Some(xs), Some(ys)) = (xs, ys) else { continue };
+            let (x, y) = (&xs[sg.start..sg.end], &ys[sg.start..sg.end]);
+            let r2 = kingpin_fit::curve::quality(y, |i| p.eval(x[i])).r2;
+            let m = s.magic;
+            let _ = write!(
+                out,
+                "{},{},{:?},{:?},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                f.display(),
+                s.segment,
+                s.kind,
+                s.swept,
+                s.load_n,
+                s.inclination_rad,
+                s.pressure_pa,
+                r2,
+                p.derivative(0.0),
+                s.stiffness_at_zero,
+                m.b,
+                m.c,
+                m.d,
+                m.e,
+                m.sh,
+                m.sv,
+                s.peak.0,
+                s.peak.1,
+                p.shift,
+                p.scale
+            );
+            for c in &p.coeffs {
+                let _ = write!(out, ",{c}");
+            }
+            out.push('\n');
+            n += 1;
+        }
+    }
+    if n == 0 {
+        bail!("nothing to fit: the data has no slip-angle or slip-ratio sweeps");
+    }
+    Ok((out, n))
+}
+
+/// One fitted family's lines (each stage's outcome, its hold-out quality, the worst condition),
+/// as `kingpin fit` prints them on stderr.
+pub fn family_text(fam: &FamilyFit) -> String {
+    use kingpin_mf::PureForce;
+    let mut out = String::new();
+    let unit = if matches!(fam.which, PureForce::Mz0 | PureForce::Mx | PureForce::My | PureForce::Mz) {
+        "N m"
+    } else {
+        "N"
+    };
+    let fit = &fam.fit;
+    for s in &fit.stages {
+        outln!(
+            out,
+            "  {:<14} {:>6} samples  {:>2} coefficients  {:?} after {} iterations  RMSE {:.2} {unit}  R^2 {:.5}{}",
+            s.name,
+            s.samples,
+            s.params.len(),
+            s.solver.termination,
+            s.solver.iterations,
+            s.quality.rmse,
+            s.quality.r2,
+            if s.unidentifiable.is_empty() {
+                String::new()
+            } else {
+                format!("  not identifiable: {}", s.unidentifiable.join(", "))
+            }
+        );
+        if s.starts > 1 {
+            outln!(
+                out,
+                "  {:<14} best of {} starts: start {} (0 = from the sweep fits)",
+                "",
+                s.starts,
+                s.best_start
+            );
+        }
+        if let Some(h) = s.holdout {
+            outln!(
+                out,
+                "  {:<14} {:>6} held out                                        RMSE {:.2} {unit}  R^2 {:.5}  RMSE/peak {:.2} %",
+                "",
+                s.holdout_samples,
+                h.rmse,
+                h.r2,
+                100.0 * h.nrmse
+            );
+        }
+    }
+    for (what, conds) in [("conditions", &fit.conditions), ("held-out conditions", &fit.holdout_conditions)] {
+        let Some(w) = conds.iter().max_by(|a, b| a.quality.nrmse.total_cmp(&b.quality.nrmse)) else {
+            continue;
+        };
+        outln!(
+            out,
+            "  {:<14} {} {what}; worst RMSE/peak {:.2} % at Fz {:.0} N, IA {:.2} deg, P {:.1} kPa{}",
+            "",
+            conds.len(),
+            100.0 * w.quality.nrmse,
+            w.load_n,
+            w.inclination_rad.to_degrees(),
+            w.pressure_pa / 1e3,
+            if w.fixed_slip != 0.0 {
+                format!(", SA {:.1} deg", w.fixed_slip.to_degrees())
+            } else {
+                String::new()
+            }
+        );
+    }
+    out
+}

@@ -1,0 +1,760 @@
+//! `kingpin steer VEHICLE.toml`: static geometry, bump and roll steer, Ackermann, load transfer,
+//! peak lateral acceleration and the toe the tyres ask for.
+
+use crate::error::{bail, Context, Result};
+use kingpin_report::html::fmt_num;
+use kingpin_report::{Chart, Report, Section, Series, Table};
+use kingpin_steer::ackermann::AckermannDefinition;
+use kingpin_steer::vehicle::{analyse, SteerReport, Vehicle};
+use std::path::{Path, PathBuf};
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+#[derive(Clone, Debug, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+/// The options of `kingpin steer` (each overrides the vehicle file's `[analysis]`).
+pub struct SteerOptions {
+    /// Transfer form behind the loads of the toe need (overrides [analysis] transfer; both
+    /// forms' peaks are always reported).
+    #[cfg_attr(feature = "clap", arg(long, value_enum))]
+    pub transfer: Option<Transfer>,
+    /// Toe need at this lateral acceleration [g] instead of the peak (overrides [analysis]
+    /// lateral_acceleration_g).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub ay_g: Option<f64>,
+    /// Also move this hardpoint fore/aft to meet the toe need (overrides [analysis] optimise).
+    #[cfg_attr(feature = "clap", arg(long, value_enum))]
+    pub optimise: Option<Optimise>,
+    /// Largest shift tried each way [mm] (overrides [analysis] shift_range_mm).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub shift_range_mm: Option<f64>,
+    /// Also the steering loads: the torque chain in steady left turns over the radius range
+    /// (kingpin moments by source, tie-rod and rack force, pinion and wheel torque, shaft
+    /// stress), at --speed-kph, or at --ay-g, or at 90 % of the peak lateral acceleration; and
+    /// parking from straight ahead to full lock.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub loads: bool,
+    /// With --loads: the same speed at every radius [km/h].
+    #[cfg_attr(feature = "clap", arg(long, requires = "loads", conflicts_with = "ay_g"))]
+    pub speed_kph: Option<f64>,
+    /// With --loads and --speed-kph: a steer sweep instead of the radius range, steering-wheel
+    /// angles from 0 to this [deg] in 12 steps, each the steady turn it gives at that speed.
+    #[cfg_attr(feature = "clap", arg(long, requires = "speed_kph"))]
+    pub steer_sweep_deg: Option<f64>,
+    /// With --loads: friction of the parking scrub torque.
+    #[cfg_attr(feature = "clap", arg(long, requires = "loads", default_value_t = SteerOptions::default().parking_friction))]
+    pub parking_friction: f64,
+}
+
+/// `--transfer`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+pub enum Transfer {
+    /// Seed 001 equations (1)-(5).
+    Seed,
+    /// Milliken (RCVD ch. 16): roll centres, elastic split, unsprung masses.
+    Milliken,
+}
+
+/// `--optimise`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+pub enum Optimise {
+    /// The outer tie-rod point (steering arm).
+    SteeringArm,
+    /// The rack with the inner tie-rod points.
+    Rack,
+}
+
+/// `kingpin steer`: the analyses of a vehicle file with its tyre, and the steering loads when
+/// asked for.
+pub struct Steering {
+    /// The vehicle file.
+    pub file: PathBuf,
+    /// The tyre's file (or a note that it is inline).
+    pub tyre_path: PathBuf,
+    /// The vehicle, with the options applied.
+    pub vehicle: Vehicle,
+    /// The analyses.
+    pub result: SteerReport,
+    /// The torque chain (with `loads`).
+    pub loads: Option<Loads>,
+}
+
+impl Default for SteerOptions {
+    fn default() -> Self {
+        SteerOptions {
+            transfer: None,
+            ay_g: None,
+            optimise: None,
+            shift_range_mm: None,
+            loads: false,
+            speed_kph: None,
+            steer_sweep_deg: None,
+            parking_friction: 0.8,
+        }
+    }
+}
+
+/// Read a vehicle file.
+pub fn read_vehicle(path: &Path) -> Result<Vehicle> {
+    let text = crate::error::read_text(path)?;
+    Ok(Vehicle::parse(&text, &path.display().to_string())?)
+}
+
+impl Steering {
+    /// Analyse the vehicle file `path` with the options applied.
+    pub fn run(path: &Path, a: &SteerOptions) -> Result<Steering> {
+        let mut v = read_vehicle(path)?;
+        a.apply(&mut v)?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        let (tyre, tyre_path) = vehicle_tyre(&v, base)?;
+        let r = analyse(&v, tyre.as_ref()).with_context(|| format!("{}: analysis", path.display()))?;
+        let loads = if a.loads {
+            Some(steering_loads(a, &v, tyre.as_ref(), &r).with_context(|| format!("{}: steering loads", path.display()))?)
+        } else {
+            None
+        };
+        Ok(Steering {
+            file: path.to_path_buf(),
+            tyre_path,
+            vehicle: v,
+            result: r,
+            loads,
+        })
+    }
+
+    /// `kingpin steer --json`.
+    pub fn to_json(&self) -> Result<serde_json::Value> {
+        let mut j = serde_json::to_value(&self.result)?;
+        if let (Some(l), Some(obj)) = (&self.loads, j.as_object_mut()) {
+            obj.insert("loads".into(), serde_json::to_value(l)?);
+        }
+        Ok(j)
+    }
+
+    /// The summary `kingpin steer` prints.
+    pub fn text(&self) -> String {
+        let mut s = summary_text(&self.vehicle, &self.result);
+        if let Some(l) = &self.loads {
+            s.push_str(&loads_text(l));
+        }
+        s
+    }
+
+    /// The HTML report.
+    pub fn report(&self) -> Report {
+        let mut rep = report(&self.file, &self.tyre_path, &self.vehicle, &self.result);
+        if let Some(l) = &self.loads {
+            rep.sections.push(loads_section(l));
+        }
+        rep
+    }
+}
+
+impl SteerOptions {
+    /// Apply the options to the vehicle's `[analysis]`.
+    pub fn apply(&self, v: &mut Vehicle) -> Result<()> {
+        let a = self;
+        use kingpin_steer::vehicle::{ShiftPoint, TransferForm};
+        if let Some(t) = a.transfer {
+            v.analysis.transfer = match t {
+                Transfer::Seed => TransferForm::Seed,
+                Transfer::Milliken => TransferForm::Milliken,
+            };
+        }
+        if let Some(g) = a.ay_g {
+            if !(g.is_finite() && g > 0.0) {
+                bail!("--ay-g {g}: must be positive");
+            }
+            v.analysis.lateral_acceleration_g = Some(g);
+        }
+        if let Some(o) = a.optimise {
+            v.analysis.optimise = Some(match o {
+                Optimise::SteeringArm => ShiftPoint::SteeringArm,
+                Optimise::Rack => ShiftPoint::Rack,
+            });
+        }
+        if let Some(mm) = a.shift_range_mm {
+            if !(mm.is_finite() && mm > 0.0) {
+                bail!("--shift-range-mm {mm}: must be positive");
+            }
+            v.analysis.shift_range_mm = mm;
+        }
+        Ok(())
+    }
+}
+
+/// The vehicle's tyre (a file relative to the vehicle file, or its inline linear tyre) and a
+/// name for reports.
+pub fn vehicle_tyre(v: &Vehicle, base: &Path) -> Result<(Box<dyn kingpin_tire::TireModel>, PathBuf)> {
+    match (&v.tyre_file, &v.linear_tyre) {
+        (Some(f), _) => {
+            let p = crate::tyre::relative_to(base, Path::new(f));
+            Ok((crate::tyre::load_model(&p)?, p))
+        }
+        (None, Some(l)) => Ok((Box::new(*l), PathBuf::from("(linear tyre in the vehicle file)"))),
+        (None, None) => bail!("the vehicle file names no tyre"),
+    }
+}
+
+/// The summary of the analyses `kingpin steer` prints.
+pub fn summary_text(v: &Vehicle, r: &SteerReport) -> String {
+    let mut out = String::new();
+    let k = &r.static_left.kingpin;
+    outln!(out, "{}", v.name);
+    outln!(out,
+        "  static (left front): castor {:.2} deg, kingpin inclination {:.2} deg, castor trail at ground {:.1} mm, mechanical trail {:.1} mm,",
+        k.castor * DEG,
+        k.kingpin_inclination * DEG,
+        k.castor_trail_ground * 1e3,
+        k.mechanical_trail * 1e3
+    );
+    outln!(
+        out,
+        "    scrub radius {:.1} mm, kingpin offset at hub {:.1} mm, camber {:.2} deg, toe-in {:.3} deg",
+        k.scrub_radius * 1e3,
+        k.kingpin_offset_hub * 1e3,
+        r.static_left.camber * DEG,
+        r.static_toe * DEG
+    );
+    let slope = |pts: &[(f64, f64)]| -> f64 {
+        let mid = pts.len() / 2;
+        if mid == 0 || mid + 1 >= pts.len() {
+            return f64::NAN;
+        }
+        (pts[mid + 1].1 - pts[mid - 1].1) / (pts[mid + 1].0 - pts[mid - 1].0)
+    };
+    let bump: Vec<(f64, f64)> = r.bump.iter().map(|b| (b.0, b.1)).collect();
+    let roll: Vec<(f64, f64)> = r.roll.iter().map(|b| (b.0, b.1)).collect();
+    outln!(
+        out,
+        "  bump steer {:.3} deg/10 mm (toe-in per wheel travel up), roll steer {:.3} deg/deg (left toe-in per roll)",
+        slope(&bump) * DEG * 0.01,
+        slope(&roll)
+    );
+    if let (Some(f), Some(l)) = (r.ackermann.first(), r.ackermann.last()) {
+        outln!(
+            out,
+            "  steering ratio {:.2}:1 at straight-ahead; full rack: inner {:.2} deg, outer {:.2} deg (ideal inner {:.2}), radius {:.2} m",
+            r.steering_ratio,
+            l.inner * DEG,
+            l.outer * DEG,
+            l.ideal_inner * DEG,
+            l.radius
+        );
+        outln!(out,
+            "  percent Ackermann at full rack: A {:.1} %, B {:.1} %, C {:.1} % (without static toe: {:.1} / {:.1} / {:.1} %); first step A {:.1} %",
+            100.0 * l.percent[0],
+            100.0 * l.percent[1],
+            100.0 * l.percent[2],
+            100.0 * l.percent_no_toe[0],
+            100.0 * l.percent_no_toe[1],
+            100.0 * l.percent_no_toe[2],
+            100.0 * f.percent[0]
+        );
+    }
+    outln!(
+        out,
+        "  load transfer at 1 g (Milliken): front {:.1} N, rear {:.1} N; roll gradient {:.3} deg/g",
+        r.transfer_1g.0,
+        r.transfer_1g.1,
+        r.transfer_1g.2 * DEG
+    );
+    let (ay, loads, fys) = r.peak_ay;
+    outln!(out,
+        "  peak lateral acceleration (seed 001 (1)-(5)): {:.3} m/s^2 = {:.2} g; front loads {:.1} / {:.1} N, peak forces {:.1} / {:.1} N (outer / inner)",
+        ay,
+        ay / kingpin_steer::transfer::G,
+        loads.0,
+        loads.1,
+        fys.0,
+        fys.1
+    );
+    let m = &r.peak_ay_milliken;
+    outln!(
+        out,
+        "  peak lateral acceleration (Milliken, both axles): {:.3} m/s^2, limited by the {} axle (capacities {:.3} / {:.3} m/s^2)",
+        m.ay,
+        m.limiting_axle,
+        m.capacity.0,
+        m.capacity.1
+    );
+    let b = &r.toe_basis;
+    outln!(
+        out,
+        "  toe the tyres ask for at {} {:.3} m/s^2 = {:.2} g, loads by {} (outer minus inner steer) against the linkage:",
+        if b.given { "the given" } else { "the peak" },
+        b.ay,
+        b.ay / kingpin_steer::transfer::G,
+        b.transfer_name
+    );
+    outln!(out, "    {:>6} {:>10} {:>10} {:>10}", "R m", "Ack. deg", "need deg", "link deg");
+    for t in &r.toe {
+        outln!(
+            out,
+            "    {:>6.2} {:>10.3} {:>10.3} {:>10.3}",
+            t.need.radius,
+            t.need.ackermann_angle * DEG,
+            t.need.difference * DEG,
+            t.linkage_difference * DEG
+        );
+    }
+    outln!(
+        out,
+        "  best static toe-in change {:.3} deg per wheel; remaining RMS mismatch {:.3} deg",
+        r.best_toe_change.0 * DEG,
+        r.best_toe_change.1 * DEG
+    );
+    if let Some(s) = &r.shift {
+        outln!(out, "  {}", shift_sentence(s));
+    }
+    out
+}
+
+fn shift_sentence(s: &kingpin_steer::vehicle::ShiftResult) -> String {
+    format!(
+        "with the {} moved {:+.2} mm along X (forward positive) and a static toe-in change of {:.3} deg per wheel: RMS mismatch {:.3} deg (static toe alone: {:.3} deg); Ackermann A at full rack {:.1} %",
+        match s.point {
+            kingpin_steer::vehicle::ShiftPoint::SteeringArm => "outer tie-rod point (steering arm)",
+            kingpin_steer::vehicle::ShiftPoint::Rack => "rack (inner tie-rod points)",
+        },
+        s.shift * 1e3,
+        s.toe_change * DEG,
+        s.rms * DEG,
+        s.rms_without * DEG,
+        100.0 * s.percent_a
+    )
+}
+
+fn report(file: &Path, tyre: &Path, v: &Vehicle, r: &SteerReport) -> Report {
+    let k = &r.static_left.kingpin;
+    let geometry = Table {
+        caption: "Static geometry of the left front corner".into(),
+        header: vec!["quantity".into(), "value".into()],
+        rows: vec![
+            vec!["castor [deg]".into(), fmt_num(k.castor * DEG)],
+            vec!["kingpin inclination [deg]".into(), fmt_num(k.kingpin_inclination * DEG)],
+            vec!["castor trail at ground [mm]".into(), fmt_num(k.castor_trail_ground * 1e3)],
+            vec!["castor offset at hub [mm]".into(), fmt_num(k.castor_offset_hub * 1e3)],
+            vec!["mechanical trail normal to the axis [mm]".into(), fmt_num(k.mechanical_trail * 1e3)],
+            vec!["scrub radius (kingpin offset at ground) [mm]".into(), fmt_num(k.scrub_radius * 1e3)],
+            vec!["kingpin offset at wheel centre [mm]".into(), fmt_num(k.kingpin_offset_hub * 1e3)],
+            vec!["camber [deg]".into(), fmt_num(r.static_left.camber * DEG)],
+            vec!["toe-in [deg]".into(), fmt_num(r.static_toe * DEG)],
+            vec!["steering ratio at straight-ahead [-]".into(), fmt_num(r.steering_ratio)],
+        ],
+    };
+    let bump = Chart::new("Bump steer", "wheel travel [mm]", "toe-in [deg]").with(Series::line(
+        "left front",
+        r.bump.iter().map(|b| b.0 * 1e3).collect(),
+        r.bump.iter().map(|b| b.1 * DEG).collect(),
+    ));
+    let camber = Chart::new("Camber against wheel travel", "wheel travel [mm]", "camber [deg]").with(Series::line(
+        "left front",
+        r.bump.iter().map(|b| b.0 * 1e3).collect(),
+        r.bump.iter().map(|b| b.2 * DEG).collect(),
+    ));
+    let roll = Chart::new("Roll steer", "roll angle [deg]", "toe-in [deg]")
+        .with(Series::line(
+            "left",
+            r.roll.iter().map(|b| b.0 * DEG).collect(),
+            r.roll.iter().map(|b| b.1 * DEG).collect(),
+        ))
+        .with(Series::line(
+            "right",
+            r.roll.iter().map(|b| b.0 * DEG).collect(),
+            r.roll.iter().map(|b| b.2 * DEG).collect(),
+        ));
+    let ack = Chart::new(
+        "Ackermann curve (left turn)",
+        "outer road-wheel angle [deg]",
+        "inner road-wheel angle [deg]",
+    )
+    .with(Series::line(
+        "linkage",
+        r.ackermann.iter().map(|p| p.outer * DEG).collect(),
+        r.ackermann.iter().map(|p| p.inner * DEG).collect(),
+    ))
+    .with(
+        Series::line(
+            "ideal (100 % Ackermann)",
+            r.ackermann.iter().map(|p| p.outer * DEG).collect(),
+            r.ackermann.iter().map(|p| p.ideal_inner * DEG).collect(),
+        )
+        .dashed(),
+    )
+    .with(
+        Series::line(
+            "parallel",
+            r.ackermann.iter().map(|p| p.outer * DEG).collect(),
+            r.ackermann.iter().map(|p| p.outer * DEG).collect(),
+        )
+        .dashed(),
+    );
+    let mut pct = Chart::new("Percent Ackermann by definition", "outer road-wheel angle [deg]", "Ackermann [%]");
+    for (i, d) in AckermannDefinition::ALL.iter().enumerate() {
+        pct.series.push(Series::line(
+            format!("{d:?}"),
+            r.ackermann.iter().map(|p| p.outer * DEG).collect(),
+            r.ackermann.iter().map(|p| 100.0 * p.percent[i]).collect(),
+        ));
+    }
+    let toe = Chart::new(
+        "Toe difference the tyres ask for and the linkage gives",
+        "Ackermann angle L/R [deg]",
+        "outer minus inner steer [deg]",
+    )
+    .with(
+        Series::line(
+            "tyres' need",
+            r.toe.iter().map(|t| t.need.ackermann_angle * DEG).collect(),
+            r.toe.iter().map(|t| t.need.difference * DEG).collect(),
+        )
+        .with_markers(),
+    )
+    .with(
+        Series::line(
+            "linkage",
+            r.toe.iter().map(|t| t.need.ackermann_angle * DEG).collect(),
+            r.toe.iter().map(|t| t.linkage_difference * DEG).collect(),
+        )
+        .with_markers(),
+    );
+    let (ay, loads, fys) = r.peak_ay;
+    Report {
+        title: format!("Steering geometry: {}", v.name),
+        subtitle: "Kinematics from hardpoints, Ackermann, load transfer and the toe the tyres ask for".into(),
+        inputs: vec![
+            ("vehicle".into(), file.display().to_string()),
+            ("tyre".into(), tyre.display().to_string()),
+            ("percent Ackermann definitions".into(), AckermannDefinition::ALL.map(|d| d.describe()).join("; ")),
+        ],
+        sections: vec![
+            Section {
+                title: "Geometry".into(),
+                tables: vec![geometry],
+                charts: vec![bump, camber, roll],
+                ..Section::default()
+            },
+            Section {
+                title: "Ackermann".into(),
+                text: vec!["Left turns: the left wheel is the inner one. Angles include the static toe; the JSON also gives the percentages without it.".into()],
+                charts: vec![ack, pct],
+                ..Section::default()
+            },
+            Section {
+                title: "Load transfer and the tyres' toe need".into(),
+                text: vec![
+                    format!(
+                        "Peak lateral acceleration by seed 001's equations (1)-(5): {} m/s^2 ({} g), front wheel loads {} / {} N, peak lateral forces {} / {} N (outer / inner). Milliken at 1 g: front {} N, rear {} N transferred.",
+                        fmt_num(ay),
+                        fmt_num(ay / kingpin_steer::transfer::G),
+                        fmt_num(loads.0),
+                        fmt_num(loads.1),
+                        fmt_num(fys.0),
+                        fmt_num(fys.1),
+                        fmt_num(r.transfer_1g.0),
+                        fmt_num(r.transfer_1g.1)
+                    ),
+                    format!(
+                        "Seed 001's equations (6)-(10) with the slip angle of peak lateral force at each wheel's load, at {} {} m/s^2 with the loads by {}; a static toe-in change of {} deg per wheel meets the need best (RMS mismatch left {} deg).",
+                        if r.toe_basis.given { "the given" } else { "the peak" },
+                        fmt_num(r.toe_basis.ay),
+                        r.toe_basis.transfer_name,
+                        fmt_num(r.best_toe_change.0 * DEG),
+                        fmt_num(r.best_toe_change.1 * DEG)
+                    ),
+                ]
+                .into_iter()
+                .chain(r.shift.as_ref().map(|s| format!("Hardpoint shift: {}.", shift_sentence(s))))
+                .collect(),
+                charts: vec![toe],
+                ..Section::default()
+            },
+        ],
+    }
+}
+
+/// The torque chain of `--loads`.
+#[derive(serde::Serialize)]
+pub struct Loads {
+    /// How the turns are paced.
+    pace: kingpin_steer::manoeuvre::Pace,
+    /// "radius" (the radius range) or "steer" (a steering-wheel angle sweep at one speed).
+    manoeuvre: &'static str,
+    /// Steady left turns over the radius range or the steer sweep.
+    turns: Vec<kingpin_steer::manoeuvre::ChainPoint>,
+    /// Radii [m] (or steering-wheel angles [deg]) that cannot be driven so, and why.
+    skipped: Vec<(f64, String)>,
+    /// Parking friction.
+    parking_friction: f64,
+    /// Parking from straight ahead to full lock.
+    parking: Option<Vec<kingpin_steer::manoeuvre::ChainPoint>>,
+    /// Why parking could not be computed (a tyre without a contact patch).
+    parking_error: Option<String>,
+}
+
+fn steering_loads(a: &SteerOptions, v: &Vehicle, tyre: &dyn kingpin_tire::TireModel, r: &SteerReport) -> Result<Loads> {
+    use kingpin_steer::manoeuvre::{lock_angles, parking, turn_each, Pace};
+    let pace = match (a.speed_kph, v.analysis.lateral_acceleration_g) {
+        (Some(kph), _) => {
+            if !(kph.is_finite() && kph > 0.5) {
+                bail!("--speed-kph {kph}: must be above 0.5 km/h (standstill is the parking case)");
+            }
+            Pace::Speed(kph / 3.6)
+        }
+        (None, Some(g)) => Pace::LateralAcceleration(g * kingpin_steer::transfer::G),
+        (None, None) => Pace::LateralAcceleration(0.9 * r.peak_ay.0.min(r.peak_ay_milliken.ay)),
+    };
+    if !(a.parking_friction.is_finite() && a.parking_friction >= 0.0) {
+        bail!("--parking-friction {}: must be >= 0", a.parking_friction);
+    }
+    let (mut turns, mut skipped) = (Vec::new(), Vec::new());
+    let manoeuvre = match (a.steer_sweep_deg, pace) {
+        (Some(max), Pace::Speed(u)) => {
+            if !(max.is_finite() && max > 0.0) {
+                bail!("--steer-sweep-deg {max}: must be positive");
+            }
+            for k in 1..=12 {
+                let sw = max * k as f64 / 12.0;
+                match kingpin_steer::manoeuvre::steer_point(v, tyre, u, sw / DEG) {
+                    Ok(p) => turns.push(p),
+                    Err(e) => skipped.push((sw, e.to_string())),
+                }
+            }
+            "steer"
+        }
+        _ => {
+            let radii: Vec<f64> = r.toe.iter().map(|t| t.need.radius).collect();
+            for (radius, point) in turn_each(v, tyre, &radii, pace)? {
+                match point {
+                    Ok(p) => turns.push(p),
+                    Err(e) => skipped.push((radius, e.to_string())),
+                }
+            }
+            "radius"
+        }
+    };
+    if turns.is_empty() {
+        bail!(
+            "no radius of the range can be driven so: {}",
+            skipped.first().map_or(String::new(), |s| s.1.clone())
+        );
+    }
+    let (parking, parking_error) = match parking(v, tyre, &lock_angles(v, 20), a.parking_friction) {
+        Ok(p) => (Some(p), None),
+        Err(e) => (None, Some(e.to_string())),
+    };
+    Ok(Loads {
+        pace,
+        manoeuvre,
+        turns,
+        skipped,
+        parking_friction: a.parking_friction,
+        parking,
+        parking_error,
+    })
+}
+
+/// The torque chain as `kingpin steer --loads` prints it.
+pub fn loads_text(l: &Loads) -> String {
+    let mut out = String::new();
+    use kingpin_steer::manoeuvre::Pace;
+    outln!(out,
+        "steering loads in steady left turns ({}{}; inner = left wheel; moments positive to the left; pinion torque positive: the driver holds against it):",
+        match l.pace {
+            Pace::Speed(u) => format!("at {:.1} km/h", u * 3.6),
+            Pace::LateralAcceleration(ay) => format!("at {ay:.3} m/s^2"),
+        },
+        if l.manoeuvre == "steer" { ", a steer sweep" } else { ", over the radius range" }
+    );
+    outln!(
+        out,
+        "  {:>6} {:>7} {:>7} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>8} {:>7}",
+        "R m",
+        "V km/h",
+        "Ay",
+        "SW deg",
+        "Mkp in",
+        "Mkp out",
+        "tie in N",
+        "tie out",
+        "rack N",
+        "pinion",
+        "wheel",
+        "return",
+        "FoS"
+    );
+    for p in &l.turns {
+        let (i, o) = p.wheels;
+        outln!(
+            out,
+            "  {:>6.2} {:>7.1} {:>7.3} {:>7.1} {:>9.2} {:>9.2} {:>9.1} {:>9.1} {:>9.1} {:>8.3} {:>8.3} {:>8.3} {:>7}",
+            p.radius,
+            p.speed * 3.6,
+            p.ay,
+            p.steering_wheel * DEG,
+            i.kingpin.total,
+            o.kingpin.total,
+            i.tie_rod,
+            o.tie_rod,
+            p.rack_force,
+            p.pinion_torque,
+            p.wheel_torque.0,
+            p.wheel_torque.1,
+            p.stress.map_or("-".to_string(), |s| format!("{:.1}", s.safety_von_mises))
+        );
+    }
+    for (x, why) in &l.skipped {
+        outln!(
+            out,
+            "  {x:>6.2} {} skipped: {why}",
+            if l.manoeuvre == "steer" { "deg" } else { "m" }
+        );
+    }
+    if let Some(p) = l.turns.first() {
+        let (i, o) = p.wheels;
+        outln!(out, "  kingpin moment by source at {:.2} m (inner / outer, N m):", p.radius);
+        for (name, a, b) in [
+            ("Fx (scrub radius)", i.kingpin.fx, o.kingpin.fx),
+            ("Fy (trail)", i.kingpin.fy, o.kingpin.fy),
+            ("Fz (inclination, castor)", i.kingpin.fz, o.kingpin.fz),
+            ("Mx", i.kingpin.mx, o.kingpin.mx),
+            ("My", i.kingpin.my, o.kingpin.my),
+            ("Mz", i.kingpin.mz, o.kingpin.mz),
+        ] {
+            outln!(out, "    {name:<26} {a:>9.3} {b:>9.3}");
+        }
+        outln!(out,
+            "    scalar forms (seed 001 Table 5): caster moment Fy r tan(castor) {:.3} / {:.3}, aligning moment about the axis {:.3} / {:.3}",
+            i.scalar.0, o.scalar.0, i.scalar.1, o.scalar.1
+        );
+    }
+    match &l.parking {
+        Some(pts) => {
+            if let Some(w) = pts.iter().max_by(|a, b| a.wheel_torque.0.abs().total_cmp(&b.wheel_torque.0.abs())) {
+                outln!(
+                    out,
+                    "  parking (friction {}): at most {:.2} N m at the steering wheel ({:.0} deg), rack force {:.0} N, pinion {:.2} N m",
+                    l.parking_friction,
+                    w.wheel_torque.0,
+                    w.steering_wheel * DEG,
+                    w.rack_force,
+                    w.pinion_torque
+                );
+            }
+        }
+        None => outln!(out, "  parking: not computed ({})", l.parking_error.as_deref().unwrap_or("")),
+    }
+    out
+}
+
+fn loads_section(l: &Loads) -> Section {
+    let x: Vec<f64> = l.turns.iter().map(|p| p.radius).collect();
+    let torque = Chart::new("Steering torque in steady turns", "turn radius [m]", "torque [N m]")
+        .with(Series::line("pinion", x.clone(), l.turns.iter().map(|p| p.pinion_torque).collect()))
+        .with(Series::line(
+            "steering wheel, steering further",
+            x.clone(),
+            l.turns.iter().map(|p| p.wheel_torque.0).collect(),
+        ))
+        .with(
+            Series::line(
+                "steering wheel, returning",
+                x.clone(),
+                l.turns.iter().map(|p| p.wheel_torque.1).collect(),
+            )
+            .dashed(),
+        );
+    let mut parts = Chart::new("Kingpin moment of the outer wheel by source", "turn radius [m]", "moment [N m]");
+    type Part = fn(&kingpin_steer::loads::KingpinMoment) -> f64;
+    let sources: [(&str, Part); 4] = [
+        ("Fx (scrub radius)", |k| k.fx),
+        ("Fy (trail)", |k| k.fy),
+        ("Fz (inclination, castor)", |k| k.fz),
+        ("Mx + My + Mz", |k| k.mx + k.my + k.mz),
+    ];
+    for (name, f) in sources {
+        parts.series.push(Series::line(
+            name,
+            x.clone(),
+            l.turns.iter().map(|p| f(&p.wheels.1.kingpin)).collect(),
+        ));
+    }
+    parts
+        .series
+        .push(Series::line("total", x.clone(), l.turns.iter().map(|p| p.wheels.1.kingpin.total).collect()).dashed());
+    let mut charts = vec![torque, parts];
+    if let Some(pts) = &l.parking {
+        charts.push(
+            Chart::new("Parking torque at the steering wheel", "steering-wheel angle [deg]", "torque [N m]").with(Series::line(
+                format!("friction {}", l.parking_friction),
+                pts.iter().map(|p| p.steering_wheel * DEG).collect(),
+                pts.iter().map(|p| p.wheel_torque.0).collect(),
+            )),
+        );
+    }
+    let rows = l
+        .turns
+        .iter()
+        .map(|p| {
+            vec![
+                fmt_num(p.radius),
+                fmt_num(p.speed * 3.6),
+                fmt_num(p.ay),
+                fmt_num(p.steering_wheel * DEG),
+                fmt_num(p.wheels.0.kingpin.total),
+                fmt_num(p.wheels.1.kingpin.total),
+                fmt_num(p.wheels.0.tie_rod),
+                fmt_num(p.wheels.1.tie_rod),
+                fmt_num(p.rack_force),
+                fmt_num(p.pinion_torque),
+                fmt_num(p.wheel_torque.0),
+                p.stress.map_or("-".into(), |s| fmt_num(s.safety_von_mises)),
+            ]
+        })
+        .collect();
+    Section {
+        title: "Steering loads".into(),
+        text: vec![
+            "Steady left turns: wheel loads by Milliken's transfer, slip angles from the rear axle's share and the front wheels' paths, each wheel's tyre wrench about its kingpin axis (vector form), tie rods by moment balance, the rack by virtual work, the column both ways. Parking: scrub friction of the contact patch and the jacking moments at standstill.".into(),
+            l.parking_error.as_ref().map_or(String::new(), |e| format!("Parking not computed: {e}.")),
+        ]
+        .into_iter()
+        .chain(l.skipped.iter().map(|(r, why)| {
+            if l.manoeuvre == "steer" {
+                format!("Steering-wheel angle {} deg skipped: {why}.", fmt_num(*r))
+            } else {
+                format!("Radius {} m skipped: {why}.", fmt_num(*r))
+            }
+        }))
+        .filter(|t| !t.is_empty())
+        .collect(),
+        tables: vec![Table {
+            caption: "Torque chain by radius (inner = left wheel)".into(),
+            header: [
+                "R [m]",
+                "V [km/h]",
+                "Ay [m/s^2]",
+                "steering wheel [deg]",
+                "Mkp inner [N m]",
+                "Mkp outer [N m]",
+                "tie rod inner [N]",
+                "tie rod outer [N]",
+                "rack [N]",
+                "pinion [N m]",
+                "wheel [N m]",
+                "shaft FoS (von Mises)",
+            ]
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
+            rows,
+        }],
+        charts,
+    }
+}

@@ -1,0 +1,641 @@
+//! `kingpin study STUDY.toml`: the seeds' workflow in one run. Each step calls the library code
+//! (or the command) of its issue: fit the tyres that come as test data, compare and choose one by
+//! the study's criteria, the steering geometry with the chosen tyre (load transfer, peak lateral
+//! acceleration, Ackermann and static toe), the steering loads in the tightest turn of the radius
+//! range the linkage holds at 90 % of the peak (kingpin moments, column torque and its stress), the EPS resistant torque, and one report with a summary page.
+//!
+//! ## Study file (TOML)
+//! ```toml
+//! name = "FSAE study"
+//! vehicle = "../vehicles/fsae.toml"           # relative to the study file
+//! [[tyre]]                                      # two or more
+//! name = "A"
+//! tir = "a.tir"                                 # a property file, a physical tyre (.toml), or
+//! # data = ["corner.dat", "brake.mat"]          # test data, fitted to MF 6.1 first
+//! # synth = "b.tir"                              # virtual test data made from a model, then fitted
+//! [selection]                                   # optional
+//! load_n = 1100.0                               # reference load (default: the first tyre's FNOMIN)
+//! weights = { grip = 1.0, stiffness = 1.0 }     # kingpin compare's criteria
+//! [column]                                      # optional: the column / universal-joint shaft
+//! outer_diameter_mm = 19.05
+//! inner_diameter_mm = 0.0
+//! yield_mpa = 245.0                             # mild steel (seed 001)
+//! [doe]                                         # optional: a `kingpin doe` file, run on the chosen tyre
+//! file = "../doe/fsae_camber_pressure.toml"
+//! [eps]                                         # optional
+//! speeds_kph = [10.0, 50.0, 100.0]
+//! steer_max_deg = 90.0
+//! ```
+
+use crate::doe::Evaluated;
+use crate::error::{bail, Context, Error, Result};
+use crate::fit::{DataRun, FitJob};
+use crate::report::tyre::{rank, ranking_section, sections, Criterion, Ranked};
+use kingpin_report::html::fmt_num;
+use kingpin_report::{Chart, Report, Section, Series, Table};
+use kingpin_steer::eps::EpsPoint;
+use kingpin_steer::loads::Shaft;
+use kingpin_steer::manoeuvre::{turn_chain, ChainPoint, Pace};
+use kingpin_steer::vehicle::{analyse, SteerReport, Vehicle};
+use kingpin_tire::characteristics::{characteristics, Characteristics, Spec};
+use kingpin_tire::TireModel;
+use serde::Deserialize;
+use serde_json::{json, Value};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// A study file.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudyFile {
+    /// The study's name.
+    pub name: String,
+    /// The vehicle file (relative to the study file).
+    pub vehicle: PathBuf,
+    /// The tyres, two or more.
+    pub tyre: Vec<TireEntry>,
+    /// How the tyre is chosen.
+    #[serde(default)]
+    pub selection: Selection,
+    /// The column shaft.
+    pub column: Option<ColumnSpec>,
+    /// The EPS map.
+    pub eps: Option<EpsSpec>,
+    /// A DOE run on the chosen tyre.
+    pub doe: Option<DoeSpec>,
+}
+
+/// `[doe]`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DoeSpec {
+    /// A `kingpin doe` study file; its tyre is replaced by the chosen one.
+    pub file: PathBuf,
+}
+
+/// A `[[tyre]]` of a study.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TireEntry {
+    /// Its label.
+    pub name: String,
+    /// A property file or a physical tyre (.toml).
+    pub tir: Option<PathBuf>,
+    /// Test data, fitted to MF 6.1.
+    #[serde(default)]
+    pub data: Vec<PathBuf>,
+    /// A tyre model (.tir or physical .toml) to make virtual test data from (a cornering
+    /// protocol at 0.5, 1 and 1.5 x its nominal load, 0 and 2 deg, 0.85, 1 and 1.15 x its
+    /// nominal pressure), which is then fitted like measured data.
+    pub synth: Option<PathBuf>,
+}
+
+/// `[selection]`.
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Selection {
+    /// Reference load \[N\] (default: the first tyre's FNOMIN).
+    pub load_n: Option<f64>,
+    /// Weights of the ranking criteria.
+    #[serde(default)]
+    pub weights: BTreeMap<String, f64>,
+}
+
+/// `[column]`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ColumnSpec {
+    /// Outer diameter \[mm\].
+    pub outer_diameter_mm: f64,
+    /// Inner diameter \[mm\].
+    #[serde(default)]
+    pub inner_diameter_mm: f64,
+    /// Yield stress \[MPa\].
+    #[serde(default = "yield_default")]
+    pub yield_mpa: f64,
+}
+
+fn yield_default() -> f64 {
+    245.0
+}
+
+/// `[eps]`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EpsSpec {
+    /// Speeds \[km/h\].
+    #[serde(default = "eps_speeds")]
+    pub speeds_kph: Vec<f64>,
+    /// Largest steering-wheel angle \[deg\].
+    #[serde(default = "eps_steer")]
+    pub steer_max_deg: f64,
+}
+
+fn eps_speeds() -> Vec<f64> {
+    vec![10.0, 50.0, 100.0]
+}
+fn eps_steer() -> f64 {
+    90.0
+}
+
+/// What the study tells its caller as it goes.
+pub enum StudyEvent<'a> {
+    /// Step `n` of 9 starts.
+    Step {
+        /// Its number.
+        n: usize,
+        /// What it does.
+        name: &'static str,
+    },
+    /// The step that started last is done.
+    Done {
+        /// Seconds it took.
+        secs: f64,
+    },
+    /// A line of information inside a step.
+    Note(String),
+    /// The fit of a tyre given as data.
+    Fit(crate::fit::Progress<'a>),
+}
+
+/// The whole chain from one study file.
+pub struct Study {
+    /// The study file.
+    pub file: PathBuf,
+    /// Its contents.
+    pub spec: StudyFile,
+    /// The vehicle file.
+    pub vehicle_file: PathBuf,
+    /// Each tyre's file (the fitted `.tir` for a tyre of data).
+    pub tyre_files: Vec<PathBuf>,
+    /// The tyres' characteristics.
+    pub chars: Vec<Characteristics>,
+    /// The reference load of the choice \[N\].
+    pub load: f64,
+    /// The ranking weights.
+    pub weights: Vec<(Criterion, f64)>,
+    /// The tyres, best first.
+    pub ranked: Vec<Ranked>,
+    /// The DOE on the chosen tyre.
+    pub doe: Option<Evaluated>,
+    /// The vehicle with the chosen tyre.
+    pub vehicle: Vehicle,
+    /// Its steering analyses.
+    pub steering: SteerReport,
+    /// The torque chain at the tightest radius held at 90 % of the peak.
+    pub chain: ChainPoint,
+    /// The EPS map.
+    pub eps: Vec<EpsPoint>,
+    /// The chosen tyre's model.
+    pub chosen_model: Box<dyn TireModel>,
+}
+
+/// Runs `f` as step `n`, telling `on` when it starts and ends, naming it on error.
+fn step<T>(
+    n: usize,
+    name: &'static str,
+    what: &Path,
+    on: &mut dyn FnMut(StudyEvent),
+    f: impl FnOnce(&mut dyn FnMut(StudyEvent)) -> Result<T>,
+) -> Result<T> {
+    on(StudyEvent::Step { n, name });
+    let t0 = std::time::Instant::now();
+    let r = f(on).with_context(|| format!("step {n} ({name}) of {}", what.display()))?;
+    on(StudyEvent::Done {
+        secs: t0.elapsed().as_secs_f64(),
+    });
+    Ok(r)
+}
+
+/// A file-name-safe label.
+fn slug(name: &str) -> String {
+    name.replace(|c: char| !c.is_ascii_alphanumeric(), "_")
+}
+
+impl Study {
+    /// Read the study file.
+    pub fn read(path: &Path) -> Result<StudyFile> {
+        let text = crate::error::read_text(path)?;
+        let s: StudyFile = toml::from_str(&text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
+        if s.tyre.len() < 2 {
+            bail!("{}: a study compares two or more [[tyre]]s", path.display());
+        }
+        Ok(s)
+    }
+
+    /// Run steps 1 to 8 of the study in `path`; the fitted tyres and virtual runs are written
+    /// into `out_dir`, where the report goes.
+    pub fn run(path: &Path, out_dir: &Path, on: &mut dyn FnMut(StudyEvent)) -> Result<Study> {
+        let s = Study::read(path)?;
+        let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+        let rel = |p: &Path| crate::tyre::relative_to(&base, p);
+        std::fs::create_dir_all(out_dir).map_err(|e| Error::io("create", out_dir, e))?;
+        // 1-2: read and fit the tyres that come as data, load the others
+        let tyres: Vec<(PathBuf, Box<dyn TireModel>)> = step(1, "read, segment and fit the tyres given as test data", path, on, |on| {
+            s.tyre.iter().map(|t| tyre_of(t, &rel, out_dir, on)).collect()
+        })?;
+        let (tyre_files, models): (Vec<PathBuf>, Vec<Box<dyn TireModel>>) = tyres.into_iter().unzip();
+        on(StudyEvent::Note(format!(
+            "[2/9] tyres: {}",
+            tyre_files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", ")
+        )));
+        // 3: characteristics, comparison, choice
+        let load = s.selection.load_n.unwrap_or_else(|| models[0].nominal_load());
+        let weights = selection_weights(&s.selection, path)?;
+        let (chars, ranked) = step(3, "characteristics, comparison and the choice of tyre", path, on, |_| {
+            let spec = Spec::for_model(models[0].as_ref());
+            let chars = models
+                .iter()
+                .map(|m| Ok(characteristics(m.as_ref(), &spec)?))
+                .collect::<Result<Vec<_>>>()?;
+            let ranked = rank(&chars, load, &weights);
+            Ok((chars, ranked))
+        })?;
+        let chosen = ranked[0].index;
+        on(StudyEvent::Note(format!(
+            "      chosen: {} (score {:.3})",
+            s.tyre[chosen].name, ranked[0].score
+        )));
+        let doe = match &s.doe {
+            Some(d) => Some(step(4, "design of experiments on the chosen tyre", path, on, |_| {
+                crate::doe::evaluate(&rel(&d.file), Some(&tyre_files[chosen]), &|_, _| {})
+            })?),
+            None => {
+                on(StudyEvent::Note("[4/9] design of experiments: no [doe] in the study".into()));
+                None
+            }
+        };
+        // 5-6: vehicle with the chosen tyre: transfer, peak Ay, Ackermann, static toe
+        let vehicle_file = rel(&s.vehicle);
+        let mut v = crate::steer::read_vehicle(&vehicle_file)?;
+        let mut models = models;
+        let chosen_model = models.swap_remove(chosen);
+        let tyre = chosen_model.as_ref();
+        let sr = step(
+            5,
+            "load transfer, peak lateral acceleration, Ackermann and static toe",
+            path,
+            on,
+            |_| Ok(analyse(&v, tyre)?),
+        )?;
+        on(StudyEvent::Note(format!("[6/9] toe need over {} radii", sr.toe.len())));
+        if let Some(c) = &s.column {
+            v.shaft = Some(Shaft {
+                outer_diameter: c.outer_diameter_mm * 1e-3,
+                inner_diameter: c.inner_diameter_mm * 1e-3,
+                yield_stress: c.yield_mpa * 1e6,
+            });
+        }
+        // 7: steering loads in the tightest turn held at 90 % of the peak
+        let chain = step(7, "steering loads and column torque with stress", path, on, |_| {
+            tightest_turn(&v, tyre, &sr)
+        })?;
+        // 8: EPS resistant torque with the linear model of the chosen tyre
+        let eps = step(8, "EPS resistant torque", path, on, |_| eps_map(&v, tyre, s.eps.as_ref()))?;
+        Ok(Study {
+            file: path.to_path_buf(),
+            spec: s,
+            vehicle_file,
+            tyre_files,
+            chars,
+            load,
+            weights,
+            ranked,
+            doe,
+            vehicle: v,
+            steering: sr,
+            chain,
+            eps,
+            chosen_model,
+        })
+    }
+}
+
+/// One `[[tyre]]`: its file and model; a tyre of data (or of virtual data) is fitted in memory
+/// and its `.tir` written into `out_dir`.
+fn tyre_of(
+    t: &TireEntry,
+    rel: &dyn Fn(&Path) -> PathBuf,
+    out_dir: &Path,
+    on: &mut dyn FnMut(StudyEvent),
+) -> Result<(PathBuf, Box<dyn TireModel>)> {
+    let runs: Vec<DataRun> = match (&t.tir, &t.synth, t.data.is_empty()) {
+        (Some(f), None, true) => {
+            let f = rel(f);
+            let m = crate::tyre::load_model(&f)?;
+            return Ok((f, m));
+        }
+        (None, Some(src), true) => {
+            let src = rel(src);
+            let model = crate::tyre::load_model(&src)?;
+            let run = virtual_run(model.as_ref())?;
+            let out = out_dir.join(format!("{}_virtual.dat", slug(&t.name)));
+            kingpin_data::io::write(&run, &out, None)?;
+            on(StudyEvent::Note(format!(
+                "      {}: virtual cornering run of {} ({} samples)",
+                t.name,
+                src.display(),
+                run.len()
+            )));
+            let segments = kingpin_data::segment::segment(&run, &kingpin_data::segment::SegmentOptions::default());
+            vec![DataRun { path: out, run, segments }]
+        }
+        (None, None, false) => {
+            let files: Vec<PathBuf> = t.data.iter().map(|d| rel(d)).collect();
+            crate::fit::read_runs(&files, &Default::default(), false, &mut |p| on(StudyEvent::Fit(p)))?
+        }
+        (_, Some(_), _) => bail!("tyre {}: give one of tir, data or synth", t.name),
+        _ => bail!("tyre {}: give one of tir = \"...\", data = [...] or synth = \"...\"", t.name),
+    };
+    let job = FitJob::default();
+    let mut fitted = crate::fit::fit_runs(runs, crate::fit::template(&job)?, false, &job, &mut |p| on(StudyEvent::Fit(p)))?;
+    let out = out_dir.join(format!("{}.tir", slug(&t.name)));
+    crate::error::write_atomic(&out, fitted.model.to_tir().as_bytes())?;
+    fitted.model.source = Some(out.clone());
+    on(StudyEvent::Note(format!(
+        "written {} ({}; tir check: {})",
+        out.display(),
+        fitted.model.version,
+        if fitted.check.usable() { "usable" } else { "UNUSABLE" }
+    )));
+    if !fitted.check.usable() {
+        bail!("tyre {}: the fitted file is not usable", t.name);
+    }
+    Ok((out, Box::new(fitted.model)))
+}
+
+/// A virtual cornering run of a model: 0.5, 1 and 1.5 x its nominal load, 0 and 2 deg,
+/// 0.85, 1 and 1.15 x its nominal pressure.
+fn virtual_run(model: &dyn TireModel) -> Result<kingpin_data::Run> {
+    let f0 = model.nominal_load();
+    let p0 = model.nominal_pressure().unwrap_or(0.0);
+    let pressures = if p0 > 0.0 { vec![0.85 * p0, p0, 1.15 * p0] } else { vec![0.0] };
+    let proto = kingpin_data::synth::Protocol::cornering(vec![0.5 * f0, f0, 1.5 * f0], pressures, vec![0.0, 2f64.to_radians()]);
+    Ok(kingpin_data::synth::generate(model, &proto)?)
+}
+
+/// The ranking weights: the defaults with the study's `[selection] weights`.
+fn selection_weights(sel: &Selection, path: &Path) -> Result<Vec<(Criterion, f64)>> {
+    let mut weights: Vec<(Criterion, f64)> = Criterion::ALL.iter().map(|c| (*c, c.default_weight())).collect();
+    for (k, v) in &sel.weights {
+        let c = Criterion::from_key(k).with_context(|| format!("{}: unknown criterion '{k}' in [selection] weights", path.display()))?;
+        if let Some(e) = weights.iter_mut().find(|(x, _)| *x == c) {
+            e.1 = *v;
+        }
+    }
+    Ok(weights)
+}
+
+/// The steady-state turn at the smallest radius of the range the linkage holds at 90 % of the
+/// peak lateral acceleration (the smaller of the two forms'), through the torque chain.
+fn tightest_turn(v: &Vehicle, tyre: &dyn TireModel, sr: &SteerReport) -> Result<ChainPoint> {
+    let ay = 0.9 * sr.peak_ay.0.min(sr.peak_ay_milliken.ay);
+    let mut last = None;
+    for r in sr.toe.iter().map(|t| t.need.radius) {
+        match turn_chain(v, tyre, &[r], Pace::LateralAcceleration(ay)) {
+            Ok(p) => return p.into_iter().next().context("no point"),
+            Err(e) => last = Some(e),
+        }
+    }
+    Err(last.map_or_else(|| Error::invalid("no radius range"), Error::from))
+}
+
+/// The EPS map with the linear model of the chosen tyre, steering-wheel angles in 10 deg steps.
+fn eps_map(v: &Vehicle, tyre: &dyn TireModel, e: Option<&EpsSpec>) -> Result<Vec<EpsPoint>> {
+    let speeds: Vec<f64> = e
+        .map_or_else(eps_speeds, |e| e.speeds_kph.clone())
+        .iter()
+        .map(|v| v / 3.6)
+        .collect();
+    let steer_max = e.map_or_else(eps_steer, |e| e.steer_max_deg);
+    let lin = kingpin_steer::eps::LinearTire::seed_003(tyre)?;
+    let n = (steer_max / 10.0).ceil() as i64;
+    let angles: Vec<f64> = (0..=n).map(|k| (k as f64 * 10.0).min(steer_max) / DEG).collect();
+    Ok(kingpin_steer::eps::eps_map(v, &lin, &speeds, &angles)?)
+}
+
+impl Study {
+    /// The chosen tyre's label.
+    pub fn chosen(&self) -> &str {
+        &self.spec.tyre[self.ranked[0].index].name
+    }
+
+    fn best_eps(&self) -> f64 {
+        self.eps.iter().fold(0.0f64, |m, p| m.max(p.wheel_torque.abs()))
+    }
+
+    /// The decisions: (what, value) rows of the summary.
+    pub fn summary_rows(&self) -> Vec<Vec<String>> {
+        let (s, sr, chain, ranked) = (&self.spec, &self.steering, &self.chain, &self.ranked);
+        let chosen = ranked[0].index;
+        let tyre = self.chosen_model.as_ref();
+        let (kl, kr) = (chain.wheels.0.kingpin.total, chain.wheels.1.kingpin.total);
+        let (column, stress, tie_left) = (chain.pinion_torque, chain.stress, chain.wheels.0.tie_rod);
+        let best_eps = self.best_eps();
+        let (ay, _, _) = sr.peak_ay;
+        let mut summary_rows = vec![
+            vec!["chosen tyre".to_string(), format!("{} ({})", s.tyre[chosen].name, tyre.name())],
+            vec!["ranking score".into(), format!("{:.3} of {} tyres", ranked[0].score, ranked.len())],
+            vec![
+                "peak lateral acceleration".into(),
+                format!("{} m/s^2 ({} g)", fmt_num(ay), fmt_num(ay / kingpin_steer::transfer::G)),
+            ],
+            vec![
+                "castor / kingpin inclination".into(),
+                format!(
+                    "{} / {} deg",
+                    fmt_num(sr.static_left.kingpin.castor * DEG),
+                    fmt_num(sr.static_left.kingpin.kingpin_inclination * DEG)
+                ),
+            ],
+            vec![
+                "static toe-in (now) and best change".into(),
+                format!(
+                    "{:.3} deg, {:+.3} deg per wheel (RMS mismatch left {:.3} deg)",
+                    sr.static_toe * DEG + 0.0,
+                    sr.best_toe_change.0 * DEG,
+                    sr.best_toe_change.1 * DEG
+                ),
+            ],
+            vec![
+                "percent Ackermann at full rack (A / B / C)".into(),
+                sr.ackermann.last().map_or(String::new(), |p| {
+                    format!(
+                        "{:.1} / {:.1} / {:.1} %",
+                        100.0 * p.percent[0],
+                        100.0 * p.percent[1],
+                        100.0 * p.percent[2]
+                    )
+                }),
+            ],
+            vec![
+                "kingpin moments at the tightest radius held (inner / outer; negative: restoring)".into(),
+                format!(
+                    "{} / {} N m at {} m, {} m/s^2 (90 % of the peak)",
+                    fmt_num(kl),
+                    fmt_num(kr),
+                    fmt_num(chain.radius),
+                    fmt_num(chain.ay)
+                ),
+            ],
+            vec![
+                "inner tie-rod force there (tension positive)".into(),
+                format!("{} N", fmt_num(tie_left)),
+            ],
+            vec![
+                "pinion (column) torque there (positive: the driver holds against it)".into(),
+                format!(
+                    "{} N m; at the wheel {} N m steering further, {} N m letting it return",
+                    fmt_num(column),
+                    fmt_num(chain.wheel_torque.0),
+                    fmt_num(chain.wheel_torque.1)
+                ),
+            ],
+            vec![
+                "column stress, factor of safety".into(),
+                stress.map_or("no [column] or vehicle shaft given".into(), |st| {
+                    format!(
+                        "shear {} MPa, von Mises {} MPa, FoS {} (von Mises) / {} (Tresca shear)",
+                        fmt_num(st.shear / 1e6),
+                        fmt_num(st.von_mises / 1e6),
+                        fmt_num(st.safety_von_mises),
+                        fmt_num(st.safety_shear_tresca)
+                    )
+                }),
+            ],
+            vec![
+                "largest EPS resistant torque at the wheel".into(),
+                format!("{} N m", fmt_num(best_eps)),
+            ],
+        ];
+
+        if let Some(e) = &self.doe {
+            let (objective, at, value, r2) = e.decision();
+            summary_rows.insert(
+                2,
+                vec![
+                    format!("set-up by DOE ({objective})"),
+                    format!("{at} -> {} (surface R^2 {:.4})", fmt_num(value), r2),
+                ],
+            );
+        }
+        summary_rows
+    }
+
+    /// The report (`page` is where it will be written, for the JSON).
+    pub fn report(&self) -> Report {
+        let (s, sr, eps, chars, ranked) = (&self.spec, &self.steering, &self.eps, &self.chars, &self.ranked);
+        let (load, weights, v, vpath, tyre_files) = (self.load, &self.weights, &self.vehicle, &self.vehicle_file, &self.tyre_files);
+        let summary_rows = self.summary_rows();
+        let mut secs = vec![Section {
+            title: "Decisions".into(),
+            text: vec![format!("Study {} on {}.", s.name, v.name)],
+            tables: vec![Table {
+                caption: "Summary".into(),
+                header: vec!["decision".into(), "value".into()],
+                rows: summary_rows,
+            }],
+            charts: Vec::new(),
+        }];
+        secs.push(ranking_section(ranked, load, weights));
+        secs.extend(sections(chars));
+        let mut toe = Chart::new(
+            "Toe difference the tyres ask for and the linkage gives",
+            "Ackermann angle L/R [deg]",
+            "outer minus inner steer [deg]",
+        );
+        toe.series.push(
+            Series::line(
+                "tyres' need",
+                sr.toe.iter().map(|t| t.need.ackermann_angle * DEG).collect(),
+                sr.toe.iter().map(|t| t.need.difference * DEG).collect(),
+            )
+            .with_markers(),
+        );
+        toe.series.push(
+            Series::line(
+                "linkage",
+                sr.toe.iter().map(|t| t.need.ackermann_angle * DEG).collect(),
+                sr.toe.iter().map(|t| t.linkage_difference * DEG).collect(),
+            )
+            .with_markers(),
+        );
+        let mut eps_chart = Chart::new(
+            "EPS resistant torque at the steering wheel",
+            "steering-wheel angle [deg]",
+            "torque [N m]",
+        );
+        let mut sp: Vec<f64> = eps.iter().map(|p| p.speed).collect();
+        sp.dedup();
+        for u in sp {
+            let pts: Vec<_> = eps.iter().filter(|p| p.speed == u).collect();
+            eps_chart.series.push(Series::line(
+                format!("{:.0} km/h", u * 3.6),
+                pts.iter().map(|p| p.steering_wheel * DEG).collect(),
+                pts.iter().map(|p| p.wheel_torque).collect(),
+            ));
+        }
+        secs.push(Section {
+            title: "Steering".into(),
+            charts: vec![toe, eps_chart],
+            ..Section::default()
+        });
+        if let Some(e) = &self.doe {
+            for mut sec in e.report().sections {
+                sec.title = format!("DOE: {}", sec.title);
+                secs.push(sec);
+            }
+        }
+        let report = Report {
+            title: format!("Study: {}", s.name),
+            subtitle: "From tyre data to steering design in one run".into(),
+            inputs: std::iter::once(("study".to_string(), self.file.display().to_string()))
+                .chain(std::iter::once(("vehicle".to_string(), vpath.display().to_string())))
+                .chain(
+                    tyre_files
+                        .iter()
+                        .zip(&s.tyre)
+                        .map(|(f, t)| (format!("tyre {}", t.name), f.display().to_string())),
+                )
+                .collect(),
+            sections: secs,
+        };
+
+        report
+    }
+
+    /// `kingpin study --json`; `page` is the written report.
+    pub fn to_json(&self, page: &Path) -> Value {
+        let (s, sr, chain, ranked) = (&self.spec, &self.steering, &self.chain, &self.ranked);
+        let (kl, kr) = (chain.wheels.0.kingpin.total, chain.wheels.1.kingpin.total);
+        let (column, stress) = (chain.pinion_torque, chain.stress);
+        let (ay, _, _) = sr.peak_ay;
+        let doe = &self.doe;
+        json!({
+            "chosen_tyre": self.chosen(),
+            "ranking": ranked.iter().map(|r| json!({"name": s.tyre[r.index].name, "score": r.score})).collect::<Vec<_>>(),
+            "peak_ay_mps2": ay,
+            "static_toe_rad": sr.static_toe,
+            "best_toe_change_rad": sr.best_toe_change.0,
+            "kingpin_moments_nm": [kl, kr],
+            "column_torque_nm": column,
+            "steering_loads": chain,
+            "column_stress": stress,
+            "eps_max_wheel_torque_nm": self.best_eps(),
+            "doe": doe.as_ref().map(|e| { let (o, at, v, r2) = e.decision(); json!({"objective": o, "optimum": at, "value": v, "r2": r2}) }),
+            "report": page.display().to_string(),
+        })
+    }
+
+    /// The summary `kingpin study` prints; `page` is the written report.
+    pub fn text(&self, page: &Path) -> String {
+        let mut out = String::new();
+        outln!(out, "study {}: report in {}", self.spec.name, page.display());
+        for r in &self.summary_rows() {
+            outln!(out, "  {:<55} {}", r[0], r[1]);
+        }
+        out
+    }
+}
