@@ -1,4 +1,4 @@
-"""Derive the polynomial coefficients of `kingpin_tire::lanes` (atan, sin, cos, exp, ln).
+"""Derive the polynomial coefficients of `kingpin_num::lanes` (atan, sin, cos, exp, ln).
 
 Each function is reduced to a small interval, and the smooth remainder g(z) is approximated by a
 least-squares Chebyshev fit (mpmath.chebyfit, 60 digits). The script prints the coefficients

@@ -27,9 +27,9 @@ fn analyze_reports_key_numbers_per_load() {
     let num = |l: &serde_json::Value, k: &str| l[k].as_f64().unwrap_or_else(|| panic!("{k}"));
     // the same numbers as the library computes
     let mf = kingpin_mf::MagicFormula::from_file(&f).expect("tir");
-    let mut spec = kingpin_tire::characteristics::Spec::for_model(&mf);
+    let mut spec = kingpin_analysis::characteristics::Spec::for_model(&mf);
     spec.loads = vec![3000.0, 6752.0, 9000.0];
-    let ch = kingpin_tire::characteristics::characteristics(&mf, &spec).expect("ch");
+    let ch = kingpin_analysis::characteristics::characteristics(&mf, &spec).expect("ch");
     for (l, s) in loads.iter().zip(&ch.loads) {
         assert_eq!(num(l, "fy_peak"), s.fy_peak);
         assert_eq!(num(l, "cornering_stiffness"), s.cornering_stiffness);
@@ -238,14 +238,14 @@ fn doe_runs_the_seed_design_and_fits_the_surface() {
     let mf = kingpin_mf::MagicFormula::from_file(root().join("tests/fixtures/ttc/truth_fsae_10in.tir")).expect("tir");
     for r in runs {
         let (g, p) = (r["factors"][0].as_f64().expect("g"), r["factors"][1].as_f64().expect("p"));
-        let s = kingpin_tire::characteristics::Setup {
+        let s = kingpin_analysis::characteristics::Setup {
             load: 1112.0,
             inclination: g.to_radians(),
             pressure: p * 1e3,
             speed: 40.0 / 3.6,
             caster_trail: 0.0,
         };
-        let want = kingpin_tire::characteristics::responses(&mf, &s, 15f64.to_radians(), 121).expect("responses");
+        let want = kingpin_analysis::characteristics::responses(&mf, &s, 15f64.to_radians(), 121).expect("responses");
         assert_eq!(r["responses"]["peak_fy_neg"].as_f64(), Some(want.peak_fy_neg));
     }
     let surf = v["surfaces"]

@@ -8,7 +8,7 @@
 
 use crate::lm::{LevenbergMarquardt, LmReport};
 use crate::problem::{ScalarProblem, ScalarResiduals};
-use kingpin_tire::scalar::Scalar;
+use kingpin_num::scalar::Scalar;
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
@@ -102,8 +102,8 @@ impl MagicCurve {
 
     /// dy/dx at x (exact).
     pub fn derivative(&self, x: f64) -> f64 {
-        let p = [self.b, self.c, self.d, self.e, self.sh, self.sv].map(kingpin_tire::scalar::Dual::c);
-        let xd = kingpin_tire::scalar::Dual::var(x);
+        let p = [self.b, self.c, self.d, self.e, self.sh, self.sv].map(kingpin_num::scalar::Dual::c);
+        let xd = kingpin_num::scalar::Dual::var(x);
         // d/dx through u = B (Sh + x)
         let (b, c, d, e, sh, sv) = (p[0], p[1], p[2], p[3], p[4], p[5]);
         let u = b * (sh + xd);

@@ -1,6 +1,7 @@
 //! # kingpin-fit
 //!
-//! Nonlinear least squares for tyre models, and (in later work) the staged Magic Formula fits.
+//! Fitting tyre models to test data: nonlinear least squares, the per-sweep curves, and the
+//! staged Magic Formula fits.
 //!
 //! * [`Problem`]: what is fitted — residuals and their exact Jacobian. [`ScalarProblem`] builds
 //!   both from one residual function written once over [`Scalar`] (dual numbers give the
@@ -21,13 +22,12 @@
 //! section 3.3).
 
 pub mod curve;
-pub mod doe;
 mod lm;
 pub mod mf;
 mod problem;
 pub mod staged;
 pub mod sweep;
 
-pub use kingpin_tire::scalar::{Dual, Scalar};
+pub use kingpin_num::scalar::{Dual, Scalar};
 pub use lm::{LevenbergMarquardt, LmReport, Loss, Termination};
 pub use problem::{Problem, ScalarProblem, ScalarResiduals};

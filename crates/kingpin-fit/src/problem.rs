@@ -1,6 +1,6 @@
 //! What is fitted.
 
-use kingpin_tire::scalar::{Dual, Scalar};
+use kingpin_num::scalar::{Dual, Scalar};
 use rayon::prelude::*;
 
 /// A least-squares problem: minimise 1/2 sum r_i(p)^2.

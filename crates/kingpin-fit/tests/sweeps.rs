@@ -82,8 +82,8 @@ fn sweep_curves_recover_stiffness_and_peak() {
 /// measured loads match the truth's, and it interpolates between loads.
 #[test]
 fn a_tyre_of_sweep_curves_gives_the_truths_characteristics() {
+    use kingpin_analysis::characteristics::{characteristics, Spec};
     use kingpin_fit::sweep::{CurveChoice, SweepTire};
-    use kingpin_tire::characteristics::{characteristics, Spec};
     use kingpin_tire::TireModel;
     let mf = MagicFormula::from_file(
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/tir/simscape__MagicFormula61_Paramerters.tir"),

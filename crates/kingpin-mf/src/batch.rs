@@ -4,7 +4,7 @@
 //! without either, one point at a time.
 //!
 //! All paths run the same equations in the same order; they differ only in the elementary
-//! functions (`kingpin_tire::math` in lanes, libm one point at a time), by a few ulp (tested).
+//! functions (`kingpin_num::math` in lanes, libm one point at a time), by a few ulp (tested).
 //! The only `unsafe` in the crate is the call of a kernel or a stage compiled for an
 //! instruction set after the CPU has been asked whether it has it, and the cache prefetch of
 //! [`prefetch`].
@@ -37,7 +37,7 @@
 use crate::params::MfParams;
 use crate::solver::{self, Inline, Inputs, Stages};
 use crate::{MfOptions, MfVersion};
-use kingpin_tire::lanes::Lanes;
+use kingpin_num::lanes::Lanes;
 
 /// Points per block of the AVX2 kernel (two 256-bit registers per value).
 pub(crate) const AVX2_LANES: usize = 8;

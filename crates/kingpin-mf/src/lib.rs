@@ -34,7 +34,7 @@ pub mod params;
 mod solver;
 pub mod tir;
 
-pub use kingpin_tire::scalar::{Dual, Scalar};
+pub use kingpin_num::scalar::{Dual, Scalar};
 pub use model::{EvalError, MagicFormula, MfOptions, MfVersion, PureForce, TirError, UseModeError};
 pub use params::MfParams;
 pub use params::ParamId;

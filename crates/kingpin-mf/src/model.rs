@@ -88,7 +88,7 @@ enum Held {
     Nothing,
     Mz(solver::Mz0Inputs),
     Fx0(f64),
-    Fy0(solver::Fy0<kingpin_tire::scalar::Dual>),
+    Fy0(solver::Fy0<kingpin_num::scalar::Dual>),
     Fy(f64),
     /// Combined Mz without its s Fx term, and the combined Fx and Fy.
     MzCombined {
@@ -648,7 +648,7 @@ impl MagicFormula {
     /// What stays constant at one point while a fitted quantity is differentiated with respect
     /// to its own coefficients.
     fn held(&self, which: PureForce, o: &MfOptions, op: &OperatingPoint, pre: &solver::Pre, g_star: f64) -> Held {
-        use kingpin_tire::scalar::Dual;
+        use kingpin_num::scalar::Dual;
         match which {
             PureForce::Mz => {
                 let oc = MfOptions { combined: true, ..*o };
@@ -686,8 +686,8 @@ impl MagicFormula {
         g_star: f64,
         held: &Held,
         seed: Option<params::ParamId>,
-    ) -> kingpin_tire::scalar::Dual {
-        use kingpin_tire::scalar::Dual;
+    ) -> kingpin_num::scalar::Dual {
+        use kingpin_num::scalar::Dual;
         let m = &self.params;
         let nan = Dual { v: f64::NAN, d: f64::NAN };
         match (which, held) {
@@ -754,7 +754,7 @@ impl MagicFormula {
     /// 4.E44, Exa of 4.E56, Eyk of 4.E64; before the limit at 1) at `op`, with its derivative
     /// with respect to `wrt`: for shape constraints.
     pub fn pure_curvature(&self, which: PureForce, op: &OperatingPoint, wrt: Option<params::ParamId>) -> (f64, f64) {
-        use kingpin_tire::scalar::Dual;
+        use kingpin_num::scalar::Dual;
         let o = MfOptions {
             turn_slip: false,
             limits: false,

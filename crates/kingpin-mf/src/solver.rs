@@ -40,19 +40,19 @@
 //!
 //! ## One point or eight
 //! Every function is generic over the real type `R` ([`Real`]: `f64` for one point,
-//! [`kingpin_tire::lanes::Lanes`] for several) and the scalar `S` over it (`R` itself, or [`Dual`] for derivatives).
+//! [`kingpin_num::lanes::Lanes`] for several) and the scalar `S` over it (`R` itself, or [`Dual`] for derivatives).
 //! [`evaluate_lanes`] runs the equations in four stages ([`parse_inputs`], [`pure_forces`],
 //! [`combined_forces`], [`moments`]) through [`Stages`], so that a vector kernel compiles each
 //! as a function of its own (see `batch`, "Stages and build time").
 //! Data-dependent branches are selects, so each lane of an eight-point evaluation runs the
 //! operations of the one-point evaluation of that point; only the elementary functions differ
-//! (libm for one point, `kingpin_tire::math` for lanes), by a few ulp (tested against each other
+//! (libm for one point, `kingpin_num::math` for lanes), by a few ulp (tested against each other
 //! and against MFeval). What has no vector form (the MF 6.2 loaded-radius root, `acos` in turn
 //! slip) runs lane by lane.
 
 use crate::params::{MfParams, ParamId};
 use crate::{MfOptions, MfVersion};
-use kingpin_tire::scalar::{Dual, Mask, Real, Scalar};
+use kingpin_num::scalar::{Dual, Mask, Real, Scalar};
 use kingpin_tire::{OperatingPoint, TireOutput};
 use std::f64::consts::PI;
 

@@ -1,9 +1,9 @@
-//! Tyre characteristics of Magic Formula models (kingpin_tire::characteristics through the
+//! Tyre characteristics of Magic Formula models (kingpin_analysis::characteristics through the
 //! `TireModel` trait): the zero-slip cornering stiffness against MFeval's Kya column, the exact
 //! dFy/dalpha against Richardson differences, and seed 001's numbers on the MF 6.1 sample.
 
+use kingpin_analysis::characteristics::{characteristics, Spec};
 use kingpin_mf::MagicFormula;
-use kingpin_tire::characteristics::{characteristics, Spec};
 use kingpin_tire::{richardson, Input, OperatingPoint, TireModel};
 use std::path::PathBuf;
 

@@ -174,7 +174,7 @@ impl Tire {
         kappa_max: Option<f64>,
         points: Option<usize>,
     ) -> PyResult<String> {
-        let mut spec = kingpin_tire::characteristics::Spec::for_model(&self.mf);
+        let mut spec = kingpin_analysis::characteristics::Spec::for_model(&self.mf);
         if let Some(l) = loads {
             spec.loads = l;
         }
@@ -194,7 +194,7 @@ impl Tire {
         }
         let mf = &self.mf;
         let c = py
-            .allow_threads(|| kingpin_tire::characteristics::characteristics(mf, &spec))
+            .allow_threads(|| kingpin_analysis::characteristics::characteristics(mf, &spec))
             .map_err(err)?;
         serde_json::to_string(&c).map_err(err)
     }

@@ -11,7 +11,7 @@
 //!
 //! Units SI: masses kg, lengths m, roll stiffnesses N m/rad, accelerations m/s^2.
 
-use kingpin_tire::characteristics::peak;
+use kingpin_analysis::characteristics::peak;
 use kingpin_tire::{ModelError, OperatingPoint, TireModel};
 use serde::{Deserialize, Serialize};
 

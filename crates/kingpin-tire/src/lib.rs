@@ -11,20 +11,16 @@
 //!   ISO-W. Conversions happen only at file and CLI boundaries.
 //! * [`units`]: unit names and their SI factors, the one place where units are converted.
 //! * [`TireModel`]: the trait that analysis and steering code use for any tyre model.
-//! * [`scalar`]: `Scalar`, `Real` and dual numbers, so that models give exact derivatives;
-//!   [`lanes`]: eight points at once; [`math`]: the elementary functions both use.
 //!
 //! ## What it is for, and not for
 //! It is for passing tyre states between crates without ambiguity of sign or unit. It holds no
-//! physics: models live in `kingpin-mf` (Magic Formula) and, later, `kingpin-physics`.
+//! physics and no numerics: models live in `kingpin-mf` (Magic Formula) and `kingpin-physics`
+//! (the brush tyre), the numerics they are written in in `kingpin-num`, and what is computed
+//! from a tyre (characteristics, design of experiments) in `kingpin-analysis`.
 
 pub mod axes;
-pub mod characteristics;
-pub mod lanes;
-pub mod math;
 mod model;
 mod point;
-pub mod scalar;
 pub mod units;
 
 pub use model::{richardson, Input, ModelError, TireModel};

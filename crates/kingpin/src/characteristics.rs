@@ -5,8 +5,8 @@
 use crate::error::{bail, Context, Result};
 use crate::report::tyre::{at_load, rank, ranking_section, sections, Criterion, Ranked};
 use crate::tyre::{Curve, FromData};
+use kingpin_analysis::characteristics::{characteristics, Characteristics, Spec};
 use kingpin_report::Report;
-use kingpin_tire::characteristics::{characteristics, Characteristics, Spec};
 use kingpin_tire::TireModel;
 use serde_json::{json, Value};
 use std::path::PathBuf;
@@ -14,7 +14,7 @@ use std::path::PathBuf;
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// Picks one number out of a load summary.
-type Pick = fn(&kingpin_tire::characteristics::LoadSummary) -> f64;
+type Pick = fn(&kingpin_analysis::characteristics::LoadSummary) -> f64;
 
 /// The sweeps of `analyze` and `compare`.
 #[derive(Clone, Debug, serde::Deserialize)]

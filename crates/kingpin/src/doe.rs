@@ -2,10 +2,10 @@
 //! §2.5 and §2.6) on a tyre model.
 
 use crate::error::{bail, Context, Error, Result};
-use kingpin_fit::doe::{self, Design, Factor, Goal, Surface};
+use kingpin_analysis::characteristics::{responses, Responses, Setup};
+use kingpin_analysis::doe::{self, Design, Factor, Goal, Surface};
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
-use kingpin_tire::characteristics::{responses, Responses, Setup};
 use kingpin_tire::{OperatingPoint, TireModel};
 use serde::Deserialize;
 use serde_json::{json, Value};

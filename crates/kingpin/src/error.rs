@@ -34,7 +34,7 @@ pub enum Error {
     Fit(#[from] kingpin_fit::staged::StagedError),
     /// The design of experiments.
     #[error(transparent)]
-    Doe(#[from] kingpin_fit::doe::DoeError),
+    Doe(#[from] kingpin_analysis::doe::DoeError),
     /// A tyre model.
     #[error(transparent)]
     Model(#[from] kingpin_tire::ModelError),

@@ -2,10 +2,10 @@
 //! (seed 001's tyre selection): the same axes for every tyre, a table of key numbers with the
 //! differences to the first tyre in percent.
 
+use kingpin_analysis::characteristics::{Characteristics, LoadSummary};
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Series};
 use kingpin_report::{Section, Table};
-use kingpin_tire::characteristics::{Characteristics, LoadSummary};
 use serde::Serialize;
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
@@ -188,7 +188,7 @@ fn lateral_chart(
     tyres: &[Characteristics],
     title: &str,
     y_label: &str,
-    f: impl Fn(&kingpin_tire::characteristics::LateralCurve, usize) -> f64,
+    f: impl Fn(&kingpin_analysis::characteristics::LateralCurve, usize) -> f64,
 ) -> Chart {
     let several = tyres.len() > 1;
     let mut ch = Chart::new(title, "slip angle alpha [deg]", y_label);

@@ -21,7 +21,7 @@
 //! * Areas: composite 8-point Gauss–Legendre quadrature on 32 panels (exact for the smooth
 //!   curves here to about 1e-12 relative).
 
-use crate::{Input, ModelError, OperatingPoint, TireModel};
+use kingpin_tire::{Input, ModelError, OperatingPoint, TireModel};
 use serde::Serialize;
 
 /// What to sweep.
@@ -497,7 +497,7 @@ pub fn integrate(f: &dyn Fn(f64) -> Result<f64, ModelError>, a: f64, b: f64) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::TireOutput;
+    use kingpin_tire::TireOutput;
 
     /// A tyre with known answers: Fy = -D sin(C atan(B alpha)) + Cg gamma, Fx = Dx sin(Cx atan(Bx
     /// kappa)), Mz = Dm sin(Cm atan(Bm alpha)); D = mu(Fz) Fz with mu falling linearly in load.
