@@ -460,7 +460,7 @@ pub fn parking(v: &Vehicle, tyre: &dyn TireModel, angles: &[f64], mu: f64) -> Re
 mod tests {
     use super::*;
     use crate::eps::tests::{passenger, tyre as linear};
-    use crate::eps::LinearTire;
+    use crate::linear::LinearTire;
 
     /// The linear tyre with a contact patch (length 0.16 m, width 0.18 m), for parking.
     struct Patch(LinearTire);

@@ -4,7 +4,8 @@
 use crate::error::{bail, Context, Result};
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
-use kingpin_steer::eps::{eps_map, Boost, EpsPoint, LinearTire};
+use kingpin_steer::eps::{eps_map, Boost, EpsPoint};
+use kingpin_steer::linear::LinearTire;
 use kingpin_steer::manoeuvre::ChainPoint;
 use kingpin_steer::vehicle::Vehicle;
 use kingpin_tire::TireModel;
@@ -358,7 +359,7 @@ impl EpsOptions {
     /// Seed 003's linear tyre with the options' values, C_alpha from `model` unless given.
     pub fn linear_tyre(&self, model: &dyn TireModel) -> Result<LinearTire> {
         let a = self;
-        let seed = kingpin_steer::eps::LinearTire::seed_003(model)?;
+        let seed = kingpin_steer::linear::LinearTire::seed_003(model)?;
         let coef = a.cornering_coefficient.unwrap_or(seed.cornering_coefficient);
         for (name, val, ok) in [
             ("--cornering-coefficient", coef, coef > 0.0),

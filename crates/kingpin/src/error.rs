@@ -43,7 +43,7 @@ pub enum Error {
     Brush(#[from] kingpin_physics::brush::BrushError),
     /// A vehicle file or analysis.
     #[error(transparent)]
-    Vehicle(#[from] kingpin_steer::vehicle::VehicleError),
+    Vehicle(#[from] kingpin_steer::schema::VehicleError),
     /// The suspension kinematics.
     #[error(transparent)]
     Kinematics(#[from] kingpin_steer::kinematics::KinematicsError),

@@ -5,7 +5,8 @@ use crate::error::{bail, Context, Result};
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
 use kingpin_steer::ackermann::AckermannDefinition;
-use kingpin_steer::vehicle::{analyse, SteerReport, Vehicle};
+use kingpin_steer::analysis::{analyse, SteerReport};
+use kingpin_steer::vehicle::Vehicle;
 use std::path::{Path, PathBuf};
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
@@ -159,7 +160,7 @@ impl SteerOptions {
     /// Apply the options to the vehicle's `[analysis]`.
     pub fn apply(&self, v: &mut Vehicle) -> Result<()> {
         let a = self;
-        use kingpin_steer::vehicle::{ShiftPoint, TransferForm};
+        use kingpin_steer::schema::{ShiftPoint, TransferForm};
         if let Some(t) = a.transfer {
             v.analysis.transfer = match t {
                 Transfer::Seed => TransferForm::Seed,
@@ -315,12 +316,12 @@ pub fn summary_text(v: &Vehicle, r: &SteerReport) -> String {
     out
 }
 
-fn shift_sentence(s: &kingpin_steer::vehicle::ShiftResult) -> String {
+fn shift_sentence(s: &kingpin_steer::analysis::ShiftResult) -> String {
     format!(
         "with the {} moved {:+.2} mm along X (forward positive) and a static toe-in change of {:.3} deg per wheel: RMS mismatch {:.3} deg (static toe alone: {:.3} deg); Ackermann A at full rack {:.1} %",
         match s.point {
-            kingpin_steer::vehicle::ShiftPoint::SteeringArm => "outer tie-rod point (steering arm)",
-            kingpin_steer::vehicle::ShiftPoint::Rack => "rack (inner tie-rod points)",
+            kingpin_steer::schema::ShiftPoint::SteeringArm => "outer tie-rod point (steering arm)",
+            kingpin_steer::schema::ShiftPoint::Rack => "rack (inner tie-rod points)",
         },
         s.shift * 1e3,
         s.toe_change * DEG,

@@ -34,10 +34,11 @@ use crate::report::tyre::{rank, ranking_section, sections, Criterion, Ranked};
 use kingpin_analysis::characteristics::{characteristics, Characteristics, Spec};
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
+use kingpin_steer::analysis::{analyse, SteerReport};
 use kingpin_steer::eps::EpsPoint;
 use kingpin_steer::loads::Shaft;
 use kingpin_steer::manoeuvre::{turn_chain, ChainPoint, Pace};
-use kingpin_steer::vehicle::{analyse, SteerReport, Vehicle};
+use kingpin_steer::vehicle::Vehicle;
 use kingpin_tire::TireModel;
 use serde::Deserialize;
 use serde_json::{json, Value};
@@ -410,7 +411,7 @@ fn eps_map(v: &Vehicle, tyre: &dyn TireModel, e: Option<&EpsSpec>) -> Result<Vec
         .map(|v| v / 3.6)
         .collect();
     let steer_max = e.map_or_else(eps_steer, |e| e.steer_max_deg);
-    let lin = kingpin_steer::eps::LinearTire::seed_003(tyre)?;
+    let lin = kingpin_steer::linear::LinearTire::seed_003(tyre)?;
     let n = (steer_max / 10.0).ceil() as i64;
     let angles: Vec<f64> = (0..=n).map(|k| (k as f64 * 10.0).min(steer_max) / DEG).collect();
     Ok(kingpin_steer::eps::eps_map(v, &lin, &speeds, &angles)?)
