@@ -25,7 +25,7 @@ pub fn run(a: RigArgs) -> Result<i32> {
         bail!("--test protocol writes a data file: give -o OUT (.dat, .mat, .tdx or .csv)");
     }
     let mut r = RigRun::run(&a.tyre, &a.options)?;
-    if let (Some((run, _)), Some(out)) = (&r.run, &a.output) {
+    if let (Some(run), Some(out)) = (r.protocol_run(), &a.output) {
         kingpin_data::io::write(run, out, None)?;
         eprintln!(
             "{} samples ({:.0} s) written to {}",
@@ -35,6 +35,6 @@ pub fn run(a: RigArgs) -> Result<i32> {
         );
         r.protocol_written(out);
     }
-    a.out.emit(|| Ok(r.json.clone()), || Ok(r.text.clone()), || Ok(r.report()))?;
+    a.out.emit(|| Ok(r.to_json()), || Ok(r.text()), || Ok(r.report()))?;
     Ok(0)
 }

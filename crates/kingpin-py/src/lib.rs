@@ -325,11 +325,11 @@ fn rig(py: Python<'_>, tyre: PathBuf, options: &str, output: Option<PathBuf>) ->
             return Err(kingpin::Error::invalid("test = \"protocol\" writes a data file: give output"));
         }
         let mut r = kingpin::rig::RigRun::run(&tyre, &o)?;
-        if let (Some((run, _)), Some(out)) = (&r.run, &output) {
+        if let (Some(run), Some(out)) = (r.protocol_run(), &output) {
             kingpin_data::io::write(run, out, None)?;
             r.protocol_written(out);
         }
-        Ok(r.json.to_string())
+        Ok(r.to_json().to_string())
     })
     .map_err(err)
 }

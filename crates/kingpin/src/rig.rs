@@ -4,9 +4,8 @@
 use crate::error::{bail, Result};
 use kingpin_data::Run;
 use kingpin_physics::brush::BrushTire;
-use kingpin_physics::rig::{cornering, footprint, modal, vertical_stiffness, Drum};
-use kingpin_report::html::fmt_num;
-use kingpin_report::{Chart, Report, Section, Series, Table};
+use kingpin_physics::rig::{cornering, footprint, modal, vertical_stiffness, Cornering, Drum, Footprint, Modal};
+use kingpin_report::Report;
 use kingpin_tire::TireModel;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
@@ -53,11 +52,14 @@ pub struct RigOptions {
 }
 
 /// The test conditions in SI, from the options and the tyre's defaults.
-struct Conditions {
+pub struct Conditions {
     loads_kn: Vec<f64>,
-    pressures: Vec<f64>,
-    speeds: Vec<f64>,
-    p0: f64,
+    /// Pressures \[Pa\].
+    pub pressures: Vec<f64>,
+    /// Speeds \[m/s\].
+    pub speeds: Vec<f64>,
+    /// The tyre's nominal pressure \[Pa\].
+    pub p0: f64,
 }
 
 impl Conditions {
@@ -100,12 +102,32 @@ impl Conditions {
     }
 }
 
-/// What one test gives.
-struct Outcome {
-    json: Value,
-    text: String,
-    section: Section,
-    run: Option<(Run, kingpin_data::synth::Protocol)>,
+/// What a test gives.
+pub enum RigResult {
+    /// Contact length, width and area at each load and pressure.
+    Footprint(Vec<Footprint>),
+    /// Vertical stiffness \[N/m\] at each pressure \[Pa\].
+    Stiffness(Vec<(f64, f64)>),
+    /// Fy and Mz against slip angle at each load, pressure and speed.
+    Cornering(Vec<Cornering>),
+    /// The drum-cleat run at `load` \[N\] and the first modes at each pressure.
+    Modal {
+        /// The drum.
+        drum: Drum,
+        /// The load.
+        load: f64,
+        /// The modes.
+        modes: Vec<Modal>,
+    },
+    /// A virtual protocol run for the fitter.
+    Protocol {
+        /// The run.
+        run: Run,
+        /// Its protocol.
+        protocol: Box<kingpin_data::synth::Protocol>,
+        /// Where it was written, once it is.
+        output: Option<PathBuf>,
+    },
 }
 
 /// A rig run on a physical tyre.
@@ -116,14 +138,10 @@ pub struct RigRun {
     pub tyre: BrushTire,
     /// The test.
     pub test: RigTest,
-    /// The results as `--json` prints them.
-    pub json: Value,
-    /// The table `kingpin rig` prints.
-    pub text: String,
-    /// The report section.
-    pub section: Section,
-    /// With [`RigTest::Protocol`]: the virtual run and its protocol.
-    pub run: Option<(Run, kingpin_data::synth::Protocol)>,
+    /// Its conditions.
+    pub conditions: Conditions,
+    /// What it gives.
+    pub result: RigResult,
 }
 
 impl RigRun {
@@ -132,327 +150,181 @@ impl RigRun {
         let text = crate::error::read_text(path)?;
         let t = BrushTire::from_toml(&text, &path.display().to_string())?;
         let c = Conditions::new(&t, a)?;
-        let mut o = match a.test {
-            RigTest::Footprint => footprint_test(&t, &c)?,
-            RigTest::Stiffness => stiffness_test(&t, &c)?,
-            RigTest::Cornering => cornering_test(&t, &c)?,
-            RigTest::Modal => modal_test(&t, &c)?,
-            RigTest::Protocol => protocol_test(&t, &c)?,
+        let result = match a.test {
+            RigTest::Footprint => RigResult::Footprint(footprint(&t, &c.loads(&[11.3, 22.5, 45.0]), &c.pressures)?),
+            RigTest::Stiffness => RigResult::Stiffness(vertical_stiffness(&t, &c.pressures)?),
+            RigTest::Cornering => RigResult::Cornering(cornering(&t, &c.loads(&[26.7, 40.0, 53.4]), &c.pressures, &c.speeds)?),
+            RigTest::Modal => {
+                let load = c.loads(&[t.p.nominal_load_n / 1e3]).first().copied().unwrap_or(t.p.nominal_load_n);
+                let drum = Drum::seed_002(load);
+                let modes = modal(&t, &c.pressures, &drum)?;
+                RigResult::Modal { drum, load, modes }
+            }
+            RigTest::Protocol => {
+                let mut p = kingpin_data::synth::Protocol::cornering(
+                    c.loads(&[26.7, 40.0, 53.4]),
+                    c.pressures.clone(),
+                    vec![0.0, 2f64.to_radians(), 4f64.to_radians()],
+                );
+                p.speed_mps = c.speeds.get(c.speeds.len() / 2).copied().unwrap_or(50.0 / 3.6);
+                let run = kingpin_data::synth::generate(&t, &p)?;
+                RigResult::Protocol {
+                    run,
+                    protocol: Box::new(p),
+                    output: None,
+                }
+            }
         };
-        o.section.title = format!("{:?} test", a.test);
         Ok(RigRun {
             file: path.to_path_buf(),
             tyre: t,
             test: a.test,
-            json: o.json,
-            text: o.text,
-            section: o.section,
-            run: o.run,
+            conditions: c,
+            result,
         })
     }
 
-    /// After the protocol run was written to `out`: its summary (`--json`) and report table.
+    /// The protocol run, if this is one.
+    pub fn protocol_run(&self) -> Option<&Run> {
+        match &self.result {
+            RigResult::Protocol { run, .. } => Some(run),
+            _ => None,
+        }
+    }
+
+    /// Record where the protocol run was written (for the JSON and the report).
     pub fn protocol_written(&mut self, out: &Path) {
-        let Some((run, p)) = &self.run else { return };
-        self.json = json!({
-            "output": out.display().to_string(),
-            "samples": run.len(),
-            "duration_s": run.duration(),
-            "loads_n": p.loads_n,
-            "pressures_pa": p.pressures_pa,
-            "inclinations_rad": p.inclinations_rad,
-            "speed_mps": p.speed_mps,
-        });
-        self.section.tables.push(Table {
-            caption: "Virtual protocol run".into(),
-            header: vec!["item".into(), "value".into()],
-            rows: vec![
-                vec!["file".into(), out.display().to_string()],
-                vec!["samples".into(), run.len().to_string()],
-                vec!["duration [s]".into(), fmt_num(run.duration().unwrap_or(0.0))],
-                vec![
-                    "loads [kN]".into(),
-                    p.loads_n.iter().map(|l| fmt_num(l / 1e3)).collect::<Vec<_>>().join(", "),
-                ],
-                vec![
-                    "pressures [kPa]".into(),
-                    p.pressures_pa.iter().map(|l| fmt_num(l / 1e3)).collect::<Vec<_>>().join(", "),
-                ],
-                vec![
-                    "inclinations [deg]".into(),
-                    p.inclinations_rad.iter().map(|l| fmt_num(l * DEG)).collect::<Vec<_>>().join(", "),
-                ],
-                vec!["speed [km/h]".into(), fmt_num(p.speed_mps * 3.6)],
-            ],
-        });
+        if let RigResult::Protocol { output, .. } = &mut self.result {
+            *output = Some(out.to_path_buf());
+        }
+    }
+
+    /// The results as `kingpin rig --json` prints them.
+    pub fn to_json(&self) -> Value {
+        match &self.result {
+            RigResult::Footprint(fp) => json!({"footprint": fp}),
+            RigResult::Stiffness(k) => {
+                json!({"stiffness": k.iter().map(|(p, k)| json!({"pressure_pa": p, "stiffness_n_per_m": k})).collect::<Vec<_>>()})
+            }
+            RigResult::Cornering(c) => json!({"cornering": c}),
+            RigResult::Modal { drum, modes: m, .. } => json!({"drum": drum, "modal": m}),
+            RigResult::Protocol { run, protocol: p, output } => json!({
+                "output": output.as_ref().map(|o| o.display().to_string()),
+                "samples": run.len(),
+                "duration_s": run.duration(),
+                "loads_n": p.loads_n,
+                "pressures_pa": p.pressures_pa,
+                "inclinations_rad": p.inclinations_rad,
+                "speed_mps": p.speed_mps,
+            }),
+        }
+    }
+
+    /// The table `kingpin rig` prints (nothing for the protocol run).
+    pub fn text(&self) -> String {
+        let t = &self.tyre;
+        let mut out = String::new();
+        match &self.result {
+            RigResult::Footprint(fp) => {
+                outln!(out, "{}: footprint", t.name());
+                outln!(
+                    out,
+                    "  {:>8} {:>8} {:>10} {:>10} {:>12}",
+                    "Fz kN",
+                    "P kPa",
+                    "length mm",
+                    "width mm",
+                    "area cm^2"
+                );
+                for f in fp {
+                    outln!(
+                        out,
+                        "  {:>8.1} {:>8.1} {:>10.1} {:>10.1} {:>12.1}",
+                        f.load / 1e3,
+                        f.pressure / 1e3,
+                        f.length * 1e3,
+                        f.width * 1e3,
+                        f.area * 1e4
+                    );
+                }
+            }
+            RigResult::Stiffness(k) => {
+                outln!(out, "{}: vertical stiffness (load ramp 10-150 % of nominal)", t.name());
+                for (p, kz) in k {
+                    outln!(out, "  {:>8.1} kPa  {:>10.1} kN/m", p / 1e3, kz / 1e3);
+                }
+            }
+            RigResult::Cornering(c) => {
+                outln!(out, "{}: cornering 0-12 deg", t.name());
+                outln!(
+                    out,
+                    "  {:>8} {:>8} {:>8} {:>14} {:>12} {:>12} {:>10}",
+                    "Fz kN",
+                    "P kPa",
+                    "V km/h",
+                    "C(0-2) kN/deg",
+                    "Fy max kN",
+                    "Mz max N m",
+                    "at deg"
+                );
+                for s in c {
+                    let fy = s.fy.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                    let (i, mz) =
+                        s.mz.iter()
+                            .enumerate()
+                            .fold((0, f64::MIN), |b, (i, v)| if *v > b.1 { (i, *v) } else { b });
+                    outln!(
+                        out,
+                        "  {:>8.1} {:>8.1} {:>8.0} {:>14.2} {:>12.2} {:>12.0} {:>10.2}",
+                        s.load / 1e3,
+                        s.pressure / 1e3,
+                        s.speed * 3.6,
+                        s.stiffness_0_2 / DEG / 1e3,
+                        fy / 1e3,
+                        mz,
+                        s.alpha[i] * DEG
+                    );
+                }
+            }
+            RigResult::Modal { drum, load, modes: m } => {
+                let load = *load;
+                outln!(
+                    out,
+                    "{}: drum-cleat run (drum {} m at {} rad/s, cleat {} mm), load {:.1} kN",
+                    t.name(),
+                    2.0 * drum.radius,
+                    drum.speed,
+                    drum.cleat_height * 1e3,
+                    load / 1e3
+                );
+                outln!(
+                    out,
+                    "  {:>8} {:>12} {:>12} {:>14} {:>14}",
+                    "P kPa",
+                    "vertical Hz",
+                    "fore-aft Hz",
+                    "ring vert. Hz",
+                    "ring f-a Hz"
+                );
+                for r in m {
+                    outln!(
+                        out,
+                        "  {:>8.1} {:>12.1} {:>12.1} {:>14.2} {:>14.2}",
+                        r.pressure / 1e3,
+                        r.vertical_hz,
+                        r.longitudinal_hz,
+                        r.analytic_hz.0,
+                        r.analytic_hz.1
+                    );
+                }
+            }
+            RigResult::Protocol { .. } => {}
+        }
+        out
     }
 
     /// The HTML report.
     pub fn report(&self) -> Report {
-        Report {
-            title: format!("Virtual rig: {}", self.tyre.name()),
-            subtitle: "Seed 002's virtual tests on the physical tyre".into(),
-            inputs: vec![("tyre".into(), self.file.display().to_string())],
-            sections: vec![self.section.clone()],
-        }
+        crate::report::rig::rig_report(self)
     }
-}
-
-fn footprint_test(t: &BrushTire, c: &Conditions) -> Result<Outcome> {
-    let pressures = &c.pressures;
-    let loads = |d: &[f64]| c.loads(d);
-    let mut section = Section::default();
-    let fp = footprint(&t, &loads(&[11.3, 22.5, 45.0]), pressures)?;
-    let json = json!({"footprint": fp});
-    let mut out = String::new();
-    outln!(out, "{}: footprint", t.name());
-    outln!(
-        out,
-        "  {:>8} {:>8} {:>10} {:>10} {:>12}",
-        "Fz kN",
-        "P kPa",
-        "length mm",
-        "width mm",
-        "area cm^2"
-    );
-    for f in &fp {
-        outln!(
-            out,
-            "  {:>8.1} {:>8.1} {:>10.1} {:>10.1} {:>12.1}",
-            f.load / 1e3,
-            f.pressure / 1e3,
-            f.length * 1e3,
-            f.width * 1e3,
-            f.area * 1e4
-        );
-    }
-    let mut c = Chart::new("Contact area against load", "vertical load [kN]", "contact area [cm^2]");
-    for &p in pressures {
-        let r: Vec<_> = fp.iter().filter(|f| f.pressure == p).collect();
-        c.series.push(
-            Series::line(
-                format!("{:.1} kPa", p / 1e3),
-                r.iter().map(|f| f.load / 1e3).collect(),
-                r.iter().map(|f| f.area * 1e4).collect(),
-            )
-            .with_markers(),
-        );
-    }
-    section.charts.push(c);
-    Ok(Outcome {
-        json,
-        text: out,
-        section,
-        run: None,
-    })
-}
-
-fn stiffness_test(t: &BrushTire, c: &Conditions) -> Result<Outcome> {
-    let pressures = &c.pressures;
-    let mut section = Section::default();
-    let k = vertical_stiffness(&t, pressures)?;
-    let json = json!({"stiffness": k.iter().map(|(p, k)| json!({"pressure_pa": p, "stiffness_n_per_m": k})).collect::<Vec<_>>()});
-    let mut out = String::new();
-    outln!(out, "{}: vertical stiffness (load ramp 10-150 % of nominal)", t.name());
-    for (p, kz) in &k {
-        outln!(out, "  {:>8.1} kPa  {:>10.1} kN/m", p / 1e3, kz / 1e3);
-    }
-    section.charts.push(
-        Chart::new(
-            "Vertical stiffness against pressure",
-            "inflation pressure [kPa]",
-            "vertical stiffness [kN/m]",
-        )
-        .with(
-            Series::line(
-                "load ramp",
-                k.iter().map(|q| q.0 / 1e3).collect(),
-                k.iter().map(|q| q.1 / 1e3).collect(),
-            )
-            .with_markers(),
-        ),
-    );
-    Ok(Outcome {
-        json,
-        text: out,
-        section,
-        run: None,
-    })
-}
-
-fn cornering_test(t: &BrushTire, c: &Conditions) -> Result<Outcome> {
-    let (pressures, speeds, p0) = (&c.pressures, &c.speeds, c.p0);
-    let loads = |d: &[f64]| c.loads(d);
-    let mut section = Section::default();
-    let c = cornering(&t, &loads(&[26.7, 40.0, 53.4]), pressures, speeds)?;
-    let json = json!({"cornering": c});
-    let mut out = String::new();
-    outln!(out, "{}: cornering 0-12 deg", t.name());
-    outln!(
-        out,
-        "  {:>8} {:>8} {:>8} {:>14} {:>12} {:>12} {:>10}",
-        "Fz kN",
-        "P kPa",
-        "V km/h",
-        "C(0-2) kN/deg",
-        "Fy max kN",
-        "Mz max N m",
-        "at deg"
-    );
-    for s in &c {
-        let fy = s.fy.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let (i, mz) =
-            s.mz.iter()
-                .enumerate()
-                .fold((0, f64::MIN), |b, (i, v)| if *v > b.1 { (i, *v) } else { b });
-        outln!(
-            out,
-            "  {:>8.1} {:>8.1} {:>8.0} {:>14.2} {:>12.2} {:>12.0} {:>10.2}",
-            s.load / 1e3,
-            s.pressure / 1e3,
-            s.speed * 3.6,
-            s.stiffness_0_2 / DEG / 1e3,
-            fy / 1e3,
-            mz,
-            s.alpha[i] * DEG
-        );
-    }
-    let mid = pressures.get(pressures.len() / 2).copied().unwrap_or(p0);
-    let fast = speeds.last().copied().unwrap_or(0.0);
-    let mut fy = Chart::new(
-        format!("Lateral force at {:.0} kPa, {:.0} km/h", mid / 1e3, fast * 3.6),
-        "slip angle [deg]",
-        "lateral force -Fy [kN]",
-    );
-    let mut mz = Chart::new(
-        format!("Aligning moment at {:.0} kPa, {:.0} km/h", mid / 1e3, fast * 3.6),
-        "slip angle [deg]",
-        "aligning moment Mz [N m]",
-    );
-    for s in c.iter().filter(|s| s.pressure == mid && s.speed == fast) {
-        let x: Vec<f64> = s.alpha.iter().map(|a| a * DEG).collect();
-        fy.series.push(Series::line(
-            format!("{:.1} kN", s.load / 1e3),
-            x.clone(),
-            s.fy.iter().map(|v| -v / 1e3).collect(),
-        ));
-        mz.series.push(Series::line(format!("{:.1} kN", s.load / 1e3), x, s.mz.clone()));
-    }
-    section.charts.push(fy);
-    section.charts.push(mz);
-    section.tables.push(Table {
-        caption: "Cornering stiffness, slope between 0 and 2 deg (seed 002)".into(),
-        header: vec!["Fz [kN]".into(), "P [kPa]".into(), "V [km/h]".into(), "C [kN/deg]".into()],
-        rows: c
-            .iter()
-            .map(|s| {
-                vec![
-                    fmt_num(s.load / 1e3),
-                    fmt_num(s.pressure / 1e3),
-                    fmt_num(s.speed * 3.6),
-                    fmt_num(s.stiffness_0_2 / DEG / 1e3),
-                ]
-            })
-            .collect(),
-    });
-    Ok(Outcome {
-        json,
-        text: out,
-        section,
-        run: None,
-    })
-}
-
-fn modal_test(t: &BrushTire, c: &Conditions) -> Result<Outcome> {
-    let pressures = &c.pressures;
-    let loads = |d: &[f64]| c.loads(d);
-    let mut section = Section::default();
-    let load = loads(&[t.p.nominal_load_n / 1e3]).first().copied().unwrap_or(t.p.nominal_load_n);
-    let drum = Drum::seed_002(load);
-    let m = modal(t, pressures, &drum)?;
-    let json = json!({"drum": drum, "modal": m});
-    let mut out = String::new();
-    outln!(
-        out,
-        "{}: drum-cleat run (drum {} m at {} rad/s, cleat {} mm), load {:.1} kN",
-        t.name(),
-        2.0 * drum.radius,
-        drum.speed,
-        drum.cleat_height * 1e3,
-        load / 1e3
-    );
-    outln!(
-        out,
-        "  {:>8} {:>12} {:>12} {:>14} {:>14}",
-        "P kPa",
-        "vertical Hz",
-        "fore-aft Hz",
-        "ring vert. Hz",
-        "ring f-a Hz"
-    );
-    for r in &m {
-        outln!(
-            out,
-            "  {:>8.1} {:>12.1} {:>12.1} {:>14.2} {:>14.2}",
-            r.pressure / 1e3,
-            r.vertical_hz,
-            r.longitudinal_hz,
-            r.analytic_hz.0,
-            r.analytic_hz.1
-        );
-    }
-    let mut sp = Chart::new(
-        "Spectrum of the hub's vertical force after the cleat",
-        "frequency [Hz]",
-        "|Fz| [N s]",
-    );
-    for r in &m {
-        sp.series.push(Series::line(
-            format!("{:.1} kPa", r.pressure / 1e3),
-            r.spectrum.0.clone(),
-            r.spectrum.1.clone(),
-        ));
-    }
-    section.charts.push(sp);
-    section.charts.push(
-        Chart::new("First modes against pressure", "inflation pressure [kPa]", "frequency [Hz]")
-            .with(
-                Series::line(
-                    "vertical",
-                    m.iter().map(|r| r.pressure / 1e3).collect(),
-                    m.iter().map(|r| r.vertical_hz).collect(),
-                )
-                .with_markers(),
-            )
-            .with(
-                Series::line(
-                    "fore-aft",
-                    m.iter().map(|r| r.pressure / 1e3).collect(),
-                    m.iter().map(|r| r.longitudinal_hz).collect(),
-                )
-                .with_markers(),
-            ),
-    );
-    Ok(Outcome {
-        json,
-        text: out,
-        section,
-        run: None,
-    })
-}
-
-fn protocol_test(t: &BrushTire, c: &Conditions) -> Result<Outcome> {
-    let mut p = kingpin_data::synth::Protocol::cornering(
-        c.loads(&[26.7, 40.0, 53.4]),
-        c.pressures.clone(),
-        vec![0.0, 2f64.to_radians(), 4f64.to_radians()],
-    );
-    p.speed_mps = c.speeds.get(c.speeds.len() / 2).copied().unwrap_or(50.0 / 3.6);
-    let run = kingpin_data::synth::generate(t, &p)?;
-    Ok(Outcome {
-        json: Value::Null,
-        text: String::new(),
-        section: Section::default(),
-        run: Some((run, p)),
-    })
 }

@@ -2,9 +2,7 @@
 //! peak lateral acceleration and the toe the tyres ask for.
 
 use crate::error::{bail, Context, Result};
-use kingpin_report::html::fmt_num;
-use kingpin_report::{Chart, Report, Section, Series, Table};
-use kingpin_steer::ackermann::AckermannDefinition;
+use kingpin_report::Report;
 use kingpin_steer::analysis::{analyse, SteerReport};
 use kingpin_steer::vehicle::Vehicle;
 use std::path::{Path, PathBuf};
@@ -148,9 +146,9 @@ impl Steering {
 
     /// The HTML report.
     pub fn report(&self) -> Report {
-        let mut rep = report(&self.file, &self.tyre_path, &self.vehicle, &self.result);
+        let mut rep = crate::report::steer::steer_report(&self.file, &self.tyre_path, &self.vehicle, &self.result);
         if let Some(l) = &self.loads {
-            rep.sections.push(loads_section(l));
+            rep.sections.push(crate::report::steer::loads_section(l));
         }
         rep
     }
@@ -316,7 +314,7 @@ pub fn summary_text(v: &Vehicle, r: &SteerReport) -> String {
     out
 }
 
-fn shift_sentence(s: &kingpin_steer::analysis::ShiftResult) -> String {
+pub(crate) fn shift_sentence(s: &kingpin_steer::analysis::ShiftResult) -> String {
     format!(
         "with the {} moved {:+.2} mm along X (forward positive) and a static toe-in change of {:.3} deg per wheel: RMS mismatch {:.3} deg (static toe alone: {:.3} deg); Ackermann A at full rack {:.1} %",
         match s.point {
@@ -331,172 +329,23 @@ fn shift_sentence(s: &kingpin_steer::analysis::ShiftResult) -> String {
     )
 }
 
-fn report(file: &Path, tyre: &Path, v: &Vehicle, r: &SteerReport) -> Report {
-    let k = &r.static_left.kingpin;
-    let geometry = Table {
-        caption: "Static geometry of the left front corner".into(),
-        header: vec!["quantity".into(), "value".into()],
-        rows: vec![
-            vec!["castor [deg]".into(), fmt_num(k.castor * DEG)],
-            vec!["kingpin inclination [deg]".into(), fmt_num(k.kingpin_inclination * DEG)],
-            vec!["castor trail at ground [mm]".into(), fmt_num(k.castor_trail_ground * 1e3)],
-            vec!["castor offset at hub [mm]".into(), fmt_num(k.castor_offset_hub * 1e3)],
-            vec!["mechanical trail normal to the axis [mm]".into(), fmt_num(k.mechanical_trail * 1e3)],
-            vec!["scrub radius (kingpin offset at ground) [mm]".into(), fmt_num(k.scrub_radius * 1e3)],
-            vec!["kingpin offset at wheel centre [mm]".into(), fmt_num(k.kingpin_offset_hub * 1e3)],
-            vec!["camber [deg]".into(), fmt_num(r.static_left.camber * DEG)],
-            vec!["toe-in [deg]".into(), fmt_num(r.static_toe * DEG)],
-            vec!["steering ratio at straight-ahead [-]".into(), fmt_num(r.steering_ratio)],
-        ],
-    };
-    let bump = Chart::new("Bump steer", "wheel travel [mm]", "toe-in [deg]").with(Series::line(
-        "left front",
-        r.bump.iter().map(|b| b.0 * 1e3).collect(),
-        r.bump.iter().map(|b| b.1 * DEG).collect(),
-    ));
-    let camber = Chart::new("Camber against wheel travel", "wheel travel [mm]", "camber [deg]").with(Series::line(
-        "left front",
-        r.bump.iter().map(|b| b.0 * 1e3).collect(),
-        r.bump.iter().map(|b| b.2 * DEG).collect(),
-    ));
-    let roll = Chart::new("Roll steer", "roll angle [deg]", "toe-in [deg]")
-        .with(Series::line(
-            "left",
-            r.roll.iter().map(|b| b.0 * DEG).collect(),
-            r.roll.iter().map(|b| b.1 * DEG).collect(),
-        ))
-        .with(Series::line(
-            "right",
-            r.roll.iter().map(|b| b.0 * DEG).collect(),
-            r.roll.iter().map(|b| b.2 * DEG).collect(),
-        ));
-    let ack = Chart::new(
-        "Ackermann curve (left turn)",
-        "outer road-wheel angle [deg]",
-        "inner road-wheel angle [deg]",
-    )
-    .with(Series::line(
-        "linkage",
-        r.ackermann.iter().map(|p| p.outer * DEG).collect(),
-        r.ackermann.iter().map(|p| p.inner * DEG).collect(),
-    ))
-    .with(
-        Series::line(
-            "ideal (100 % Ackermann)",
-            r.ackermann.iter().map(|p| p.outer * DEG).collect(),
-            r.ackermann.iter().map(|p| p.ideal_inner * DEG).collect(),
-        )
-        .dashed(),
-    )
-    .with(
-        Series::line(
-            "parallel",
-            r.ackermann.iter().map(|p| p.outer * DEG).collect(),
-            r.ackermann.iter().map(|p| p.outer * DEG).collect(),
-        )
-        .dashed(),
-    );
-    let mut pct = Chart::new("Percent Ackermann by definition", "outer road-wheel angle [deg]", "Ackermann [%]");
-    for (i, d) in AckermannDefinition::ALL.iter().enumerate() {
-        pct.series.push(Series::line(
-            format!("{d:?}"),
-            r.ackermann.iter().map(|p| p.outer * DEG).collect(),
-            r.ackermann.iter().map(|p| 100.0 * p.percent[i]).collect(),
-        ));
-    }
-    let toe = Chart::new(
-        "Toe difference the tyres ask for and the linkage gives",
-        "Ackermann angle L/R [deg]",
-        "outer minus inner steer [deg]",
-    )
-    .with(
-        Series::line(
-            "tyres' need",
-            r.toe.iter().map(|t| t.need.ackermann_angle * DEG).collect(),
-            r.toe.iter().map(|t| t.need.difference * DEG).collect(),
-        )
-        .with_markers(),
-    )
-    .with(
-        Series::line(
-            "linkage",
-            r.toe.iter().map(|t| t.need.ackermann_angle * DEG).collect(),
-            r.toe.iter().map(|t| t.linkage_difference * DEG).collect(),
-        )
-        .with_markers(),
-    );
-    let (ay, loads, fys) = r.peak_ay;
-    Report {
-        title: format!("Steering geometry: {}", v.name),
-        subtitle: "Kinematics from hardpoints, Ackermann, load transfer and the toe the tyres ask for".into(),
-        inputs: vec![
-            ("vehicle".into(), file.display().to_string()),
-            ("tyre".into(), tyre.display().to_string()),
-            ("percent Ackermann definitions".into(), AckermannDefinition::ALL.map(|d| d.describe()).join("; ")),
-        ],
-        sections: vec![
-            Section {
-                title: "Geometry".into(),
-                tables: vec![geometry],
-                charts: vec![bump, camber, roll],
-                ..Section::default()
-            },
-            Section {
-                title: "Ackermann".into(),
-                text: vec!["Left turns: the left wheel is the inner one. Angles include the static toe; the JSON also gives the percentages without it.".into()],
-                charts: vec![ack, pct],
-                ..Section::default()
-            },
-            Section {
-                title: "Load transfer and the tyres' toe need".into(),
-                text: vec![
-                    format!(
-                        "Peak lateral acceleration by seed 001's equations (1)-(5): {} m/s^2 ({} g), front wheel loads {} / {} N, peak lateral forces {} / {} N (outer / inner). Milliken at 1 g: front {} N, rear {} N transferred.",
-                        fmt_num(ay),
-                        fmt_num(ay / kingpin_steer::transfer::G),
-                        fmt_num(loads.0),
-                        fmt_num(loads.1),
-                        fmt_num(fys.0),
-                        fmt_num(fys.1),
-                        fmt_num(r.transfer_1g.0),
-                        fmt_num(r.transfer_1g.1)
-                    ),
-                    format!(
-                        "Seed 001's equations (6)-(10) with the slip angle of peak lateral force at each wheel's load, at {} {} m/s^2 with the loads by {}; a static toe-in change of {} deg per wheel meets the need best (RMS mismatch left {} deg).",
-                        if r.toe_basis.given { "the given" } else { "the peak" },
-                        fmt_num(r.toe_basis.ay),
-                        r.toe_basis.transfer_name,
-                        fmt_num(r.best_toe_change.0 * DEG),
-                        fmt_num(r.best_toe_change.1 * DEG)
-                    ),
-                ]
-                .into_iter()
-                .chain(r.shift.as_ref().map(|s| format!("Hardpoint shift: {}.", shift_sentence(s))))
-                .collect(),
-                charts: vec![toe],
-                ..Section::default()
-            },
-        ],
-    }
-}
-
 /// The torque chain of `--loads`.
 #[derive(serde::Serialize)]
 pub struct Loads {
     /// How the turns are paced.
-    pace: kingpin_steer::manoeuvre::Pace,
+    pub pace: kingpin_steer::manoeuvre::Pace,
     /// "radius" (the radius range) or "steer" (a steering-wheel angle sweep at one speed).
-    manoeuvre: &'static str,
+    pub manoeuvre: &'static str,
     /// Steady left turns over the radius range or the steer sweep.
-    turns: Vec<kingpin_steer::manoeuvre::ChainPoint>,
+    pub turns: Vec<kingpin_steer::manoeuvre::ChainPoint>,
     /// Radii [m] (or steering-wheel angles [deg]) that cannot be driven so, and why.
-    skipped: Vec<(f64, String)>,
+    pub skipped: Vec<(f64, String)>,
     /// Parking friction.
-    parking_friction: f64,
+    pub parking_friction: f64,
     /// Parking from straight ahead to full lock.
-    parking: Option<Vec<kingpin_steer::manoeuvre::ChainPoint>>,
+    pub parking: Option<Vec<kingpin_steer::manoeuvre::ChainPoint>>,
     /// Why parking could not be computed (a tyre without a contact patch).
-    parking_error: Option<String>,
+    pub parking_error: Option<String>,
 }
 
 fn steering_loads(a: &SteerOptions, v: &Vehicle, tyre: &dyn kingpin_tire::TireModel, r: &SteerReport) -> Result<Loads> {
@@ -652,110 +501,4 @@ pub fn loads_text(l: &Loads) -> String {
         None => outln!(out, "  parking: not computed ({})", l.parking_error.as_deref().unwrap_or("")),
     }
     out
-}
-
-fn loads_section(l: &Loads) -> Section {
-    let x: Vec<f64> = l.turns.iter().map(|p| p.radius).collect();
-    let torque = Chart::new("Steering torque in steady turns", "turn radius [m]", "torque [N m]")
-        .with(Series::line("pinion", x.clone(), l.turns.iter().map(|p| p.pinion_torque).collect()))
-        .with(Series::line(
-            "steering wheel, steering further",
-            x.clone(),
-            l.turns.iter().map(|p| p.wheel_torque.0).collect(),
-        ))
-        .with(
-            Series::line(
-                "steering wheel, returning",
-                x.clone(),
-                l.turns.iter().map(|p| p.wheel_torque.1).collect(),
-            )
-            .dashed(),
-        );
-    let mut parts = Chart::new("Kingpin moment of the outer wheel by source", "turn radius [m]", "moment [N m]");
-    type Part = fn(&kingpin_steer::loads::KingpinMoment) -> f64;
-    let sources: [(&str, Part); 4] = [
-        ("Fx (scrub radius)", |k| k.fx),
-        ("Fy (trail)", |k| k.fy),
-        ("Fz (inclination, castor)", |k| k.fz),
-        ("Mx + My + Mz", |k| k.mx + k.my + k.mz),
-    ];
-    for (name, f) in sources {
-        parts.series.push(Series::line(
-            name,
-            x.clone(),
-            l.turns.iter().map(|p| f(&p.wheels.1.kingpin)).collect(),
-        ));
-    }
-    parts
-        .series
-        .push(Series::line("total", x.clone(), l.turns.iter().map(|p| p.wheels.1.kingpin.total).collect()).dashed());
-    let mut charts = vec![torque, parts];
-    if let Some(pts) = &l.parking {
-        charts.push(
-            Chart::new("Parking torque at the steering wheel", "steering-wheel angle [deg]", "torque [N m]").with(Series::line(
-                format!("friction {}", l.parking_friction),
-                pts.iter().map(|p| p.steering_wheel * DEG).collect(),
-                pts.iter().map(|p| p.wheel_torque.0).collect(),
-            )),
-        );
-    }
-    let rows = l
-        .turns
-        .iter()
-        .map(|p| {
-            vec![
-                fmt_num(p.radius),
-                fmt_num(p.speed * 3.6),
-                fmt_num(p.ay),
-                fmt_num(p.steering_wheel * DEG),
-                fmt_num(p.wheels.0.kingpin.total),
-                fmt_num(p.wheels.1.kingpin.total),
-                fmt_num(p.wheels.0.tie_rod),
-                fmt_num(p.wheels.1.tie_rod),
-                fmt_num(p.rack_force),
-                fmt_num(p.pinion_torque),
-                fmt_num(p.wheel_torque.0),
-                p.stress.map_or("-".into(), |s| fmt_num(s.safety_von_mises)),
-            ]
-        })
-        .collect();
-    Section {
-        title: "Steering loads".into(),
-        text: vec![
-            "Steady left turns: wheel loads by Milliken's transfer, slip angles from the rear axle's share and the front wheels' paths, each wheel's tyre wrench about its kingpin axis (vector form), tie rods by moment balance, the rack by virtual work, the column both ways. Parking: scrub friction of the contact patch and the jacking moments at standstill.".into(),
-            l.parking_error.as_ref().map_or(String::new(), |e| format!("Parking not computed: {e}.")),
-        ]
-        .into_iter()
-        .chain(l.skipped.iter().map(|(r, why)| {
-            if l.manoeuvre == "steer" {
-                format!("Steering-wheel angle {} deg skipped: {why}.", fmt_num(*r))
-            } else {
-                format!("Radius {} m skipped: {why}.", fmt_num(*r))
-            }
-        }))
-        .filter(|t| !t.is_empty())
-        .collect(),
-        tables: vec![Table {
-            caption: "Torque chain by radius (inner = left wheel)".into(),
-            header: [
-                "R [m]",
-                "V [km/h]",
-                "Ay [m/s^2]",
-                "steering wheel [deg]",
-                "Mkp inner [N m]",
-                "Mkp outer [N m]",
-                "tie rod inner [N]",
-                "tie rod outer [N]",
-                "rack [N]",
-                "pinion [N m]",
-                "wheel [N m]",
-                "shaft FoS (von Mises)",
-            ]
-            .iter()
-            .map(|s| s.to_string())
-            .collect(),
-            rows,
-        }],
-        charts,
-    }
 }

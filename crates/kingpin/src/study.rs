@@ -30,10 +30,10 @@
 use crate::doe::Evaluated;
 use crate::error::{bail, Context, Error, Result};
 use crate::fit::{DataRun, FitJob};
-use crate::report::tyre::{rank, ranking_section, sections, Criterion, Ranked};
+use crate::report::tyre::{rank, Criterion, Ranked};
 use kingpin_analysis::characteristics::{characteristics, Characteristics, Spec};
 use kingpin_report::html::fmt_num;
-use kingpin_report::{Chart, Report, Section, Series, Table};
+use kingpin_report::Report;
 use kingpin_steer::analysis::{analyse, SteerReport};
 use kingpin_steer::eps::EpsPoint;
 use kingpin_steer::loads::Shaft;
@@ -525,86 +525,9 @@ impl Study {
         summary_rows
     }
 
-    /// The report (`page` is where it will be written, for the JSON).
+    /// The report (decisions, ranking, tyres, steering, the DOE).
     pub fn report(&self) -> Report {
-        let (s, sr, eps, chars, ranked) = (&self.spec, &self.steering, &self.eps, &self.chars, &self.ranked);
-        let (load, weights, v, vpath, tyre_files) = (self.load, &self.weights, &self.vehicle, &self.vehicle_file, &self.tyre_files);
-        let summary_rows = self.summary_rows();
-        let mut secs = vec![Section {
-            title: "Decisions".into(),
-            text: vec![format!("Study {} on {}.", s.name, v.name)],
-            tables: vec![Table {
-                caption: "Summary".into(),
-                header: vec!["decision".into(), "value".into()],
-                rows: summary_rows,
-            }],
-            charts: Vec::new(),
-        }];
-        secs.push(ranking_section(ranked, load, weights));
-        secs.extend(sections(chars));
-        let mut toe = Chart::new(
-            "Toe difference the tyres ask for and the linkage gives",
-            "Ackermann angle L/R [deg]",
-            "outer minus inner steer [deg]",
-        );
-        toe.series.push(
-            Series::line(
-                "tyres' need",
-                sr.toe.iter().map(|t| t.need.ackermann_angle * DEG).collect(),
-                sr.toe.iter().map(|t| t.need.difference * DEG).collect(),
-            )
-            .with_markers(),
-        );
-        toe.series.push(
-            Series::line(
-                "linkage",
-                sr.toe.iter().map(|t| t.need.ackermann_angle * DEG).collect(),
-                sr.toe.iter().map(|t| t.linkage_difference * DEG).collect(),
-            )
-            .with_markers(),
-        );
-        let mut eps_chart = Chart::new(
-            "EPS resistant torque at the steering wheel",
-            "steering-wheel angle [deg]",
-            "torque [N m]",
-        );
-        let mut sp: Vec<f64> = eps.iter().map(|p| p.speed).collect();
-        sp.dedup();
-        for u in sp {
-            let pts: Vec<_> = eps.iter().filter(|p| p.speed == u).collect();
-            eps_chart.series.push(Series::line(
-                format!("{:.0} km/h", u * 3.6),
-                pts.iter().map(|p| p.steering_wheel * DEG).collect(),
-                pts.iter().map(|p| p.wheel_torque).collect(),
-            ));
-        }
-        secs.push(Section {
-            title: "Steering".into(),
-            charts: vec![toe, eps_chart],
-            ..Section::default()
-        });
-        if let Some(e) = &self.doe {
-            for mut sec in e.report().sections {
-                sec.title = format!("DOE: {}", sec.title);
-                secs.push(sec);
-            }
-        }
-        let report = Report {
-            title: format!("Study: {}", s.name),
-            subtitle: "From tyre data to steering design in one run".into(),
-            inputs: std::iter::once(("study".to_string(), self.file.display().to_string()))
-                .chain(std::iter::once(("vehicle".to_string(), vpath.display().to_string())))
-                .chain(
-                    tyre_files
-                        .iter()
-                        .zip(&s.tyre)
-                        .map(|(f, t)| (format!("tyre {}", t.name), f.display().to_string())),
-                )
-                .collect(),
-            sections: secs,
-        };
-
-        report
+        crate::report::study::study_report(self)
     }
 
     /// `kingpin study --json`; `page` is the written report.

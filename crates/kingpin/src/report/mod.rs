@@ -1,5 +1,10 @@
 //! The report builders of every job, beside each other: what each report shows. How a report is
 //! drawn (charts, HTML, PNG) is `kingpin-report`'s.
 
+pub mod doe;
+pub mod eps;
 pub mod fit;
+pub mod rig;
+pub mod steer;
+pub mod study;
 pub mod tyre;

@@ -1,0 +1,192 @@
+//! The design-of-experiments report (`kingpin doe --report`).
+
+use crate::doe::{response, Prepared, RESPONSES};
+use kingpin_analysis::characteristics::Responses;
+use kingpin_analysis::doe::Surface;
+use kingpin_report::html::fmt_num;
+use kingpin_report::{Chart, Report, Section, Series, Table};
+use std::path::Path;
+
+#[allow(clippy::too_many_arguments)]
+/// The report of a design of experiments: runs, surfaces, main effects and the optimum.
+pub(crate) fn doe_report(
+    study: &Path,
+    p: &Prepared,
+    pts: &[Vec<f64>],
+    res: &[Responses],
+    surfaces: &[(&str, Surface)],
+    x_opt: &[f64],
+    y_opt: f64,
+    best_run: usize,
+) -> Report {
+    let mut header = vec!["run".to_string()];
+    header.extend(p.factors.iter().map(|f| format!("{} [{}]", f.name, f.unit)));
+    header.extend(RESPONSES.iter().map(|(n, u)| format!("{n} [{u}]")));
+    let runs = Table {
+        caption: "Runs and responses".into(),
+        header,
+        rows: pts
+            .iter()
+            .zip(res)
+            .enumerate()
+            .map(|(i, (x, r))| {
+                let mut row = vec![(i + 1).to_string()];
+                row.extend(x.iter().map(|v| fmt_num(*v)));
+                row.extend(RESPONSES.iter().map(|(n, _)| fmt_num(response(r, n))));
+                row
+            })
+            .collect(),
+    };
+    let fit_table = Table {
+        caption: "Quadratic response surfaces (coded factors): goodness of fit and main effects (low to high, others at their centres)"
+            .into(),
+        header: {
+            let mut h = vec!["response".to_string(), "R^2".into(), "adjusted R^2".into(), "RMSE".into()];
+            h.extend(p.factors.iter().map(|f| format!("effect of {}", f.name)));
+            h
+        },
+        rows: surfaces
+            .iter()
+            .map(|(n, s)| {
+                let mut r = vec![n.to_string(), format!("{:.5}", s.r2), format!("{:.5}", s.adj_r2), fmt_num(s.rmse)];
+                r.extend(s.main_effects().iter().map(|e| fmt_num(*e)));
+                r
+            })
+            .collect(),
+    };
+    let obj = &surfaces.iter().find(|(n, _)| *n == p.objective).expect("objective").1;
+    let coef_table = Table {
+        caption: format!("Surface of {}: coefficients in coded units with standard errors", p.objective),
+        header: vec!["term".into(), "coefficient".into(), "standard error".into()],
+        rows: obj
+            .terms
+            .iter()
+            .zip(obj.coef.iter().zip(&obj.se))
+            .map(|(t, (c, e))| vec![t.label(&p.factors), fmt_num(*c), fmt_num(*e)])
+            .collect(),
+    };
+    let unit = RESPONSES.iter().find(|(n, _)| *n == p.objective).map_or("", |x| x.1);
+    // main effects: the surface along each factor with the others at the optimum
+    let mut charts = Vec::new();
+    for (i, f) in p.factors.iter().enumerate() {
+        let xs: Vec<f64> = (0..=40).map(|k| f.low + (f.high - f.low) * k as f64 / 40.0).collect();
+        let ys: Vec<f64> = xs
+            .iter()
+            .map(|x| {
+                let mut v = x_opt.to_vec();
+                v[i] = *x;
+                obj.predict(&v)
+            })
+            .collect();
+        let mut c = Chart::new(
+            format!("Effect of {} on {} (surface: others at the optimum)", f.name, p.objective),
+            format!("{} [{}]", f.name, f.unit),
+            format!("{} [{unit}]", p.objective),
+        )
+        .with(Series::line("surface", xs, ys));
+        c.series.push(
+            Series::line(
+                "runs",
+                pts.iter().map(|x| x[i]).collect(),
+                res.iter().map(|r| response(r, &p.objective)).collect(),
+            )
+            .with_markers(),
+        );
+        // markers only: break the line between runs
+        if let Some(s) = c.series.last_mut() {
+            let (x, y) = (s.x.clone(), s.y.clone());
+            s.x = x.iter().flat_map(|v| [*v, f64::NAN]).collect();
+            s.y = y.iter().flat_map(|v| [*v, f64::NAN]).collect();
+        }
+        charts.push(c);
+    }
+    // interaction: the objective against the first factor at the low, centre and high second
+    if p.factors.len() >= 2 {
+        let (f0, f1) = (&p.factors[0], &p.factors[1]);
+        let mut c = Chart::new(
+            format!("Interaction of {} and {}", f0.name, f1.name),
+            format!("{} [{}]", f0.name, f0.unit),
+            format!("{} [{unit}]", p.objective),
+        );
+        for lvl in [f1.low, 0.5 * (f1.low + f1.high), f1.high] {
+            let xs: Vec<f64> = (0..=40).map(|k| f0.low + (f0.high - f0.low) * k as f64 / 40.0).collect();
+            let ys = xs
+                .iter()
+                .map(|x| {
+                    let mut v = x_opt.to_vec();
+                    v[0] = *x;
+                    v[1] = lvl;
+                    obj.predict(&v)
+                })
+                .collect();
+            c.series
+                .push(Series::line(format!("{} {} {}", f1.name, fmt_num(lvl), f1.unit), xs, ys));
+        }
+        charts.push(c);
+    }
+    let at: Vec<String> = p
+        .factors
+        .iter()
+        .zip(x_opt)
+        .map(|(f, v)| format!("{} {} {}", f.name, fmt_num(*v), f.unit))
+        .collect();
+    let bx: Vec<String> = p
+        .factors
+        .iter()
+        .zip(&pts[best_run])
+        .map(|(f, v)| format!("{} {} {}", f.name, fmt_num(*v), f.unit))
+        .collect();
+    let summary = Section {
+        title: "Decision".into(),
+        text: vec![
+            format!(
+                "Objective: {} ({:?}). Optimum of the fitted surface inside the factor ranges: {} giving {} {unit} (surface R^2 {:.4}).",
+                p.objective,
+                p.goal,
+                at.join(", "),
+                fmt_num(y_opt),
+                obj.r2
+            ),
+            format!("Best run: {} ({}) with {} {unit}.", best_run + 1, bx.join(", "), fmt_num(response(&res[best_run], &p.objective))),
+            "The steering moment is Mz - t_c Fy: aligning moment plus mechanical (caster) trail times the lateral force (seed 001, section 2.6). steer_peak_ratio is the slip angle of its peak over that of the lateral-force peak; the seed's caster rule wants it just under 1.".into(),
+        ],
+        tables: vec![coef_table],
+        charts,
+    };
+    let mut inputs = vec![
+        ("study".to_string(), study.display().to_string()),
+        ("tyre".into(), p.model.name()),
+        ("load".into(), format!("{} N", fmt_num(p.study.load_n))),
+        ("design".into(), format!("{:?}, {} runs", p.design, pts.len())),
+    ];
+    for f in &p.factors {
+        inputs.push((
+            format!("factor {}", f.name),
+            format!(
+                "{} to {} {} (levels {})",
+                fmt_num(f.low),
+                fmt_num(f.high),
+                f.unit,
+                f.levels.iter().map(|v| fmt_num(*v)).collect::<Vec<_>>().join(", ")
+            ),
+        ));
+    }
+    Report {
+        title: format!("Design of experiments: {}", p.model.name()),
+        subtitle: "Camber, pressure and caster chosen from the tyre model by a response surface".into(),
+        inputs,
+        sections: vec![
+            summary,
+            Section {
+                title: "Runs".into(),
+                tables: vec![runs],
+                ..Section::default()
+            },
+            Section {
+                title: "Response surfaces".into(),
+                tables: vec![fit_table],
+                ..Section::default()
+            },
+        ],
+    }
+}

@@ -1,0 +1,158 @@
+//! The rig report (`kingpin rig --report`): each test's charts and tables.
+
+use crate::rig::{RigResult, RigRun};
+use kingpin_report::html::fmt_num;
+use kingpin_report::{Chart, Report, Section, Series, Table};
+use kingpin_tire::TireModel;
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// The report of a rig run.
+pub fn rig_report(r: &RigRun) -> Report {
+    let mut section = Section {
+        title: format!("{:?} test", r.test),
+        ..Section::default()
+    };
+    let (pressures, speeds, p0) = (&r.conditions.pressures, &r.conditions.speeds, r.conditions.p0);
+    match &r.result {
+        RigResult::Footprint(fp) => {
+            let mut c = Chart::new("Contact area against load", "vertical load [kN]", "contact area [cm^2]");
+            for &p in pressures {
+                let r: Vec<_> = fp.iter().filter(|f| f.pressure == p).collect();
+                c.series.push(
+                    Series::line(
+                        format!("{:.1} kPa", p / 1e3),
+                        r.iter().map(|f| f.load / 1e3).collect(),
+                        r.iter().map(|f| f.area * 1e4).collect(),
+                    )
+                    .with_markers(),
+                );
+            }
+            section.charts.push(c);
+        }
+        RigResult::Stiffness(k) => {
+            section.charts.push(
+                Chart::new(
+                    "Vertical stiffness against pressure",
+                    "inflation pressure [kPa]",
+                    "vertical stiffness [kN/m]",
+                )
+                .with(
+                    Series::line(
+                        "load ramp",
+                        k.iter().map(|q| q.0 / 1e3).collect(),
+                        k.iter().map(|q| q.1 / 1e3).collect(),
+                    )
+                    .with_markers(),
+                ),
+            );
+        }
+        RigResult::Cornering(c) => {
+            let mid = pressures.get(pressures.len() / 2).copied().unwrap_or(p0);
+            let fast = speeds.last().copied().unwrap_or(0.0);
+            let mut fy = Chart::new(
+                format!("Lateral force at {:.0} kPa, {:.0} km/h", mid / 1e3, fast * 3.6),
+                "slip angle [deg]",
+                "lateral force -Fy [kN]",
+            );
+            let mut mz = Chart::new(
+                format!("Aligning moment at {:.0} kPa, {:.0} km/h", mid / 1e3, fast * 3.6),
+                "slip angle [deg]",
+                "aligning moment Mz [N m]",
+            );
+            for s in c.iter().filter(|s| s.pressure == mid && s.speed == fast) {
+                let x: Vec<f64> = s.alpha.iter().map(|a| a * DEG).collect();
+                fy.series.push(Series::line(
+                    format!("{:.1} kN", s.load / 1e3),
+                    x.clone(),
+                    s.fy.iter().map(|v| -v / 1e3).collect(),
+                ));
+                mz.series.push(Series::line(format!("{:.1} kN", s.load / 1e3), x, s.mz.clone()));
+            }
+            section.charts.push(fy);
+            section.charts.push(mz);
+            section.tables.push(Table {
+                caption: "Cornering stiffness, slope between 0 and 2 deg (seed 002)".into(),
+                header: vec!["Fz [kN]".into(), "P [kPa]".into(), "V [km/h]".into(), "C [kN/deg]".into()],
+                rows: c
+                    .iter()
+                    .map(|s| {
+                        vec![
+                            fmt_num(s.load / 1e3),
+                            fmt_num(s.pressure / 1e3),
+                            fmt_num(s.speed * 3.6),
+                            fmt_num(s.stiffness_0_2 / DEG / 1e3),
+                        ]
+                    })
+                    .collect(),
+            });
+        }
+        RigResult::Modal { modes: m, .. } => {
+            let mut sp = Chart::new(
+                "Spectrum of the hub's vertical force after the cleat",
+                "frequency [Hz]",
+                "|Fz| [N s]",
+            );
+            for r in m {
+                sp.series.push(Series::line(
+                    format!("{:.1} kPa", r.pressure / 1e3),
+                    r.spectrum.0.clone(),
+                    r.spectrum.1.clone(),
+                ));
+            }
+            section.charts.push(sp);
+            section.charts.push(
+                Chart::new("First modes against pressure", "inflation pressure [kPa]", "frequency [Hz]")
+                    .with(
+                        Series::line(
+                            "vertical",
+                            m.iter().map(|r| r.pressure / 1e3).collect(),
+                            m.iter().map(|r| r.vertical_hz).collect(),
+                        )
+                        .with_markers(),
+                    )
+                    .with(
+                        Series::line(
+                            "fore-aft",
+                            m.iter().map(|r| r.pressure / 1e3).collect(),
+                            m.iter().map(|r| r.longitudinal_hz).collect(),
+                        )
+                        .with_markers(),
+                    ),
+            );
+        }
+        RigResult::Protocol { run, protocol: p, output } => {
+            section.tables.push(Table {
+                caption: "Virtual protocol run".into(),
+                header: vec!["item".into(), "value".into()],
+                rows: vec![
+                    vec![
+                        "file".into(),
+                        output.as_ref().map_or("(not written)".into(), |o| o.display().to_string()),
+                    ],
+                    vec!["samples".into(), run.len().to_string()],
+                    vec!["duration [s]".into(), fmt_num(run.duration().unwrap_or(0.0))],
+                    vec![
+                        "loads [kN]".into(),
+                        p.loads_n.iter().map(|l| fmt_num(l / 1e3)).collect::<Vec<_>>().join(", "),
+                    ],
+                    vec![
+                        "pressures [kPa]".into(),
+                        p.pressures_pa.iter().map(|l| fmt_num(l / 1e3)).collect::<Vec<_>>().join(", "),
+                    ],
+                    vec![
+                        "inclinations [deg]".into(),
+                        p.inclinations_rad.iter().map(|l| fmt_num(l * DEG)).collect::<Vec<_>>().join(", "),
+                    ],
+                    vec!["speed [km/h]".into(), fmt_num(p.speed_mps * 3.6)],
+                ],
+            });
+        }
+    }
+    Report {
+        title: format!("Virtual rig: {}", r.tyre.name()),
+        subtitle: "Seed 002's virtual tests on the physical tyre".into(),
+        inputs: vec![("tyre".into(), r.file.display().to_string())],
+        sections: vec![section],
+    }
+}
