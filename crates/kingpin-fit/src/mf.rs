@@ -630,19 +630,16 @@ pub fn fit_pure_with(
     fit_pure_observed(which, run, seg, sweeps, template, fo, &|_| {})
 }
 
-/// [`fit_pure_with`], telling `on_stage` the name of each stage as it starts (for progress
-/// display).
-pub fn fit_pure_observed(
-    which: PureForce,
+/// The samples of a family's fit (every 2nd, thinned to about [`MAX_SAMPLES`]) split into
+/// those fitted and those held out (about one segment in `fo.holdout`, by a seeded hash), with
+/// the held-out segments (sorted).
+fn split_samples(
     run: &Run,
     seg: &Segmentation,
-    sweeps: &[SweepFit],
-    template: &MagicFormula,
+    which: PureForce,
     fo: &FitOptions,
-    on_stage: &dyn Fn(&str),
-) -> Option<PureFit> {
-    use ParamId as P;
-    let (set_nominal, holdout_every) = (fo.set_nominal, fo.holdout);
+) -> (Vec<(usize, Sample)>, Vec<(usize, Sample)>, Vec<usize>) {
+    let holdout_every = fo.holdout;
     // every 2nd sample, thinned further to at most about MAX_SAMPLES (dense logs add time, not
     // information: neighbouring samples are nearly the same measurement)
     let mut all_samples = pure_samples(run, seg, which, 2);
@@ -670,21 +667,19 @@ pub fn fit_pure_observed(
     let is_held = |k: usize| held.binary_search(&k).is_ok();
     type Tagged = Vec<(usize, Sample)>;
     let (held_samples, samples): (Tagged, Tagged) = all_samples.into_iter().partition(|(k, _)| is_held(*k));
-    if samples.len() < 50 {
-        return None;
-    }
-    let mut mf = template.clone();
-    // The model is evaluated with its limits on: ranges narrower than the data (a template's
-    // FZMAX of 10 kN under a truck tyre's 14 kN, say) would clip the inputs and make the data
-    // unrepresentable. Widen them to every sample of this fit, held-out ones included.
-    widen_ranges(&mut mf, samples.iter().chain(&held_samples).map(|(_, s)| &s.op));
+    (samples, held_samples, held)
+}
+
+/// FNOMIN, NOMPRES (and INFLPRES), LONGVL from the data's levels (medians) or the options,
+/// LFZO = 1.
+fn set_nominal_levels(mf: &mut MagicFormula, seg: &Segmentation, fo: &FitOptions) {
     let med = |v: &[f64]| -> Option<f64> {
         let mut s = v.to_vec();
         s.sort_by(|a, b| a.total_cmp(b));
         s.get(s.len() / 2).copied()
     };
     let lv = &seg.levels;
-    if set_nominal {
+    {
         let m = &mut mf.params;
         if let Some(f) = fo.nominal_load.or_else(|| med(&lv.load_n)) {
             m.FNOMIN = f;
@@ -698,26 +693,21 @@ pub fn fit_pure_observed(
         }
         m.LFZO = 1.0;
     }
-    let (fnom, pnom) = (mf.params.FNOMIN, mf.params.NOMPRES);
-    let swept = match which {
-        PureForce::Fy0 | PureForce::Mz0 | PureForce::Mx => Swept::SlipAngle,
-        PureForce::Fx0 | PureForce::Fx | PureForce::Fy | PureForce::My | PureForce::Mz => Swept::SlipRatio,
-    };
-    let nominal = sweeps
-        .iter()
-        .filter(|f| {
-            f.kind == Kind::Sweep
-                && !is_held(f.segment)
-                && f.swept == swept
-                && (!matches!(which, PureForce::Fx0 | PureForce::My) || seg.segments[f.segment].fixed_slip.abs() < 0.5f64.to_radians())
-        })
-        .min_by(|a, b| {
-            let score =
-                |f: &SweepFit| ((f.load_n - fnom) / fnom).abs() + f.inclination_rad.abs() * 10.0 + ((f.pressure_pa - pnom) / pnom).abs();
-            score(a).total_cmp(&score(b))
-        })?;
+}
+
+/// The start of a family's fit: the terms beyond the nominal ones zeroed, the nominal ones
+/// from the basic Magic Formula curve of the nominal sweep (or typical shapes).
+fn start_values(
+    mf: &mut MagicFormula,
+    which: PureForce,
+    sets: &[Vec<ParamId>],
+    nominal: &SweepFit,
+    samples: &[(usize, Sample)],
+    template: &MagicFormula,
+) {
+    use ParamId as P;
+    let fnom = mf.params.FNOMIN;
     let c = nominal.magic;
-    let sets = stage_sets(which, mf.version);
     let m = &mut mf.params;
     for id in sets[1..].iter().flatten() {
         m.set_by_id(*id, 0.0);
@@ -840,6 +830,54 @@ pub fn fit_pure_observed(
             m.RVY6 = 10.0;
         }
     }
+}
+
+/// [`fit_pure_with`], telling `on_stage` the name of each stage as it starts (for progress
+/// display).
+pub fn fit_pure_observed(
+    which: PureForce,
+    run: &Run,
+    seg: &Segmentation,
+    sweeps: &[SweepFit],
+    template: &MagicFormula,
+    fo: &FitOptions,
+    on_stage: &dyn Fn(&str),
+) -> Option<PureFit> {
+    use ParamId as P;
+    let (samples, held_samples, held) = split_samples(run, seg, which, fo);
+    let is_held = |k: usize| held.binary_search(&k).is_ok();
+    if samples.len() < 50 {
+        return None;
+    }
+    let mut mf = template.clone();
+    // The model is evaluated with its limits on: ranges narrower than the data (a template's
+    // FZMAX of 10 kN under a truck tyre's 14 kN, say) would clip the inputs and make the data
+    // unrepresentable. Widen them to every sample of this fit, held-out ones included.
+    widen_ranges(&mut mf, samples.iter().chain(&held_samples).map(|(_, s)| &s.op));
+    let lv = &seg.levels;
+    if fo.set_nominal {
+        set_nominal_levels(&mut mf, seg, fo);
+    }
+    let (fnom, pnom) = (mf.params.FNOMIN, mf.params.NOMPRES);
+    let swept = match which {
+        PureForce::Fy0 | PureForce::Mz0 | PureForce::Mx => Swept::SlipAngle,
+        PureForce::Fx0 | PureForce::Fx | PureForce::Fy | PureForce::My | PureForce::Mz => Swept::SlipRatio,
+    };
+    let nominal = sweeps
+        .iter()
+        .filter(|f| {
+            f.kind == Kind::Sweep
+                && !is_held(f.segment)
+                && f.swept == swept
+                && (!matches!(which, PureForce::Fx0 | PureForce::My) || seg.segments[f.segment].fixed_slip.abs() < 0.5f64.to_radians())
+        })
+        .min_by(|a, b| {
+            let score =
+                |f: &SweepFit| ((f.load_n - fnom) / fnom).abs() + f.inclination_rad.abs() * 10.0 + ((f.pressure_pa - pnom) / pnom).abs();
+            score(a).total_cmp(&score(b))
+        })?;
+    let sets = stage_sets(which, mf.version);
+    start_values(&mut mf, which, &sets, nominal, &samples, template);
     clear_non_52(&mut mf);
     let name = match which {
         PureForce::Fy0 => "fy0",
