@@ -258,40 +258,18 @@ fn split_cycles(x: &[f64], min_len: usize) -> Vec<(usize, usize)> {
 /// A tolerance as a function of the value.
 type Tolerance<'a> = Box<dyn Fn(f64) -> f64 + 'a>;
 
-/// Cut `run` into sweeps. Channels that are absent count as constant.
-pub fn segment(run: &Run, o: &SegmentOptions) -> Segmentation {
-    let n = run.len();
-    let zeros = vec![0.0; n];
-    let get = |s: Signal| run.signal(s).unwrap_or(&zeros);
-    let t: Vec<f64> = match run.signal(Signal::Time) {
-        Some(t) => t.to_vec(),
-        None => (0..n).map(|i| i as f64 * 0.02).collect(),
-    };
-    let (fz, p, ia, v, sa, sl) = (
-        get(Signal::Fz),
-        get(Signal::Pressure),
-        get(Signal::Inclination),
-        get(Signal::Speed),
-        get(Signal::SlipAngle),
-        get(Signal::SlipRatio),
-    );
-    if n < 4 {
-        return Segmentation::default();
-    }
-    let mut dts: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).filter(|d| *d > 0.0).collect();
-    let dt = median(&mut dts).max(1e-6);
-    let w = ((o.window_s / dt).round() as usize).max(2);
-    let min_len = ((o.min_duration_s / dt).round() as usize).max(w);
-    let load_tol = |x: f64| o.load_abs_n.max(o.load_rel * x.abs());
-    let conds: [(&[f64], Tolerance); 4] = [
-        (fz, Box::new(load_tol)),
-        (p, Box::new(|_| o.pressure_pa)),
-        (ia, Box::new(|_| o.inclination_rad)),
-        (v, Box::new(|_| o.speed_mps)),
-    ];
-    let prefix: Vec<Prefix> = conds.iter().map(|(x, _)| Prefix::new(x)).collect();
+/// A candidate sweep: its samples, swept variable, medians of Fz, P, IA, V and the fixed slip.
+struct Cand {
+    s: usize,
+    e: usize,
+    swept: Swept,
+    med: [f64; 4],
+    fixed: f64,
+}
 
-    // 1. blocks
+/// Step 1: blocks of samples between gaps in time (or time running backwards).
+fn time_blocks(t: &[f64], dt: f64) -> Vec<(usize, usize)> {
+    let n = t.len();
     let mut blocks = Vec::new();
     let mut a = 0;
     for i in 1..n {
@@ -302,10 +280,20 @@ pub fn segment(run: &Run, o: &SegmentOptions) -> Segmentation {
         }
     }
     blocks.push((a, n));
+    blocks
+}
 
-    // 2. settled stretches, cut on drift
+/// Step 2: stretches where every condition is settled (its mean over `w` samples before and
+/// after agrees within its tolerance), cut where a condition drifts from the stretch's start.
+fn settled_stretches(
+    blocks: &[(usize, usize)],
+    conds: &[(&[f64], Tolerance); 4],
+    prefix: &[Prefix],
+    w: usize,
+    min_len: usize,
+) -> Vec<(usize, usize)> {
     let mut raw: Vec<(usize, usize)> = Vec::new();
-    for (a, b) in blocks {
+    for &(a, b) in blocks {
         if b - a < min_len {
             continue;
         }
@@ -315,7 +303,7 @@ pub fn segment(run: &Run, o: &SegmentOptions) -> Segmentation {
             if i <= lo || hi <= i {
                 return true;
             }
-            conds.iter().zip(&prefix).all(|((x, tol), pf)| {
+            conds.iter().zip(prefix).all(|((x, tol), pf)| {
                 let before = pf.mean(lo, i);
                 let after = pf.mean(i, hi);
                 (after - before).abs() <= tol(x[i])
@@ -330,7 +318,7 @@ pub fn segment(run: &Run, o: &SegmentOptions) -> Segmentation {
                 let hi = (i + 1).min(b);
                 let drifted = conds
                     .iter()
-                    .zip(&prefix)
+                    .zip(prefix)
                     .zip(reference)
                     .any(|(((x, tol), pf), r)| (pf.mean(hi.saturating_sub(w).max(s), hi) - r).abs() > tol(x[i]));
                 if drifted {
@@ -360,14 +348,21 @@ pub fn segment(run: &Run, o: &SegmentOptions) -> Segmentation {
         }
     }
 
-    // 3. swept variable and medians
-    struct Cand {
-        s: usize,
-        e: usize,
-        swept: Swept,
-        med: [f64; 4],
-        fixed: f64,
-    }
+    raw
+}
+
+/// Step 3: stretches holding several sweeps at the same conditions split into single sweeps,
+/// each with its swept variable, condition medians and fixed slip; stretches that sweep
+/// nothing are counted as holds.
+fn candidates(
+    raw: Vec<(usize, usize)>,
+    sa: &[f64],
+    sl: &[f64],
+    conds: [&[f64]; 4],
+    o: &SegmentOptions,
+    min_len: usize,
+) -> (Vec<Cand>, usize) {
+    let [fz, p, ia, v] = conds;
     // 3a. split stretches holding several sweeps at the same conditions into single sweeps
     let mut pieces = Vec::new();
     for (s, e) in raw {
@@ -411,6 +406,76 @@ pub fn segment(run: &Run, o: &SegmentOptions) -> Segmentation {
         cands.push(Cand { s, e, swept, med, fixed });
     }
 
+    (cands, holds)
+}
+
+/// Step 5 (warm-up): the number of leading sweeps whose tread is well below the median sweep
+/// temperature (a cold tyre), from the TSTC channel or a temperature signal.
+fn cold_lead(run: &Run, cands: &[Cand], o: &SegmentOptions) -> usize {
+    // cold tread: the leading sweeps well below the median sweep temperature
+    let tread = run
+        .channels
+        .iter()
+        .find(|c| c.name.eq_ignore_ascii_case("TSTC"))
+        .or_else(|| run.channels.iter().find(|c| c.signal == Some(Signal::Temperature)))
+        .map(|c| &c.values);
+    match tread {
+        Some(t) if o.cold_margin.is_finite() && !cands.is_empty() => {
+            let mean_t: Vec<f64> = cands
+                .iter()
+                .map(|c| {
+                    let v: Vec<f64> = t[c.s..c.e].iter().copied().filter(|x| x.is_finite()).collect();
+                    v.iter().sum::<f64>() / v.len().max(1) as f64
+                })
+                .collect();
+            let mut sorted: Vec<f64> = mean_t.iter().copied().filter(|x| x.is_finite()).collect();
+            sorted.sort_by(|a, b| a.total_cmp(b));
+            match sorted.get(sorted.len() / 2) {
+                Some(med) => mean_t.iter().take_while(|m| **m < med - o.cold_margin).count(),
+                None => 0,
+            }
+        }
+        _ => 0,
+    }
+}
+
+/// Cut `run` into sweeps. Channels that are absent count as constant.
+pub fn segment(run: &Run, o: &SegmentOptions) -> Segmentation {
+    let n = run.len();
+    let zeros = vec![0.0; n];
+    let get = |s: Signal| run.signal(s).unwrap_or(&zeros);
+    let t: Vec<f64> = match run.signal(Signal::Time) {
+        Some(t) => t.to_vec(),
+        None => (0..n).map(|i| i as f64 * 0.02).collect(),
+    };
+    let (fz, p, ia, v, sa, sl) = (
+        get(Signal::Fz),
+        get(Signal::Pressure),
+        get(Signal::Inclination),
+        get(Signal::Speed),
+        get(Signal::SlipAngle),
+        get(Signal::SlipRatio),
+    );
+    if n < 4 {
+        return Segmentation::default();
+    }
+    let mut dts: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).filter(|d| *d > 0.0).collect();
+    let dt = median(&mut dts).max(1e-6);
+    let w = ((o.window_s / dt).round() as usize).max(2);
+    let min_len = ((o.min_duration_s / dt).round() as usize).max(w);
+    let load_tol = |x: f64| o.load_abs_n.max(o.load_rel * x.abs());
+    let conds: [(&[f64], Tolerance); 4] = [
+        (fz, Box::new(load_tol)),
+        (p, Box::new(|_| o.pressure_pa)),
+        (ia, Box::new(|_| o.inclination_rad)),
+        (v, Box::new(|_| o.speed_mps)),
+    ];
+    let prefix: Vec<Prefix> = conds.iter().map(|(x, _)| Prefix::new(x)).collect();
+
+    // 1. blocks, 2. settled stretches cut on drift, 3. single sweeps with their swept variable
+    let blocks = time_blocks(&t, dt);
+    let raw = settled_stretches(&blocks, &conds, &prefix, w, min_len);
+    let (cands, holds) = candidates(raw, sa, sl, [fz, p, ia, v], o, min_len);
     // 4. levels
     let lv: Vec<Vec<f64>> = (0..4)
         .map(|k| levels(&cands.iter().map(|c| c.med[k]).collect::<Vec<_>>(), &conds[k].1))
@@ -440,31 +505,7 @@ pub fn segment(run: &Run, o: &SegmentOptions) -> Segmentation {
         })
         .collect();
     let lead = keys.iter().take_while(|k| keys.first() == Some(k)).count();
-    // cold tread: the leading sweeps well below the median sweep temperature
-    let tread = run
-        .channels
-        .iter()
-        .find(|c| c.name.eq_ignore_ascii_case("TSTC"))
-        .or_else(|| run.channels.iter().find(|c| c.signal == Some(Signal::Temperature)))
-        .map(|c| &c.values);
-    let lead_cold = match tread {
-        Some(t) if o.cold_margin.is_finite() && !cands.is_empty() => {
-            let mean_t: Vec<f64> = cands
-                .iter()
-                .map(|c| {
-                    let v: Vec<f64> = t[c.s..c.e].iter().copied().filter(|x| x.is_finite()).collect();
-                    v.iter().sum::<f64>() / v.len().max(1) as f64
-                })
-                .collect();
-            let mut sorted: Vec<f64> = mean_t.iter().copied().filter(|x| x.is_finite()).collect();
-            sorted.sort_by(|a, b| a.total_cmp(b));
-            match sorted.get(sorted.len() / 2) {
-                Some(med) => mean_t.iter().take_while(|m| **m < med - o.cold_margin).count(),
-                None => 0,
-            }
-        }
-        _ => 0,
-    };
+    let lead_cold = cold_lead(run, &cands, o);
     let mut seen: Vec<Key> = Vec::new();
     let mut segments = Vec::new();
     for (i, (c, key)) in cands.iter().zip(&keys).enumerate() {

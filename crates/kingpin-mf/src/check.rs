@@ -91,10 +91,22 @@ const IMPORTANT: &[&str] = &[
 
 /// Check a tyre over its load, camber and pressure ranges.
 pub fn check(mf: &MagicFormula) -> CheckReport {
-    let m = &mf.params;
     let mut out: Vec<Finding> = Vec::new();
     let mut add = |severity, message: String| out.push(Finding { severity, message });
+    dimensions(mf, &mut add);
+    ranges_and_scaling(&mf.params, &mut add);
+    shape_factors(mf, &mut add);
+    warnings_and_defaults(mf, &mut add);
+    out.sort_by_key(|f| std::cmp::Reverse(f.severity));
+    CheckReport {
+        findings: out,
+        defaulted: mf.defaulted.clone(),
+    }
+}
 
+/// Dimensions and stiffnesses that must be positive; Q_FZ2 that keeps Q_FZ1 real.
+fn dimensions(mf: &MagicFormula, add: &mut dyn FnMut(Severity, String)) {
+    let m = &mf.params;
     for (key, v) in [
         ("FNOMIN", m.FNOMIN),
         ("UNLOADED_RADIUS", m.UNLOADED_RADIUS),
@@ -135,6 +147,10 @@ pub fn check(mf: &MagicFormula) -> CheckReport {
             ),
         );
     }
+}
+
+/// Empty or zero-width ranges; scaling factors that zero the model or switch a shift off.
+fn ranges_and_scaling(m: &crate::params::MfParams, add: &mut dyn FnMut(Severity, String)) {
     for (lo, hi, vlo, vhi) in [
         ("FZMIN", "FZMAX", m.FZMIN, m.FZMAX),
         ("KPUMIN", "KPUMAX", m.KPUMIN, m.KPUMAX),
@@ -179,8 +195,13 @@ pub fn check(mf: &MagicFormula) -> CheckReport {
             add(Severity::Info, format!("scaling factor {key} = 0 switches its shift off"));
         }
     }
+}
 
-    // Shape factors over the ranges, limits off so that nothing is clipped.
+/// The shape factors (C > 0, D != 0, E <= 1, K of the right sign, trail and combined-slip
+/// factors) on a grid over the load, camber and pressure ranges, limits off so that nothing is
+/// clipped: an error if a condition fails at the nominal point, else a warning.
+fn shape_factors(mf: &MagicFormula, add: &mut dyn FnMut(Severity, String)) {
+    let m = &mf.params;
     let positive_dims = m.FNOMIN > 0.0 && m.UNLOADED_RADIUS > 0.0 && m.NOMPRES > 0.0 && m.LFZO != 0.0;
     if positive_dims {
         let o = MfOptions {
@@ -230,75 +251,9 @@ pub fn check(mf: &MagicFormula) -> CheckReport {
                     vx: m.LONGVL,
                     p,
                 };
-                let pre = parse_inputs(m, &o, &crate::solver::Inputs::from(&op));
-                let x = fx0::<f64>(m, &o, &pre, 0.0, false, None);
-                note(x.cx > 0.0, "Cx > 0 (PCX1 LCX)", 0, x.cx, &at, nominal);
-                note(x.dx != 0.0, "Dx != 0 (mux Fz, PDX1..)", 0, x.dx, &at, nominal);
-                note(
-                    x.dx >= 0.0,
-                    "Dx >= 0 (negative PDX1 convention: Fx is unaffected, as Bx changes sign too)",
-                    2,
-                    x.dx,
-                    &at,
-                    nominal,
-                );
-                note(x.ex <= 1.0, "Ex <= 1 (PEX1..PEX4)", 1, x.ex, &at, nominal);
-                note(x.kxk > 0.0, "Kxk > 0 (PKX1..PKX3, PPX1, PPX2)", 0, x.kxk, &at, nominal);
-                let g_star = gamma;
-                let y = fy0::<f64>(m, &o, mf.version, &pre, pre.alpha, g_star, false, None);
-                note(y.cy > 0.0, "Cy > 0 (PCY1 LCY)", 0, y.cy, &at, nominal);
-                note(y.dy != 0.0, "Dy != 0 (muy Fz, PDY1..)", 0, y.dy, &at, nominal);
-                note(
-                    y.dy >= 0.0,
-                    "Dy >= 0 (negative PDY1 convention: Fy is unaffected, as By changes sign too)",
-                    2,
-                    y.dy,
-                    &at,
-                    nominal,
-                );
-                note(y.ey <= 1.0, "Ey <= 1 (PEY1..PEY5)", 1, y.ey, &at, nominal);
-                note(y.kya < 0.0, "Kya < 0 in ISO-W (PKY1..PKY5, PPY1, PPY2)", 0, y.kya, &at, nominal);
-                let a_star = solver::alpha_star(&o, &pre, pre.alpha);
-                let (_, bt, ct, et) = trail_factors::<f64>(m, &o, &pre, pre.fz, g_star, a_star, 1.0, None);
-                note(bt > 0.0, "Bt > 0 (QBZ1..QBZ5)", 0, bt, &at, nominal);
-                note(ct > 0.0, "Ct > 0 (QCZ1)", 0, ct, &at, nominal);
-                note(et <= 1.0, "Et <= 1 (QEZ1..QEZ5)", 1, et, &at, nominal);
-                let (bxa, cxa, exa) = combined_x_factors::<f64>(m, &o, &pre, g_star, None);
-                note(
-                    bxa > 0.0,
-                    "Bxa > 0 (RBX1..RBX3; else no combined-slip reduction of Fx)",
-                    1,
-                    bxa,
-                    &at,
-                    nominal,
-                );
-                note(
-                    cxa > 0.0,
-                    "Cxa > 0 (RCX1; else no combined-slip reduction of Fx)",
-                    1,
-                    cxa,
-                    &at,
-                    nominal,
-                );
-                note(exa <= 1.0, "Exa <= 1 (REX1, REX2)", 1, exa, &at, nominal);
-                let (byk, cyk, eyk) = combined_y_factors::<f64>(m, &o, &pre, a_star, g_star, None);
-                note(
-                    byk > 0.0,
-                    "Byk > 0 (RBY1..RBY4; else no combined-slip reduction of Fy)",
-                    1,
-                    byk,
-                    &at,
-                    nominal,
-                );
-                note(
-                    cyk > 0.0,
-                    "Cyk > 0 (RCY1; else no combined-slip reduction of Fy)",
-                    1,
-                    cyk,
-                    &at,
-                    nominal,
-                );
-                note(eyk <= 1.0, "Eyk <= 1 (REY1, REY2)", 1, eyk, &at, nominal);
+                point_conditions(m, &o, mf.version, &op, &mut |cond, what, kind, value| {
+                    note(cond, what, kind, value, &at, nominal)
+                });
             }
         }
         for (what, kind, value, at, nominal) in bad {
@@ -321,7 +276,57 @@ pub fn check(mf: &MagicFormula) -> CheckReport {
             }
         }
     }
+}
 
+/// Every shape condition at one operating point, told to `note(holds, what, kind, value)`.
+fn point_conditions(
+    m: &crate::params::MfParams,
+    o: &MfOptions,
+    version: MfVersion,
+    op: &OperatingPoint,
+    note: &mut dyn FnMut(bool, &'static str, u8, f64),
+) {
+    let pre = parse_inputs(m, o, &crate::solver::Inputs::from(op));
+    let x = fx0::<f64>(m, o, &pre, 0.0, false, None);
+    note(x.cx > 0.0, "Cx > 0 (PCX1 LCX)", 0, x.cx);
+    note(x.dx != 0.0, "Dx != 0 (mux Fz, PDX1..)", 0, x.dx);
+    note(
+        x.dx >= 0.0,
+        "Dx >= 0 (negative PDX1 convention: Fx is unaffected, as Bx changes sign too)",
+        2,
+        x.dx,
+    );
+    note(x.ex <= 1.0, "Ex <= 1 (PEX1..PEX4)", 1, x.ex);
+    note(x.kxk > 0.0, "Kxk > 0 (PKX1..PKX3, PPX1, PPX2)", 0, x.kxk);
+    let g_star = op.gamma;
+    let y = fy0::<f64>(m, o, version, &pre, pre.alpha, g_star, false, None);
+    note(y.cy > 0.0, "Cy > 0 (PCY1 LCY)", 0, y.cy);
+    note(y.dy != 0.0, "Dy != 0 (muy Fz, PDY1..)", 0, y.dy);
+    note(
+        y.dy >= 0.0,
+        "Dy >= 0 (negative PDY1 convention: Fy is unaffected, as By changes sign too)",
+        2,
+        y.dy,
+    );
+    note(y.ey <= 1.0, "Ey <= 1 (PEY1..PEY5)", 1, y.ey);
+    note(y.kya < 0.0, "Kya < 0 in ISO-W (PKY1..PKY5, PPY1, PPY2)", 0, y.kya);
+    let a_star = solver::alpha_star(o, &pre, pre.alpha);
+    let (_, bt, ct, et) = trail_factors::<f64>(m, o, &pre, pre.fz, g_star, a_star, 1.0, None);
+    note(bt > 0.0, "Bt > 0 (QBZ1..QBZ5)", 0, bt);
+    note(ct > 0.0, "Ct > 0 (QCZ1)", 0, ct);
+    note(et <= 1.0, "Et <= 1 (QEZ1..QEZ5)", 1, et);
+    let (bxa, cxa, exa) = combined_x_factors::<f64>(m, o, &pre, g_star, None);
+    note(bxa > 0.0, "Bxa > 0 (RBX1..RBX3; else no combined-slip reduction of Fx)", 1, bxa);
+    note(cxa > 0.0, "Cxa > 0 (RCX1; else no combined-slip reduction of Fx)", 1, cxa);
+    note(exa <= 1.0, "Exa <= 1 (REX1, REX2)", 1, exa);
+    let (byk, cyk, eyk) = combined_y_factors::<f64>(m, o, &pre, a_star, g_star, None);
+    note(byk > 0.0, "Byk > 0 (RBY1..RBY4; else no combined-slip reduction of Fy)", 1, byk);
+    note(cyk > 0.0, "Cyk > 0 (RCY1; else no combined-slip reduction of Fy)", 1, cyk);
+    note(eyk <= 1.0, "Eyk <= 1 (REY1, REY2)", 1, eyk);
+}
+
+/// The reader's warnings, and the important keys that were defaulted.
+fn warnings_and_defaults(mf: &MagicFormula, add: &mut dyn FnMut(Severity, String)) {
     for w in &mf.warnings {
         add(Severity::Warning, w.clone());
     }
@@ -341,11 +346,6 @@ pub fn check(mf: &MagicFormula) -> CheckReport {
             Severity::Info,
             format!("{} keys absent, defaults used: {}", mf.defaulted.len(), mf.defaulted.join(", ")),
         );
-    }
-    out.sort_by_key(|f| std::cmp::Reverse(f.severity));
-    CheckReport {
-        findings: out,
-        defaulted: mf.defaulted.clone(),
     }
 }
 
