@@ -630,6 +630,9 @@ pub fn fit_pure_with(
     fit_pure_observed(which, run, seg, sweeps, template, fo, &|_| {})
 }
 
+/// Samples tagged with their segment.
+type Tagged = Vec<(usize, Sample)>;
+
 /// The samples of a family's fit (every 2nd, thinned to about [`MAX_SAMPLES`]) split into
 /// those fitted and those held out (about one segment in `fo.holdout`, by a seeded hash), with
 /// the held-out segments (sorted).
@@ -638,7 +641,7 @@ fn split_samples(
     seg: &Segmentation,
     which: PureForce,
     fo: &FitOptions,
-) -> (Vec<(usize, Sample)>, Vec<(usize, Sample)>, Vec<usize>) {
+) -> (Tagged, Tagged, Vec<usize>) {
     let holdout_every = fo.holdout;
     // every 2nd sample, thinned further to at most about MAX_SAMPLES (dense logs add time, not
     // information: neighbouring samples are nearly the same measurement)
@@ -665,7 +668,6 @@ fn split_samples(
         _ => Vec::new(),
     };
     let is_held = |k: usize| held.binary_search(&k).is_ok();
-    type Tagged = Vec<(usize, Sample)>;
     let (held_samples, samples): (Tagged, Tagged) = all_samples.into_iter().partition(|(k, _)| is_held(*k));
     (samples, held_samples, held)
 }
