@@ -178,9 +178,9 @@ impl LevenbergMarquardt {
         Eval { r, cost }
     }
 
-    /// Minimise from `x0`: Levenberg-Marquardt iterations ([`Self::iteration`]) until a test
-    /// ends them, the stationarity check of a claimed convergence ([`Self::stationary`]), then
-    /// the statistics at the solution ([`Self::statistics`]).
+    /// Minimise from `x0`: Levenberg-Marquardt iterations (`iteration`) until a test
+    /// ends them, the stationarity check of a claimed convergence (`stationary`), then
+    /// the statistics at the solution (`statistics`).
     pub fn solve(&self, problem: &dyn Problem, x0: &[f64]) -> LmReport {
         let n = problem.n_params();
         let m = problem.n_residuals();

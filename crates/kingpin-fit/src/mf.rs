@@ -24,9 +24,8 @@
 //! gradient, so an unconstrained fit drifts past 1). Each stage adds hinge residuals `0.3 peak max(0, E - 0.99)` at five loads
 //! (0.8x the lowest to 1.2x the highest sampled), five cambers and three pressures over the
 //! stage's data, both slip signs. The solver's cost, RSS and standard errors include these rows
-//! (zero when the constraint is inactive); the stage's [`Quality`] is on the data alone. On the
-//! shared synthetic cornering run this removed an Ey of 1.38 and lowered the final RMSE from
-//! 21.0 N to 19.6 N (the unconstrained fit sat in a worse basin).
+//! (zero when the constraint is inactive); the stage's [`Quality`] is on the data alone. Without
+//! it the fit of the shared synthetic cornering run sat in a worse basin (BENCHMARKS.md).
 //!
 //! Stages stop at a relative cost change of 1e-10, or when the cost fell by less than 0.1 % over
 //! 25 iterations ([`crate::lm::Termination::SlowProgress`]): camber and pressure stages can crawl
@@ -636,12 +635,7 @@ type Tagged = Vec<(usize, Sample)>;
 /// The samples of a family's fit (every 2nd, thinned to about [`MAX_SAMPLES`]) split into
 /// those fitted and those held out (about one segment in `fo.holdout`, by a seeded hash), with
 /// the held-out segments (sorted).
-fn split_samples(
-    run: &Run,
-    seg: &Segmentation,
-    which: PureForce,
-    fo: &FitOptions,
-) -> (Tagged, Tagged, Vec<usize>) {
+fn split_samples(run: &Run, seg: &Segmentation, which: PureForce, fo: &FitOptions) -> (Tagged, Tagged, Vec<usize>) {
     let holdout_every = fo.holdout;
     // every 2nd sample, thinned further to at most about MAX_SAMPLES (dense logs add time, not
     // information: neighbouring samples are nearly the same measurement)

@@ -11,26 +11,20 @@
 //!
 //! ## Stages and build time
 //! A vector kernel is its stages ([`solver::Stages`]): the solver's four stage functions, each
-//! compiled once per instruction set as its own out-of-line function (`Avx2::run`). Inlined
-//! into one function of about 29k instructions, the AVX2 kernel alone took 317 s to build in
-//! release and the sixteen-lane AVX-512 one about 950 s more (2-core AMD EPYC); as stages the
-//! crate builds in about 30 s, for about 4 % of the AVX2 kernel's speed (BENCHMARKS.md).
+//! compiled once per instruction set as its own out-of-line function (`Avx2::run`): inlined
+//! into one function the kernels took many times longer to build for a few percent of speed
+//! (figures in BENCHMARKS.md).
 //!
-//! ## Lane counts (measured on an earlier 2-core Xeon, MF 6.1, full combined slip)
+//! ## Lane counts
 //! The kernels are bound by the latency of long dependency chains (atan of atan of sin ...), so
-//! more independent lanes per operation help until the registers run out. AVX2 with eight lanes
-//! (two registers per value): about 220 ns per point; four lanes: 410 ns. AVX-512 with eight
-//! lanes (one register): no faster than AVX2; with sixteen (two registers): about 150 ns; with
-//! 32 (four registers): 144-146 against 152-156 (fastest of 15-20 alternating runs), at twice
-//! the build time. The sixteen-lane kernel is behind the off-by-default `avx512` feature: it
-//! runs only on CPUs with AVX-512, and the machines this project is built and tested on now
-//! have none, so it could not be tested or timed there since it was split into stages.
+//! more independent lanes per operation help until the registers run out: eight lanes for AVX2
+//! (two registers per value), sixteen for AVX-512 (BENCHMARKS.md). The sixteen-lane kernel is
+//! behind the off-by-default `avx512` feature: it runs only on CPUs with AVX-512.
 //!
 //! ## Memory
-//! Each point writes 240 bytes of outputs. Written to memory (100k points, 24 MB) that cost
-//! about 30 ns a point against outputs kept in cache (`examples/profile_batch` with `window`:
-//! 127-133 against 156-159). The stores therefore prefetch the next block's output lines
-//! ([`prefetch`]), which brought it to 148 (median 205 -> 151).
+//! Each point writes 240 bytes of outputs; written to memory rather than cache that costs a
+//! noticeable share of a point's time, so the stores prefetch the next block's output lines
+//! ([`prefetch`]; BENCHMARKS.md).
 
 #![allow(unsafe_code)]
 
@@ -116,10 +110,8 @@ fn first_non_finite(cols: &[f64], k: usize, stride: usize) -> Option<(usize, usi
 }
 
 /// Whether every value of `cols` is finite: one pass without branches (vectorised in the
-/// kernels: about 30 instructions a block), so that checking the inputs costs next to nothing.
-/// A separate pass over the points before the kernel, as the batch APIs had, cost 7-11 ns a
-/// point on one thread (measured against the kernel alone, alternating in one process), and
-/// more on two, since it ran before the parallel part.
+/// kernels: about 30 instructions a block), so that checking the inputs costs next to nothing
+/// (a separate pass before the kernel cost several percent: BENCHMARKS.md).
 #[inline(always)]
 fn all_finite(cols: &[f64]) -> bool {
     cols.iter().fold(0u64, |acc, v| acc | u64::from(!v.is_finite())) == 0

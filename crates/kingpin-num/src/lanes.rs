@@ -71,13 +71,10 @@ impl<const N: usize> Lanes<N> {
 
 /// `o` with lane `i` replaced by `slow(i)` where `good` fails.
 ///
-/// From sixteen lanes on, the replacement is out of line and cold: inlined, it was compiled
-/// into the fast path of the AVX-512 kernel too (each lane tested, extracted and inserted back),
-/// and out of line that kernel ran about 4 % faster (164 -> 157 ns per point, fastest of 15
-/// runs). For eight lanes (AVX2) the inlined loop is the faster by about 15 % (224 against 263
-/// ns), so it stays there. Measured on this project's Xeon; the choice is by lane count only.
-/// `slow` stays a closure or function item, not a `fn` pointer: with a pointer the AVX2 kernel
-/// ran 251 against 229 ns (fastest of 20 alternating runs).
+/// From sixteen lanes on, the replacement is out of line and cold (inlined, it was compiled into
+/// the fast path of the AVX-512 kernel too); for eight lanes (AVX2) the inlined loop is the
+/// faster. `slow` stays a closure or function item, not a `fn` pointer, which was slower.
+/// Figures in BENCHMARKS.md.
 #[inline(always)]
 fn patch_where<const N: usize>(o: Lanes<N>, good: LaneMask<N>, slow: impl Fn(usize) -> f64) -> Lanes<N> {
     if good.all() {

@@ -7,8 +7,8 @@
 //! are compiled for CPUs with FMA, and the platform's exact `fma` elsewhere, so the results are
 //! the same on every CPU. One point at a time ([`f64`] as
 //! [`crate::scalar::Real`]) uses the platform's libm instead: its table-driven functions have a
-//! shorter dependency chain, and the Magic Formula evaluated one point at a time was 25 % slower
-//! with these (measured: 1030 against 800 ns per point). The scalar forms below ([`atan`],
+//! shorter dependency chain, and the Magic Formula evaluated one point at a time was about a
+//! quarter slower with these (BENCHMARKS.md). The scalar forms below ([`atan`],
 //! [`sin`], ...) are the lanes' functions for one argument.
 //!
 //! ## Reference

@@ -166,7 +166,7 @@ impl Bicycle {
 }
 
 /// The resistant torque over steering-wheel angles at each speed, for any tyre model (seed 003
-/// uses [`LinearTire`]): the slip angles from the steady-state bicycle model with the tyre's
+/// uses [`crate::linear::LinearTire`]): the slip angles from the steady-state bicycle model with the tyre's
 /// [`Bicycle`] stiffnesses, the wheel torques through the vehicle's [`crate::loads::Column`].
 pub fn eps_map(v: &Vehicle, tyre: &dyn TireModel, speeds: &[f64], angles: &[f64]) -> Result<Vec<EpsPoint>, KinematicsError> {
     let c = &v.chassis;

@@ -17,6 +17,8 @@ const DEG: f64 = 180.0 / std::f64::consts::PI;
 type Pick = fn(&kingpin_analysis::characteristics::LoadSummary) -> f64;
 
 /// The sweeps of `analyze` and `compare`.
+// the unit brackets ([N], [kPa]) of the docs are clap help text, not links
+#[allow(rustdoc::broken_intra_doc_links)]
 #[derive(Clone, Debug, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
 #[cfg_attr(feature = "clap", derive(clap::Args))]

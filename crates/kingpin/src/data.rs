@@ -148,6 +148,8 @@ pub fn summary_text(s: &Value) -> String {
 }
 
 /// The virtual test run of `kingpin synth`: which protocol and conditions.
+// the unit brackets ([N], [kPa]) of the docs are clap help text, not links
+#[allow(rustdoc::broken_intra_doc_links)]
 #[derive(Clone, Debug)]
 #[cfg_attr(feature = "clap", derive(clap::Args))]
 pub struct SynthOptions {

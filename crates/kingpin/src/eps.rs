@@ -14,6 +14,8 @@ use std::path::{Path, PathBuf};
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
+// the unit brackets ([N], [kPa]) of the docs are clap help text, not links
+#[allow(rustdoc::broken_intra_doc_links)]
 #[derive(Clone, Debug, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
 #[cfg_attr(feature = "clap", derive(clap::Args))]

@@ -64,6 +64,8 @@ impl std::str::FromStr for FitModel {
 
 /// A fit: the model and every option of the staged fit (one type for the CLI, the study and
 /// Python; the staged fit's own options are made from it).
+// the unit brackets ([N], [kPa]) of the docs are clap help text, not links
+#[allow(rustdoc::broken_intra_doc_links)]
 #[derive(Clone, Debug, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
 #[cfg_attr(feature = "clap", derive(clap::Args))]

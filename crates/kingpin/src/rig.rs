@@ -29,6 +29,8 @@ pub enum RigTest {
     Protocol,
 }
 
+// the unit brackets ([N], [kPa]) of the docs are clap help text, not links
+#[allow(rustdoc::broken_intra_doc_links)]
 #[derive(Clone, Debug, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 #[cfg_attr(feature = "clap", derive(clap::Args))]

@@ -9,6 +9,8 @@ use std::path::{Path, PathBuf};
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
+// the unit brackets ([N], [kPa]) of the docs are clap help text, not links
+#[allow(rustdoc::broken_intra_doc_links)]
 #[derive(Clone, Debug, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
 #[cfg_attr(feature = "clap", derive(clap::Args))]
@@ -338,7 +340,7 @@ pub struct Loads {
     pub manoeuvre: &'static str,
     /// Steady left turns over the radius range or the steer sweep.
     pub turns: Vec<kingpin_steer::manoeuvre::ChainPoint>,
-    /// Radii [m] (or steering-wheel angles [deg]) that cannot be driven so, and why.
+    /// Radii \[m\] (or steering-wheel angles \[deg\]) that cannot be driven so, and why.
     pub skipped: Vec<(f64, String)>,
     /// Parking friction.
     pub parking_friction: f64,
