@@ -4,6 +4,13 @@
 //! read into one columnar form ([`Run`]) in SI units and ISO-W signs, with the source convention,
 //! units, metadata and unknown channels kept.
 //!
+//! * `run`: the one in-memory form, [`Run`] (named columns tagged with a [`Signal`], metadata).
+//! * [`ttc`], [`mat`] (and `mat73`, MAT v7.3 through HDF5), [`tydex`], [`csvfile`]: the
+//!   formats; [`io`] reads and writes by extension.
+//! * [`segment`]: a run cut into sweeps with their condition levels, warm-ups and repeats.
+//! * [`filter`]: decimation, revolution averages, zero-phase Butterworth, mirroring.
+//! * [`synth`]: TTC-like virtual runs from any tyre model, with seeded noise.
+//!
 //! ## What it is for, and not for
 //! For reading, converting, cleaning and cutting steady-state force-and-moment test runs.
 //! Not for time-domain signal processing beyond the filters a tyre engineer expects.

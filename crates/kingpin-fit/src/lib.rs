@@ -9,6 +9,13 @@
 //! * [`LevenbergMarquardt`]: the solver — bounded (projection onto the box), scaled (Moré's
 //!   column scaling), with fixed-parameter masks and a robust loss option, reporting why it
 //!   stopped, the gradient norm, the condition number and the parameters' standard errors.
+//! * [`curve`]: a polynomial and the basic Magic Formula curve (B, C, D, E, Sh, Sv) on one sweep.
+//! * [`sweep`]: those curves on every sweep of a run, and [`sweep::SweepTire`], a `TireModel`
+//!   made of one condition's sweeps.
+//! * [`mf`]: one family of the staged Magic Formula fit (Fy0, Mz0, Mx, Fx0, My, combined Fx,
+//!   Fy, Mz) through the engine's own equations, with its stage reports and condition quality.
+//! * [`staged`]: the whole staged fit of one or more runs: which families ([`staged::Stage`])
+//!   the data supports, in which order, on which run, with progress as events.
 //!
 //! ## What it is for, and not for
 //! Dense problems of up to a few dozen parameters and up to millions of residuals. Not for

@@ -7,6 +7,9 @@
 //!   [`MagicFormula::evaluate`] for one point, [`MagicFormula::evaluate_batch`] for many, and
 //!   [`MagicFormula::to_tir`] to write a file back.
 //! * [`check`]: sign and bound conditions on the shape factors over the file's ranges.
+//! * Inside: `params` (the one table of every key: block, default, dimension, description),
+//!   `solver` (the equations, one point or a block, in four stages), `batch` (the AVX2 and
+//!   AVX-512 kernels over those stages, chosen at run time).
 //!
 //! ## What it is for, and not for
 //! For steady-state forces, moments and the quantities MFeval reports, matching MFeval 4.3.1

@@ -1,4 +1,4 @@
-//! Elementary functions for eight points at once ([`crate::lanes::F64x8`]).
+//! Elementary functions for several points at once ([`crate::lanes::Lanes`]: eight or sixteen).
 //!
 //! The Magic Formula spends most of its time in `atan`, `sin` and `cos`. The platform's libm
 //! evaluates one argument per call; these versions are branch-free (every `if` is a select), so
