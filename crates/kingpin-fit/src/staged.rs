@@ -190,13 +190,14 @@ pub enum StagedError {
     Nothing,
 }
 
-/// The staged fit of `runs` (name, run, segmentation) from `template` (see the module docs).
-pub fn fit_runs(
-    runs: &[(String, &Run, &Segmentation)],
+/// The template with its unloaded radius: the options', else (without a template of the
+/// user's) the loaded radius of the data extrapolated to zero load, telling `on` which.
+fn with_unloaded_radius(
     template: &MagicFormula,
+    runs: &[(String, &Run, &Segmentation)],
     o: &FitOptions,
     on: &mut dyn FnMut(Event),
-) -> Result<StagedFit, StagedError> {
+) -> MagicFormula {
     let mut model = template.clone();
     if let Some(r0) = o.unloaded_radius {
         model.params.UNLOADED_RADIUS = r0;
@@ -215,12 +216,137 @@ pub fn fit_runs(
             ))),
         }
     }
-    let asked = !o.stages.is_empty();
-    let want = |s: Stage| !asked || o.stages.contains(&s);
+    model
+}
+
+/// The run a family is fitted on (the one with the most sweeps of its kind), or None when the
+/// data cannot support it and it was not asked for by name (an error when it was).
+fn family_run(stage: Stage, runs: &[(String, &Run, &Segmentation)], asked: bool) -> Result<Option<usize>, StagedError> {
+    let (which, swept, name) = (stage.quantity(), stage.swept(), stage.name());
     let unsupported = |stage: &str, why: String| StagedError::Unsupported {
         stage: stage.to_string(),
         why,
     };
+    let moment = match which {
+        PureForce::Mz0 | PureForce::Mz => Some((Signal::Mz, "aligning")),
+        PureForce::Mx => Some((Signal::Mx, "overturning")),
+        PureForce::My => Some((Signal::My, "rolling-resistance")),
+        _ => None,
+    };
+    if let Some((signal, what)) = moment {
+        // a channel of NaN only (a model without that moment made the data) is no channel
+        if !runs
+            .iter()
+            .any(|(_, r, _)| r.signal(signal).is_some_and(|v| v.iter().any(|x| x.is_finite())))
+        {
+            if asked {
+                return Err(unsupported(name, format!("no {what}-moment channel in the data")));
+            }
+            return Ok(None);
+        }
+    }
+    let Some((run_index, (_, _, seg))) = runs
+        .iter()
+        .enumerate()
+        .max_by_key(|(_, (_, _, seg))| seg.segments.iter().filter(|s| s.swept == swept).count())
+    else {
+        return Ok(None);
+    };
+    let combined = matches!(which, PureForce::Fx | PureForce::Fy | PureForce::Mz);
+    // combined slip needs slip-ratio sweeps at a slip angle
+    let usable = |s: &kingpin_data::segment::Segment| s.swept == swept && (!combined || s.fixed_slip.abs() > 0.5f64.to_radians());
+    if !seg.segments.iter().any(usable) {
+        if asked {
+            return Err(unsupported(
+                name,
+                format!("no {swept:?} sweeps{} in the data", if combined { " at a slip angle" } else { "" }),
+            ));
+        }
+        return Ok(None);
+    }
+    Ok(Some(run_index))
+}
+
+/// One family's fit on its run (with the nominal values set from the data when
+/// `set_nominal`), and with a hold-out its validation fit, whose quality is merged into the
+/// stage reports.
+fn fit_family(
+    stage: Stage,
+    run_name: &str,
+    run: &Run,
+    seg: &Segmentation,
+    sweeps: &[SweepFit],
+    model: &MagicFormula,
+    o: &FitOptions,
+    set_nominal: bool,
+    on: &mut dyn FnMut(Event),
+) -> Result<PureFit, StagedError> {
+    let (which, name) = (stage.quantity(), stage.name());
+    let fo = FitOptions {
+        stages: Vec::new(),
+        set_nominal,
+        holdout: None,
+        ..o.clone()
+    };
+    let lv = &seg.levels;
+    let subs = 1
+        + u64::from(lv.load_n.len() > 1)
+        + u64::from(lv.inclination_rad.iter().any(|g| g.abs() > 0.2f64.to_radians()))
+        + u64::from(lv.pressure_pa.len() > 1);
+    on(Event::FamilyStart {
+        name,
+        run: run_name,
+        subs: subs * if o.holdout.is_some() { 2 } else { 1 },
+    });
+    // (the observer is called from inside the fit; events are forwarded through a cell)
+    let on_cell = std::cell::RefCell::new(&mut *on);
+    let sub = |validating: bool| {
+        let on_cell = &on_cell;
+        move |stage: &str| {
+            if let Ok(mut f) = on_cell.try_borrow_mut() {
+                f(Event::SubStage { name: stage, validating });
+            }
+        }
+    };
+    let mut fit =
+        fit_pure_observed(which, run, seg, sweeps, model, &fo, &sub(false)).ok_or_else(|| StagedError::TooLittleData(name.into()))?;
+    if let Some(k) = o.holdout {
+        // the validation fit: same start, about one sweep in k left out
+        let v = fit_pure_observed(
+            which,
+            run,
+            seg,
+            sweeps,
+            model,
+            &FitOptions {
+                holdout: Some(k),
+                ..fo.clone()
+            },
+            &sub(true),
+        );
+        for (s, vs) in fit.stages.iter_mut().zip(v.iter().flat_map(|v| v.stages.iter())) {
+            if s.name == vs.name {
+                s.holdout = vs.holdout;
+                s.holdout_samples = vs.holdout_samples;
+            }
+        }
+        if let Some(v) = &v {
+            fit.holdout_conditions.clone_from(&v.holdout_conditions);
+        }
+    }
+    Ok(fit)
+}
+
+/// The staged fit of `runs` (name, run, segmentation) from `template` (see the module docs).
+pub fn fit_runs(
+    runs: &[(String, &Run, &Segmentation)],
+    template: &MagicFormula,
+    o: &FitOptions,
+    on: &mut dyn FnMut(Event),
+) -> Result<StagedFit, StagedError> {
+    let mut model = with_unloaded_radius(template, runs, o, on);
+    let asked = !o.stages.is_empty();
+    let want = |s: Stage| !asked || o.stages.contains(&s);
     let mut families: Vec<FamilyFit> = Vec::new();
     let mut sweep_cache: Vec<Option<Vec<SweepFit>>> = vec![None; runs.len()];
     let mut nominal_set = false;
@@ -228,44 +354,12 @@ pub fn fit_runs(
         if !want(stage) {
             continue;
         }
-        let (which, swept, name) = (stage.quantity(), stage.swept(), stage.name());
-        let moment = match which {
-            PureForce::Mz0 | PureForce::Mz => Some((Signal::Mz, "aligning")),
-            PureForce::Mx => Some((Signal::Mx, "overturning")),
-            PureForce::My => Some((Signal::My, "rolling-resistance")),
-            _ => None,
+        let (which, name) = (stage.quantity(), stage.name());
+        let run_index = match family_run(stage, runs, asked)? {
+            Some(i) => i,
+            None => continue,
         };
-        if let Some((signal, what)) = moment {
-            // a channel of NaN only (a model without that moment made the data) is no channel
-            if !runs
-                .iter()
-                .any(|(_, r, _)| r.signal(signal).is_some_and(|v| v.iter().any(|x| x.is_finite())))
-            {
-                if asked {
-                    return Err(unsupported(name, format!("no {what}-moment channel in the data")));
-                }
-                continue;
-            }
-        }
-        let Some((run_index, (run_name, run, seg))) = runs
-            .iter()
-            .enumerate()
-            .max_by_key(|(_, (_, _, seg))| seg.segments.iter().filter(|s| s.swept == swept).count())
-        else {
-            continue;
-        };
-        let combined = matches!(which, PureForce::Fx | PureForce::Fy | PureForce::Mz);
-        // combined slip needs slip-ratio sweeps at a slip angle
-        let usable = |s: &kingpin_data::segment::Segment| s.swept == swept && (!combined || s.fixed_slip.abs() > 0.5f64.to_radians());
-        if !seg.segments.iter().any(usable) {
-            if asked {
-                return Err(unsupported(
-                    name,
-                    format!("no {swept:?} sweeps{} in the data", if combined { " at a slip angle" } else { "" }),
-                ));
-            }
-            continue;
-        }
+        let (run_name, run, seg) = &runs[run_index];
         // (the sweep curve fits of a run are made once, for all its stages)
         if sweep_cache[run_index].is_none() {
             let t0 = std::time::Instant::now();
@@ -287,59 +381,8 @@ pub fn fit_runs(
                 "stage {name} rests on Fx0, which is not fitted here (no template): MF defaults"
             )));
         }
-        let fo = FitOptions {
-            stages: Vec::new(),
-            set_nominal: !nominal_set,
-            holdout: None,
-            ..o.clone()
-        };
-        let lv = &seg.levels;
-        let subs = 1
-            + u64::from(lv.load_n.len() > 1)
-            + u64::from(lv.inclination_rad.iter().any(|g| g.abs() > 0.2f64.to_radians()))
-            + u64::from(lv.pressure_pa.len() > 1);
-        on(Event::FamilyStart {
-            name,
-            run: run_name,
-            subs: subs * if o.holdout.is_some() { 2 } else { 1 },
-        });
         let t0 = std::time::Instant::now();
-        // (the observer is called from inside the fit; events are forwarded through a cell)
-        let on_cell = std::cell::RefCell::new(&mut *on);
-        let sub = |validating: bool| {
-            let on_cell = &on_cell;
-            move |stage: &str| {
-                if let Ok(mut f) = on_cell.try_borrow_mut() {
-                    f(Event::SubStage { name: stage, validating });
-                }
-            }
-        };
-        let mut fit =
-            fit_pure_observed(which, run, seg, sweeps, &model, &fo, &sub(false)).ok_or_else(|| StagedError::TooLittleData(name.into()))?;
-        if let Some(k) = o.holdout {
-            // the validation fit: same start, about one sweep in k left out
-            let v = fit_pure_observed(
-                which,
-                run,
-                seg,
-                sweeps,
-                &model,
-                &FitOptions {
-                    holdout: Some(k),
-                    ..fo.clone()
-                },
-                &sub(true),
-            );
-            for (s, vs) in fit.stages.iter_mut().zip(v.iter().flat_map(|v| v.stages.iter())) {
-                if s.name == vs.name {
-                    s.holdout = vs.holdout;
-                    s.holdout_samples = vs.holdout_samples;
-                }
-            }
-            if let Some(v) = &v {
-                fit.holdout_conditions.clone_from(&v.holdout_conditions);
-            }
-        }
+        let fit = fit_family(stage, run_name, run, seg, sweeps, &model, o, !nominal_set, on)?;
         nominal_set = true;
         model = fit.model.clone();
         families.push(FamilyFit {
