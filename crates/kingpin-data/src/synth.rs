@@ -183,8 +183,10 @@ impl Rng {
 /// One held setting: (Fz, P, IA, fixed slip angle, grip).
 type Setting = (f64, f64, f64, f64, f64);
 
-/// Generate the run. Fails only if the model fails.
-pub fn generate(model: &dyn TireModel, p: &Protocol) -> Result<Run, kingpin_tire::ModelError> {
+/// The settings of a protocol in the order they are run (load, pressure, inclination, fixed
+/// slip, grip): the warm-up sweeps, every combination of levels, the repeat, each load off by
+/// the protocol's level error.
+fn settings(p: &Protocol) -> Vec<Setting> {
     let fixed: Vec<f64> = match &p.sweep {
         Sweep::SlipAngle { .. } => vec![0.0],
         Sweep::SlipRatio { slip_angles, .. } => slip_angles.clone(),
@@ -200,7 +202,7 @@ pub fn generate(model: &dyn TireModel, p: &Protocol) -> Result<Run, kingpin_tire
         }
     }
     let Some(&first) = settings.first() else {
-        return Ok(Run::default());
+        return Vec::new();
     };
     let mut all: Vec<Setting> = p.warmup_grip.iter().map(|g| (first.0, first.1, first.2, first.3, *g)).collect();
     all.extend(settings.iter().copied());
@@ -213,6 +215,15 @@ pub fn generate(model: &dyn TireModel, p: &Protocol) -> Result<Run, kingpin_tire
         for s in &mut all {
             s.0 *= 1.0 + p.level_error * lr.normal();
         }
+    }
+    all
+}
+
+/// Generate the run. Fails only if the model fails.
+pub fn generate(model: &dyn TireModel, p: &Protocol) -> Result<Run, kingpin_tire::ModelError> {
+    let all = settings(p);
+    if all.is_empty() {
+        return Ok(Run::default());
     }
     let dt = 1.0 / p.sample_rate_hz;
     let (amp, rate) = match &p.sweep {

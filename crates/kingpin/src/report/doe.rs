@@ -66,64 +66,7 @@ pub(crate) fn doe_report(
             .collect(),
     };
     let unit = RESPONSES.iter().find(|(n, _)| *n == p.objective).map_or("", |x| x.1);
-    // main effects: the surface along each factor with the others at the optimum
-    let mut charts = Vec::new();
-    for (i, f) in p.factors.iter().enumerate() {
-        let xs: Vec<f64> = (0..=40).map(|k| f.low + (f.high - f.low) * k as f64 / 40.0).collect();
-        let ys: Vec<f64> = xs
-            .iter()
-            .map(|x| {
-                let mut v = x_opt.to_vec();
-                v[i] = *x;
-                obj.predict(&v)
-            })
-            .collect();
-        let mut c = Chart::new(
-            format!("Effect of {} on {} (surface: others at the optimum)", f.name, p.objective),
-            format!("{} [{}]", f.name, f.unit),
-            format!("{} [{unit}]", p.objective),
-        )
-        .with(Series::line("surface", xs, ys));
-        c.series.push(
-            Series::line(
-                "runs",
-                pts.iter().map(|x| x[i]).collect(),
-                res.iter().map(|r| response(r, &p.objective)).collect(),
-            )
-            .with_markers(),
-        );
-        // markers only: break the line between runs
-        if let Some(s) = c.series.last_mut() {
-            let (x, y) = (s.x.clone(), s.y.clone());
-            s.x = x.iter().flat_map(|v| [*v, f64::NAN]).collect();
-            s.y = y.iter().flat_map(|v| [*v, f64::NAN]).collect();
-        }
-        charts.push(c);
-    }
-    // interaction: the objective against the first factor at the low, centre and high second
-    if p.factors.len() >= 2 {
-        let (f0, f1) = (&p.factors[0], &p.factors[1]);
-        let mut c = Chart::new(
-            format!("Interaction of {} and {}", f0.name, f1.name),
-            format!("{} [{}]", f0.name, f0.unit),
-            format!("{} [{unit}]", p.objective),
-        );
-        for lvl in [f1.low, 0.5 * (f1.low + f1.high), f1.high] {
-            let xs: Vec<f64> = (0..=40).map(|k| f0.low + (f0.high - f0.low) * k as f64 / 40.0).collect();
-            let ys = xs
-                .iter()
-                .map(|x| {
-                    let mut v = x_opt.to_vec();
-                    v[0] = *x;
-                    v[1] = lvl;
-                    obj.predict(&v)
-                })
-                .collect();
-            c.series
-                .push(Series::line(format!("{} {} {}", f1.name, fmt_num(lvl), f1.unit), xs, ys));
-        }
-        charts.push(c);
-    }
+    let charts = effect_charts(p, obj, pts, res, x_opt, unit);
     let at: Vec<String> = p
         .factors
         .iter()
@@ -189,4 +132,67 @@ pub(crate) fn doe_report(
             },
         ],
     }
+}
+
+/// The main effects (the surface along each factor, the others at the optimum, with the runs)
+/// and the interaction of the first two factors.
+fn effect_charts(p: &Prepared, obj: &Surface, pts: &[Vec<f64>], res: &[Responses], x_opt: &[f64], unit: &str) -> Vec<Chart> {
+    let mut charts = Vec::new();
+    for (i, f) in p.factors.iter().enumerate() {
+        let xs: Vec<f64> = (0..=40).map(|k| f.low + (f.high - f.low) * k as f64 / 40.0).collect();
+        let ys: Vec<f64> = xs
+            .iter()
+            .map(|x| {
+                let mut v = x_opt.to_vec();
+                v[i] = *x;
+                obj.predict(&v)
+            })
+            .collect();
+        let mut c = Chart::new(
+            format!("Effect of {} on {} (surface: others at the optimum)", f.name, p.objective),
+            format!("{} [{}]", f.name, f.unit),
+            format!("{} [{unit}]", p.objective),
+        )
+        .with(Series::line("surface", xs, ys));
+        c.series.push(
+            Series::line(
+                "runs",
+                pts.iter().map(|x| x[i]).collect(),
+                res.iter().map(|r| response(r, &p.objective)).collect(),
+            )
+            .with_markers(),
+        );
+        // markers only: break the line between runs
+        if let Some(s) = c.series.last_mut() {
+            let (x, y) = (s.x.clone(), s.y.clone());
+            s.x = x.iter().flat_map(|v| [*v, f64::NAN]).collect();
+            s.y = y.iter().flat_map(|v| [*v, f64::NAN]).collect();
+        }
+        charts.push(c);
+    }
+    // interaction: the objective against the first factor at the low, centre and high second
+    if p.factors.len() >= 2 {
+        let (f0, f1) = (&p.factors[0], &p.factors[1]);
+        let mut c = Chart::new(
+            format!("Interaction of {} and {}", f0.name, f1.name),
+            format!("{} [{}]", f0.name, f0.unit),
+            format!("{} [{unit}]", p.objective),
+        );
+        for lvl in [f1.low, 0.5 * (f1.low + f1.high), f1.high] {
+            let xs: Vec<f64> = (0..=40).map(|k| f0.low + (f0.high - f0.low) * k as f64 / 40.0).collect();
+            let ys = xs
+                .iter()
+                .map(|x| {
+                    let mut v = x_opt.to_vec();
+                    v[0] = *x;
+                    v[1] = lvl;
+                    obj.predict(&v)
+                })
+                .collect();
+            c.series
+                .push(Series::line(format!("{} {} {}", f1.name, fmt_num(lvl), f1.unit), xs, ys));
+        }
+        charts.push(c);
+    }
+    charts
 }

@@ -55,8 +55,29 @@ pub fn fit_report(
         limits: true,
         ..MfOptions::default()
     };
-    let mut sections = Vec::new();
-    // stage table
+    let mut sections = vec![stage_section(stages, model, output)];
+    for fam in families {
+        sections.push(family_section(model, runs, fam, stages, &opts));
+    }
+    Report {
+        title: format!("Fit report: {}", output.display()),
+        subtitle: format!("Staged Magic Formula fit ({}) against the test data", model.version),
+        inputs: runs
+            .iter()
+            .enumerate()
+            .map(|(i, (f, r, s))| {
+                (
+                    format!("data {}", i + 1),
+                    format!("{} ({} samples, {} segments)", f.display(), r.len(), s.segments.len()),
+                )
+            })
+            .collect(),
+        sections,
+    }
+}
+
+/// The table of every stage: samples, coefficients, solver outcome, quality, hold-out quality.
+fn stage_section(stages: &[(String, StageReport)], model: &MagicFormula, output: &std::path::Path) -> Section {
     let stage_rows: Vec<Vec<String>> = stages
         .iter()
         .map(|(f, s)| {
@@ -73,7 +94,7 @@ pub fn fit_report(
             ]
         })
         .collect();
-    sections.push(Section {
+    Section {
         title: "Stages".into(),
         text: vec![format!(
             "The model written to {} ({}). Each family is fitted in sub-stages (nominal, load, camber, pressure) on the data that excites it; RMSE in N or N m.",
@@ -99,167 +120,165 @@ pub fn fit_report(
             rows: stage_rows,
         }],
         charts: Vec::new(),
-    });
-    for fam in families {
-        let (what, unit) = quantity(fam.which);
-        let (_, run, seg) = &runs[fam.run];
-        let samples = pure_samples(run, seg, fam.which, 2);
-        let slip = |op: &kingpin_tire::OperatingPoint| match swept(fam.which) {
-            Swept::SlipAngle => op.alpha * DEG,
-            Swept::SlipRatio => op.kappa * 100.0,
-        };
-        let x_label = match swept(fam.which) {
-            Swept::SlipAngle => "slip angle alpha [deg]",
-            Swept::SlipRatio => "slip ratio kappa [%]",
-        };
-        let mut segs: Vec<usize> = samples.iter().map(|(k, _)| *k).collect();
-        segs.dedup();
-        // up to four sweeps at distinct loads, at the smallest inclination and the first sweep's
-        // pressure (and slip angle): data as points, the model as a line
-        let first = segs.first().map(|k| &seg.segments[*k]);
-        let mut by_load: Vec<usize> = Vec::new();
-        for k in &segs {
-            let sg = &seg.segments[*k];
-            let Some(f0) = first else { break };
-            let same_p = (sg.pressure_pa - f0.pressure_pa).abs() < 3000.0 && (sg.fixed_slip - f0.fixed_slip).abs() < 0.01;
-            if !same_p || sg.inclination_rad.abs() > 0.5f64.to_radians() {
-                continue;
-            }
-            if !by_load
-                .iter()
-                .any(|j| (seg.segments[*j].load_n - sg.load_n).abs() < 0.05 * sg.load_n.abs().max(1.0))
-            {
-                by_load.push(*k);
-            }
-        }
-        by_load.sort_by(|a, b| seg.segments[*a].load_n.total_cmp(&seg.segments[*b].load_n));
-        let chosen: Vec<usize> = if by_load.len() <= 4 {
-            if by_load.is_empty() {
-                segs.iter().take(4).copied().collect()
-            } else {
-                by_load
-            }
-        } else {
-            (0..4).map(|i| by_load[i * (by_load.len() - 1) / 3]).collect()
-        };
-        let mut chart = Chart::new(format!("{}: data and model", fam.name), x_label, format!("{what} [{unit}]"));
-        for (c, k) in chosen.iter().enumerate() {
-            let sg = &seg.segments[*k];
-            let label = format!(
-                "{:.0} N {:.0}° {:.0} kPa{}",
-                sg.load_n,
-                deg0(sg.inclination_rad),
-                sg.pressure_pa / 1e3,
-                if swept(fam.which) == Swept::SlipRatio && sg.fixed_slip != 0.0 {
-                    format!(" SA {:.0}°", deg0(sg.fixed_slip))
-                } else {
-                    String::new()
-                }
-            );
-            let mut pts: Vec<(f64, f64, f64)> = samples
-                .iter()
-                .filter(|(s, _)| s == k)
-                .map(|(_, s)| (slip(&s.op), s.y, model.pure_force(fam.which, &s.op, &opts, None).0))
-                .collect();
-            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-            chart
-                .series
-                .push(Series::points(label, pts.iter().map(|p| p.0).collect(), pts.iter().map(|p| p.1).collect()).colour(c));
-            chart.series.push(
-                Series::line(
-                    if c == 0 { "model (lines)" } else { "" },
-                    pts.iter().map(|p| p.0).collect(),
-                    pts.iter().map(|p| p.2).collect(),
-                )
-                .colour(c),
-            );
-        }
-        let thin = samples.len().div_ceil(3000).max(1);
-        let res: Vec<(f64, f64)> = samples
-            .iter()
-            .step_by(thin)
-            .map(|(_, s)| (slip(&s.op), s.y - model.pure_force(fam.which, &s.op, &opts, None).0))
-            .collect();
-        let resid = Chart::new(
-            format!("{}: residuals (data - model)", fam.name),
-            x_label,
-            format!("residual [{unit}]"),
-        )
-        .with(Series::points(
-            format!("{} samples", res.len()),
-            res.iter().map(|r| r.0).collect(),
-            res.iter().map(|r| r.1).collect(),
-        ));
-        let cond_rows = |cs: &[ConditionQuality], tag: &str| -> Vec<Vec<String>> {
-            cs.iter()
-                .map(|c| {
-                    vec![
-                        tag.to_string(),
-                        format!("{:.0}", c.load_n),
-                        format!("{:.2}", deg0(c.inclination_rad)),
-                        format!("{:.1}", c.pressure_pa / 1e3),
-                        format!("{:.1}", deg0(c.fixed_slip)),
-                        c.samples.to_string(),
-                        fmt_num(c.quality.rmse),
-                        format!("{:.2}", 100.0 * c.quality.nrmse),
-                        format!("{:.5}", c.quality.r2),
-                    ]
-                })
-                .collect()
-        };
-        let mut rows = cond_rows(&fam.fit.conditions, "fit");
-        rows.extend(cond_rows(&fam.fit.holdout_conditions, "held out"));
-        let coefficients = stages
-            .iter()
-            .rev()
-            .map(|(_, st)| st)
-            .find(|st| st.name.split(' ').next() == Some(fam.name))
-            .map(coefficient_table);
-        sections.push(Section {
-            title: format!("{} ({what})", fam.name),
-            text: vec![format!(
-                "Fitted on {} ({} samples at every 2nd). Data against the final model on four of its sweeps; residuals over all of them.",
-                runs[fam.run].0.display(),
-                samples.len()
-            )],
-            tables: vec![Table {
-                caption: "Quality per test condition".into(),
-                header: [
-                    "samples of",
-                    "Fz [N]",
-                    "IA [deg]",
-                    "P [kPa]",
-                    "fixed slip angle [deg]",
-                    "samples",
-                    &format!("RMSE [{unit}]"),
-                    "RMSE / range [%]",
-                    "R^2",
-                ]
-                .iter()
-                .map(|s| s.to_string())
-                .collect(),
-                rows,
-            }]
-            .into_iter()
-            .chain(coefficients)
-            .collect(),
-            charts: vec![chart, resid],
-        });
     }
-    Report {
-        title: format!("Fit report: {}", output.display()),
-        subtitle: format!("Staged Magic Formula fit ({}) against the test data", model.version),
-        inputs: runs
+}
+
+/// One family's section: data against the final model on up to four of its sweeps, the
+/// residuals over all of them, the quality per test condition and the coefficients.
+fn family_section(
+    model: &MagicFormula,
+    runs: &[(PathBuf, &Run, &Segmentation)],
+    fam: &FamilyFit,
+    stages: &[(String, StageReport)],
+    opts: &MfOptions,
+) -> Section {
+    let (what, unit) = quantity(fam.which);
+    let (_, run, seg) = &runs[fam.run];
+    let samples = pure_samples(run, seg, fam.which, 2);
+    let slip = |op: &kingpin_tire::OperatingPoint| match swept(fam.which) {
+        Swept::SlipAngle => op.alpha * DEG,
+        Swept::SlipRatio => op.kappa * 100.0,
+    };
+    let x_label = match swept(fam.which) {
+        Swept::SlipAngle => "slip angle alpha [deg]",
+        Swept::SlipRatio => "slip ratio kappa [%]",
+    };
+    let mut segs: Vec<usize> = samples.iter().map(|(k, _)| *k).collect();
+    segs.dedup();
+    let chosen = shown_sweeps(&segs, seg);
+    let mut chart = Chart::new(format!("{}: data and model", fam.name), x_label, format!("{what} [{unit}]"));
+    for (c, k) in chosen.iter().enumerate() {
+        let sg = &seg.segments[*k];
+        let label = format!(
+            "{:.0} N {:.0}° {:.0} kPa{}",
+            sg.load_n,
+            deg0(sg.inclination_rad),
+            sg.pressure_pa / 1e3,
+            if swept(fam.which) == Swept::SlipRatio && sg.fixed_slip != 0.0 {
+                format!(" SA {:.0}°", deg0(sg.fixed_slip))
+            } else {
+                String::new()
+            }
+        );
+        let mut pts: Vec<(f64, f64, f64)> = samples
             .iter()
-            .enumerate()
-            .map(|(i, (f, r, s))| {
-                (
-                    format!("data {}", i + 1),
-                    format!("{} ({} samples, {} segments)", f.display(), r.len(), s.segments.len()),
-                )
+            .filter(|(s, _)| s == k)
+            .map(|(_, s)| (slip(&s.op), s.y, model.pure_force(fam.which, &s.op, &opts, None).0))
+            .collect();
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        chart
+            .series
+            .push(Series::points(label, pts.iter().map(|p| p.0).collect(), pts.iter().map(|p| p.1).collect()).colour(c));
+        chart.series.push(
+            Series::line(
+                if c == 0 { "model (lines)" } else { "" },
+                pts.iter().map(|p| p.0).collect(),
+                pts.iter().map(|p| p.2).collect(),
+            )
+            .colour(c),
+        );
+    }
+    let thin = samples.len().div_ceil(3000).max(1);
+    let res: Vec<(f64, f64)> = samples
+        .iter()
+        .step_by(thin)
+        .map(|(_, s)| (slip(&s.op), s.y - model.pure_force(fam.which, &s.op, &opts, None).0))
+        .collect();
+    let resid = Chart::new(
+        format!("{}: residuals (data - model)", fam.name),
+        x_label,
+        format!("residual [{unit}]"),
+    )
+    .with(Series::points(
+        format!("{} samples", res.len()),
+        res.iter().map(|r| r.0).collect(),
+        res.iter().map(|r| r.1).collect(),
+    ));
+    let cond_rows = |cs: &[ConditionQuality], tag: &str| -> Vec<Vec<String>> {
+        cs.iter()
+            .map(|c| {
+                vec![
+                    tag.to_string(),
+                    format!("{:.0}", c.load_n),
+                    format!("{:.2}", deg0(c.inclination_rad)),
+                    format!("{:.1}", c.pressure_pa / 1e3),
+                    format!("{:.1}", deg0(c.fixed_slip)),
+                    c.samples.to_string(),
+                    fmt_num(c.quality.rmse),
+                    format!("{:.2}", 100.0 * c.quality.nrmse),
+                    format!("{:.5}", c.quality.r2),
+                ]
             })
+            .collect()
+    };
+    let mut rows = cond_rows(&fam.fit.conditions, "fit");
+    rows.extend(cond_rows(&fam.fit.holdout_conditions, "held out"));
+    let coefficients = stages
+        .iter()
+        .rev()
+        .map(|(_, st)| st)
+        .find(|st| st.name.split(' ').next() == Some(fam.name))
+        .map(coefficient_table);
+    Section {
+        title: format!("{} ({what})", fam.name),
+        text: vec![format!(
+            "Fitted on {} ({} samples at every 2nd). Data against the final model on four of its sweeps; residuals over all of them.",
+            runs[fam.run].0.display(),
+            samples.len()
+        )],
+        tables: vec![Table {
+            caption: "Quality per test condition".into(),
+            header: [
+                "samples of",
+                "Fz [N]",
+                "IA [deg]",
+                "P [kPa]",
+                "fixed slip angle [deg]",
+                "samples",
+                &format!("RMSE [{unit}]"),
+                "RMSE / range [%]",
+                "R^2",
+            ]
+            .iter()
+            .map(|s| s.to_string())
             .collect(),
-        sections,
+            rows,
+        }]
+        .into_iter()
+        .chain(coefficients)
+        .collect(),
+        charts: vec![chart, resid],
+    }
+}
+
+/// Up to four sweeps at distinct loads, at the smallest inclination and the first sweep's
+/// pressure (and slip angle), in order of load.
+fn shown_sweeps(segs: &[usize], seg: &Segmentation) -> Vec<usize> {
+    let first = segs.first().map(|k| &seg.segments[*k]);
+    let mut by_load: Vec<usize> = Vec::new();
+    for k in segs {
+        let sg = &seg.segments[*k];
+        let Some(f0) = first else { break };
+        let same_p = (sg.pressure_pa - f0.pressure_pa).abs() < 3000.0 && (sg.fixed_slip - f0.fixed_slip).abs() < 0.01;
+        if !same_p || sg.inclination_rad.abs() > 0.5f64.to_radians() {
+            continue;
+        }
+        if !by_load
+            .iter()
+            .any(|j| (seg.segments[*j].load_n - sg.load_n).abs() < 0.05 * sg.load_n.abs().max(1.0))
+        {
+            by_load.push(*k);
+        }
+    }
+    by_load.sort_by(|a, b| seg.segments[*a].load_n.total_cmp(&seg.segments[*b].load_n));
+    if by_load.len() <= 4 {
+        if by_load.is_empty() {
+            segs.iter().take(4).copied().collect()
+        } else {
+            by_load
+        }
+    } else {
+        (0..4).map(|i| by_load[i * (by_load.len() - 1) / 3]).collect()
     }
 }
 
