@@ -163,7 +163,7 @@ fn family_section(
         let mut pts: Vec<(f64, f64, f64)> = samples
             .iter()
             .filter(|(s, _)| s == k)
-            .map(|(_, s)| (slip(&s.op), s.y, model.pure_force(fam.which, &s.op, &opts, None).0))
+            .map(|(_, s)| (slip(&s.op), s.y, model.pure_force(fam.which, &s.op, opts, None).0))
             .collect();
         pts.sort_by(|a, b| a.0.total_cmp(&b.0));
         chart
@@ -182,7 +182,7 @@ fn family_section(
     let res: Vec<(f64, f64)> = samples
         .iter()
         .step_by(thin)
-        .map(|(_, s)| (slip(&s.op), s.y - model.pure_force(fam.which, &s.op, &opts, None).0))
+        .map(|(_, s)| (slip(&s.op), s.y - model.pure_force(fam.which, &s.op, opts, None).0))
         .collect();
     let resid = Chart::new(
         format!("{}: residuals (data - model)", fam.name),
