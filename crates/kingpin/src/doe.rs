@@ -10,6 +10,7 @@ use kingpin_tire::{OperatingPoint, TireModel};
 use serde::Deserialize;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
@@ -101,7 +102,7 @@ pub(crate) fn response(r: &Responses, name: &str) -> f64 {
 }
 
 pub(crate) struct Prepared {
-    pub(crate) model: Box<dyn TireModel>,
+    pub(crate) model: Arc<dyn TireModel>,
     pub(crate) study: Study,
     pub(crate) factors: Vec<Factor>,
     pub(crate) design: Design,
@@ -109,12 +110,15 @@ pub(crate) struct Prepared {
     pub(crate) objective: String,
 }
 
-fn prepare(path: &Path, tyre_override: Option<&Path>) -> Result<Prepared> {
+fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>) -> Result<Prepared> {
     let text = crate::error::read_text(path)?;
     let study: Study = toml::from_str(&text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
     let base = path.parent().unwrap_or(Path::new("."));
     let tyre = crate::tyre::relative_to(base, &study.tyre);
-    let model = crate::tyre::load_model(tyre_override.unwrap_or(&tyre))?;
+    let model: Arc<dyn TireModel> = match tyre_override {
+        Some(m) => m,
+        None => Arc::from(crate::tyre::load_model(&tyre)?),
+    };
     if !(study.load_n.is_finite() && study.load_n > 0.0) {
         bail!("{}: load_n must be a positive load in N, got {}", path.display(), study.load_n);
     }
@@ -285,9 +289,10 @@ impl Evaluated {
     }
 }
 
-/// Evaluate a DOE study file, on `tyre_override` instead of the file's tyre when given;
+/// Evaluate a DOE study file, on `tyre_override` (a model in memory) instead of the file's tyre
+/// when given;
 /// `tick(done, total)` is called once per design point evaluated (from any thread).
-pub fn evaluate(study: &Path, tyre_override: Option<&Path>, tick: &(dyn Fn(usize, usize) + Sync)) -> Result<Evaluated> {
+pub fn evaluate(study: &Path, tyre_override: Option<Arc<dyn TireModel>>, tick: &(dyn Fn(usize, usize) + Sync)) -> Result<Evaluated> {
     let p = prepare(study, tyre_override)?;
     let pts = doe::points(&p.factors, &p.design).map_err(|e| Error::invalid(format!("{}: {e}", study.display())))?;
     let done = std::sync::atomic::AtomicUsize::new(0);

@@ -44,6 +44,7 @@ use serde::Deserialize;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
@@ -190,7 +191,7 @@ pub struct Study {
     /// The EPS map.
     pub eps: Vec<EpsPoint>,
     /// The chosen tyre's model.
-    pub chosen_model: Box<dyn TireModel>,
+    pub chosen_model: Arc<dyn TireModel>,
 }
 
 /// Runs `f` as step `n`, telling `on` when it starts and ends, naming it on error.
@@ -255,13 +256,15 @@ impl Study {
             Ok((chars, ranked))
         })?;
         let chosen = ranked[0].index;
+        let mut models = models;
+        let chosen_model: Arc<dyn TireModel> = Arc::from(models.swap_remove(chosen));
         on(StudyEvent::Note(format!(
             "      chosen: {} (score {:.3})",
             s.tyre[chosen].name, ranked[0].score
         )));
         let doe = match &s.doe {
             Some(d) => Some(step(4, "design of experiments on the chosen tyre", path, on, |_| {
-                crate::doe::evaluate(&rel(&d.file), Some(&tyre_files[chosen]), &|_, _| {})
+                crate::doe::evaluate(&rel(&d.file), Some(Arc::clone(&chosen_model)), &|_, _| {})
             })?),
             None => {
                 on(StudyEvent::Note("[4/9] design of experiments: no [doe] in the study".into()));
@@ -271,8 +274,6 @@ impl Study {
         // 5-6: vehicle with the chosen tyre: transfer, peak Ay, Ackermann, static toe
         let vehicle_file = rel(&s.vehicle);
         let mut v = crate::steer::read_vehicle(&vehicle_file)?;
-        let mut models = models;
-        let chosen_model = models.swap_remove(chosen);
         let tyre = chosen_model.as_ref();
         let sr = step(
             5,
