@@ -12,18 +12,20 @@ pub fn inspect(a: InspectArgs) -> Result<i32> {
         let run = read(f, &a.input)?;
         let s = summary(f, &run);
         if !a.json {
-            print!("{}", summary_text(&s));
+            say!("{}", summary_text(&s));
         }
         all.push(s);
     }
     if a.json {
         let v = if all.len() == 1 { all.remove(0) } else { Value::Array(all) };
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        sayln!("{}", serde_json::to_string_pretty(&v)?);
     }
     Ok(0)
 }
 
 pub fn convert(a: ConvertArgs) -> Result<i32> {
+    let map = a.input.map.as_deref();
+    crate::guard_paths(&[&a.output], &[&[a.input_file.as_path()], map.as_slice()].concat())?;
     let mut run = read(&a.input_file, &a.input)?;
     let (n, first) = run.nan_rows();
     if n > 0 {
@@ -45,6 +47,7 @@ pub fn convert(a: ConvertArgs) -> Result<i32> {
 }
 
 pub fn synth(a: SynthArgs) -> Result<i32> {
+    crate::guard_paths(&[&a.output], &[&a.tir])?;
     let mf = load(&a.tir)?;
     let run = kingpin::data::synth(&mf, &a.synth)?;
     io::write(&run, &a.output, a.to_convention)?;
@@ -60,7 +63,7 @@ pub fn synth(a: SynthArgs) -> Result<i32> {
 /// `kingpin fit --model poly`: per-sweep polynomial and basic Magic Formula curve, as a table.
 fn fit_poly(a: &FitArgs) -> Result<i32> {
     let (out, n) = kingpin::fit::poly_table(&a.files, &a.input, a.job.order, a.job.include_warmup)?;
-    kingpin::error::write_atomic(&a.output, out.as_bytes())?;
+    kingpin::files::write_atomic(&a.output, out.as_bytes())?;
     eprintln!(
         "written {} ({n} sweeps; SI, ISO-W; polynomial in t = (x - shift) / scale, coefficients t0..t{})",
         a.output.display(),
@@ -135,13 +138,23 @@ impl FitProgress {
 }
 
 pub fn fit(a: FitArgs) -> Result<i32> {
+    // every output against every input, and writable, before reading or fitting anything
+    let mut inputs: Vec<&std::path::Path> = a.files.iter().map(|f| f.as_path()).collect();
+    inputs.extend(a.job.template.as_deref());
+    inputs.extend(a.input.map.as_deref());
+    let mut outputs = vec![a.output.as_path()];
+    outputs.extend(a.json.as_deref());
+    crate::guard_paths(&outputs, &inputs)?;
+    if let Some(dir) = &a.report {
+        kingpin::files::check_folder(dir)?;
+    }
     if a.job.model == kingpin::fit::FitModel::Poly {
         return fit_poly(&a);
     }
     let mut progress = FitProgress::new();
     let fitted = kingpin::fit::fit_files(&a.files, &a.input, &a.job, &mut |p| progress.on(p))?;
     let usable = fitted.check.usable();
-    kingpin::error::write_atomic(&a.output, fitted.model.to_tir().as_bytes())?;
+    kingpin::files::write_atomic(&a.output, fitted.model.to_tir().as_bytes())?;
     eprintln!(
         "written {} ({}; tir check: {})",
         a.output.display(),
@@ -154,7 +167,7 @@ pub fn fit(a: FitArgs) -> Result<i32> {
     }
     if let Some(j) = &a.json {
         let v = fitted.to_json(Some(&a.output));
-        kingpin::error::write_atomic(j, serde_json::to_string_pretty(&v)?.as_bytes())?;
+        kingpin::files::write_atomic(j, serde_json::to_string_pretty(&v)?.as_bytes())?;
     }
     Ok(if usable { 0 } else { 1 })
 }

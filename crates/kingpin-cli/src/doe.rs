@@ -1,6 +1,6 @@
 //! `kingpin doe STUDY.toml`: the arguments, progress and printing; the work is `kingpin::doe`.
 
-use crate::OutputArgs;
+use crate::{warn_all, OutputArgs, TyreChecks};
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
@@ -9,6 +9,8 @@ use std::path::PathBuf;
 pub struct DoeArgs {
     /// The study file (TOML; see `kingpin doe --help` and examples/doe/).
     pub study: PathBuf,
+    #[command(flatten)]
+    pub checks: TyreChecks,
     #[command(flatten)]
     pub out: OutputArgs,
 }
@@ -22,12 +24,14 @@ pub(crate) fn point_bar() -> indicatif::ProgressBar {
 }
 
 pub fn run(a: DoeArgs) -> Result<i32> {
+    a.out.check()?;
     let bar = point_bar();
-    let e = kingpin::doe::evaluate(&a.study, None, &|done, n| {
+    let e = kingpin::doe::evaluate(&a.study, None, a.checks.allow_defaults, &|done, n| {
         bar.set_length(n as u64);
         bar.set_position(done as u64);
     })?;
     bar.finish_and_clear();
+    warn_all(&e.warnings);
     a.out.emit(|| Ok(e.to_json()?), || Ok(e.text()?), || Ok(e.report()))?;
     Ok(0)
 }

@@ -17,7 +17,9 @@ pub struct EpsArgs {
 }
 
 pub fn run(a: EpsArgs) -> Result<i32> {
+    a.out.check()?;
     let r = EpsRun::run(&a.vehicle, &a.options)?;
+    crate::warn_all(&r.warnings);
     a.out.emit(|| Ok(r.to_json()), || Ok(r.text()), || Ok(r.report()))?;
     Ok(0)
 }

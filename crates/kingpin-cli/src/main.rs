@@ -13,6 +13,22 @@ use kingpin_tire::{OperatingPoint, TireOutput, OUTPUT_NAMES};
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
+/// `print!` to standard output through [`print_out`] (a closed pipe ends the program quietly).
+macro_rules! say {
+    ($($t:tt)*) => {
+        $crate::print_out(&format!($($t)*))?
+    };
+}
+
+/// `println!` through [`print_out`].
+macro_rules! sayln {
+    ($($t:tt)*) => {{
+        let mut line = format!($($t)*);
+        line.push('\n');
+        $crate::print_out(&line)?
+    }};
+}
+
 mod data;
 mod doe;
 mod eps;
@@ -137,6 +153,22 @@ The study file format is in the kingpin::study module docs and examples/fsae/stu
     Study(study::StudyArgs),
 }
 
+/// How strictly the commands that evaluate a tyre take its property file.
+#[derive(Args, Clone, Copy, Default)]
+pub(crate) struct TyreChecks {
+    /// Use a property file that lacks core coefficients (FNOMIN, UNLOADED_RADIUS, PCY1, PDY1,
+    /// PKY1, PCX1, PDX1, PKX1) with the Magic Formula defaults instead of refusing it.
+    #[arg(long)]
+    pub(crate) allow_defaults: bool,
+}
+
+/// Each warning on stderr.
+pub(crate) fn warn_all(warnings: &[String]) {
+    for w in warnings {
+        eprintln!("warning: {w}");
+    }
+}
+
 /// The output options every analysis command shares.
 #[derive(Args)]
 pub(crate) struct OutputArgs {
@@ -152,6 +184,14 @@ pub(crate) struct OutputArgs {
 }
 
 impl OutputArgs {
+    /// Before any work: the report folder can be made and written into.
+    pub(crate) fn check(&self) -> Result<()> {
+        if let Some(dir) = &self.report {
+            kingpin::files::check_folder(dir)?;
+        }
+        Ok(())
+    }
+
     /// The JSON or the text summary on standard output, then the report if asked for.
     pub(crate) fn emit(
         &self,
@@ -278,7 +318,9 @@ struct EvalArgs {
     pure: bool,
     /// Write JSON (an array of objects) instead of CSV.
     #[arg(long)]
-    pub(crate) json: bool,
+    json: bool,
+    #[command(flatten)]
+    checks: TyreChecks,
 }
 
 #[derive(Subcommand)]
@@ -355,12 +397,25 @@ fn read_text(src: &str) -> Result<String> {
 
 fn write_text(dst: &str, text: &str) -> Result<()> {
     if dst == "-" {
-        let mut out = std::io::stdout().lock();
-        out.write_all(text.as_bytes()).context("writing standard output")?;
-        Ok(())
+        print_out(text)
     } else {
-        std::fs::write(dst, text).with_context(|| format!("cannot write {dst}"))
+        Ok(kingpin::files::write_atomic(Path::new(dst), text.as_bytes())?)
     }
+}
+
+/// Before any work: the outputs (`-` is standard output) are not inputs and can be written.
+fn guard(outputs: &[&str], inputs: &[&Path]) -> Result<()> {
+    let outs: Vec<&Path> = outputs.iter().filter(|o| **o != "-").map(Path::new).collect();
+    guard_paths(&outs, inputs)
+}
+
+/// [`guard`] for output paths.
+pub(crate) fn guard_paths(outputs: &[&Path], inputs: &[&Path]) -> Result<()> {
+    kingpin::files::refuse_overwrite(outputs, inputs)?;
+    for o in outputs {
+        kingpin::files::check_writable(o)?;
+    }
+    Ok(())
 }
 
 /// Parse the eval input table. Errors name the row (1-based data row) and column.
@@ -434,7 +489,10 @@ fn fmt17(v: f64) -> String {
 }
 
 fn eval(a: EvalArgs) -> Result<i32> {
+    let input = (a.input != "-").then(|| Path::new(&a.input));
+    guard(&[&a.output], &[&[a.tir.as_path()], input.as_slice()].concat())?;
     let mf = load(&a.tir)?;
+    warn_all(&kingpin::tyre::vet(&mf, a.checks.allow_defaults)?);
     let opts = match a.use_mode {
         Some(m) => {
             let mut o = MfOptions::from_use_mode(m)?;
@@ -489,10 +547,10 @@ fn tir(t: TirCommand) -> Result<i32> {
             let mf = load(&file)?;
             let info = show(&mf);
             if json {
-                println!("{}", serde_json::to_string_pretty(&info)?);
+                sayln!("{}", serde_json::to_string_pretty(&info)?);
             } else {
                 for (k, v) in info.as_object().into_iter().flatten() {
-                    println!("{k:<28} {}", v.to_string().trim_matches('"'));
+                    sayln!("{k:<28} {}", v.to_string().trim_matches('"'));
                 }
             }
             Ok(0)
@@ -501,17 +559,17 @@ fn tir(t: TirCommand) -> Result<i32> {
             let mf = load(&file)?;
             let r = check(&mf);
             if json {
-                println!(
+                sayln!(
                     "{}",
                     serde_json::to_string_pretty(
                         &serde_json::json!({"file": file.display().to_string(), "usable": r.usable(), "report": r})
                     )?
                 );
             } else {
-                print!("{r}");
+                say!("{r}");
                 let n_err = r.of(Severity::Error).count();
                 let n_warn = r.of(Severity::Warning).count();
-                println!(
+                sayln!(
                     "{}: {} ({n_err} errors, {n_warn} warnings)",
                     file.display(),
                     if r.usable() { "usable" } else { "UNUSABLE" }
@@ -520,6 +578,7 @@ fn tir(t: TirCommand) -> Result<i32> {
             Ok(if r.usable() { 0 } else { 1 })
         }
         TirCommand::Convert { file, output } => {
+            guard(&[&output], &[&file])?;
             let mf = load(&file)?;
             write_text(&output, &mf.to_tir())?;
             if output != "-" {

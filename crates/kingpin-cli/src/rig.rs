@@ -24,6 +24,10 @@ pub fn run(a: RigArgs) -> Result<i32> {
     if a.options.test == RigTest::Protocol && a.output.is_none() {
         bail!("--test protocol writes a data file: give -o OUT (.dat, .mat, .tdx or .csv)");
     }
+    if let Some(out) = &a.output {
+        crate::guard_paths(&[out], &[&a.tyre])?;
+    }
+    a.out.check()?;
     let mut r = RigRun::run(&a.tyre, &a.options)?;
     if let (Some(run), Some(out)) = (r.protocol_run(), &a.output) {
         kingpin_data::io::write(run, out, None)?;

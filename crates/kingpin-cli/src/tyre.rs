@@ -1,7 +1,7 @@
 //! `kingpin analyze` and `kingpin compare`: the arguments, printing and exit codes; the work is
 //! `kingpin::characteristics`.
 
-use crate::OutputArgs;
+use crate::{warn_all, OutputArgs, TyreChecks};
 use anyhow::Result;
 use clap::Args;
 use kingpin::characteristics::{weights, Analysis, Comparison, SweepOptions};
@@ -14,6 +14,8 @@ pub struct AnalyzeArgs {
     pub files: Vec<PathBuf>,
     #[command(flatten)]
     pub sweep: SweepOptions,
+    #[command(flatten)]
+    pub checks: TyreChecks,
     #[command(flatten)]
     pub out: OutputArgs,
 }
@@ -33,18 +35,24 @@ pub struct CompareArgs {
     #[arg(long)]
     pub load: Option<f64>,
     #[command(flatten)]
+    pub checks: TyreChecks,
+    #[command(flatten)]
     pub out: OutputArgs,
 }
 
 pub fn analyze(a: AnalyzeArgs) -> Result<i32> {
-    let r = Analysis::run(&a.files, &a.sweep)?;
+    a.out.check()?;
+    let r = Analysis::run(&a.files, &a.sweep, a.checks.allow_defaults)?;
+    warn_all(&r.warnings);
     a.out.emit(|| Ok(r.to_json()), || Ok(r.text()), || Ok(r.report()))?;
     Ok(0)
 }
 
 pub fn compare(a: CompareArgs) -> Result<i32> {
+    a.out.check()?;
     let w = weights(&a.weights)?;
-    let r = Comparison::run(&a.files, &a.sweep, w, a.load)?;
+    let r = Comparison::run(&a.files, &a.sweep, w, a.load, a.checks.allow_defaults)?;
+    warn_all(&r.analysis.warnings);
     a.out.emit(|| Ok(r.to_json()), || Ok(r.text()?), || Ok(r.report()))?;
     Ok(0)
 }

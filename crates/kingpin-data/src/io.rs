@@ -59,5 +59,13 @@ pub fn write(run: &Run, path: impl AsRef<Path>, convention: Option<Convention>) 
             })
         }
     };
-    std::fs::write(path, bytes).map_err(|e| io(path, e))
+    // atomically: a temporary file beside the target, then a rename (an interrupted write
+    // leaves the old file or the new one, never half of one)
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.kingpin-tmp"));
+    std::fs::write(&tmp, bytes).map_err(|e| io(&tmp, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        io(path, e)
+    })
 }

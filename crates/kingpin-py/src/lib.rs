@@ -306,9 +306,10 @@ fn eps(py: Python<'_>, vehicle: PathBuf, options: &str) -> PyResult<String> {
 
 /// `kingpin doe STUDY --json`, as JSON text.
 #[pyfunction]
-fn doe(py: Python<'_>, study: PathBuf) -> PyResult<String> {
+#[pyo3(signature = (study, allow_defaults=false))]
+fn doe(py: Python<'_>, study: PathBuf, allow_defaults: bool) -> PyResult<String> {
     py.allow_threads(|| -> kingpin::Result<String> {
-        let e = kingpin::doe::evaluate(&study, None, &|_, _| {})?;
+        let e = kingpin::doe::evaluate(&study, None, allow_defaults, &|_, _| {})?;
         Ok(e.to_json()?.to_string())
     })
     .map_err(err)
@@ -337,11 +338,11 @@ fn rig(py: Python<'_>, tyre: PathBuf, options: &str, output: Option<PathBuf>) ->
 /// `kingpin study STUDY --json`: the whole chain, the report written into `report` (default:
 /// a `report` folder beside the study), as JSON text.
 #[pyfunction]
-#[pyo3(signature = (study, report=None))]
-fn study(py: Python<'_>, study: PathBuf, report: Option<PathBuf>) -> PyResult<String> {
+#[pyo3(signature = (study, report=None, allow_defaults=false))]
+fn study(py: Python<'_>, study: PathBuf, report: Option<PathBuf>, allow_defaults: bool) -> PyResult<String> {
     py.allow_threads(|| -> kingpin::Result<String> {
         let out_dir = report.unwrap_or_else(|| study.parent().unwrap_or(std::path::Path::new(".")).join("report"));
-        let s = kingpin::study::Study::run(&study, &out_dir, &mut |_| {})?;
+        let s = kingpin::study::Study::run(&study, &out_dir, allow_defaults, &mut |_| {})?;
         let page = s.report().write(&out_dir)?;
         Ok(s.to_json(&page).to_string())
     })

@@ -290,6 +290,12 @@ impl Report {
             move |source| ReportError::Io { path, source }
         };
         std::fs::create_dir_all(dir).map_err(io(dir))?;
+        // each file atomically: a temporary file beside it, then a rename
+        let put = |name: &str, bytes: &[u8]| -> Result<(), ReportError> {
+            let (p, tmp) = (dir.join(name), dir.join(format!(".{name}.tmp")));
+            std::fs::write(&tmp, bytes).map_err(io(&tmp))?;
+            std::fs::rename(&tmp, &p).map_err(io(&p))
+        };
         let mut files = Vec::new();
         let mut k = 0;
         for s in &self.sections {
@@ -297,15 +303,14 @@ impl Report {
                 k += 1;
                 let stem = format!("{k:02}-{}", slug(&c.title));
                 let (svg, csv) = (format!("{stem}.svg"), format!("{stem}.csv"));
-                let p = dir.join(&svg);
-                std::fs::write(&p, format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{}\n", c.to_svg())).map_err(io(&p))?;
-                let p = dir.join(&csv);
-                std::fs::write(&p, c.to_csv()).map_err(io(&p))?;
+                put(
+                    &svg,
+                    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{}\n", c.to_svg()).as_bytes(),
+                )?;
+                put(&csv, c.to_csv().as_bytes())?;
                 let png_file = if png {
                     let name = format!("{stem}.png");
-                    let p = dir.join(&name);
-                    let bytes = c.to_png(2.0).map_err(ReportError::Png)?;
-                    std::fs::write(&p, bytes).map_err(io(&p))?;
+                    put(&name, &c.to_png(2.0).map_err(ReportError::Png)?)?;
                     name
                 } else {
                     String::new()
@@ -313,13 +318,8 @@ impl Report {
                 files.push((svg, csv, png_file));
             }
         }
-        let html = self.render(&files)?;
-        let p = dir.join("index.html");
-        // atomically: a half-written page is never left behind
-        let tmp = dir.join(".index.html.tmp");
-        std::fs::write(&tmp, html).map_err(io(&tmp))?;
-        std::fs::rename(&tmp, &p).map_err(io(&p))?;
-        Ok(p)
+        put("index.html", self.render(&files)?.as_bytes())?;
+        Ok(dir.join("index.html"))
     }
 }
 

@@ -103,14 +103,17 @@ pub fn spec(a: &SweepOptions, first: &dyn TireModel) -> Result<Spec> {
 
 /// The characteristics of the tyres in `files` on the same sweeps, with the sweep
 /// specification and the first tyre's nominal load.
-pub fn compute(files: &[PathBuf], a: &SweepOptions) -> Result<(Spec, Vec<Characteristics>, f64)> {
+pub fn compute(files: &[PathBuf], a: &SweepOptions, allow_defaults: bool) -> Result<(Spec, Vec<Characteristics>, f64, Vec<String>)> {
     let from = FromData {
         curve: a.curve,
         order: a.order,
         pressure: a.pressure_kpa.map(|p| p * 1e3),
         inclination: a.inclination_deg / DEG,
     };
-    let models: Vec<crate::tyre::Loaded> = files.iter().map(|f| crate::tyre::load(f, &from)).collect::<Result<_>>()?;
+    let models: Vec<crate::tyre::Loaded> = files
+        .iter()
+        .map(|f| crate::tyre::load(f, &from, allow_defaults))
+        .collect::<Result<_>>()?;
     let mut s = spec(a, models[0].model.as_ref())?;
     if a.loads.is_empty() {
         // a tyre of test data first: its measured loads
@@ -123,7 +126,8 @@ pub fn compute(files: &[PathBuf], a: &SweepOptions) -> Result<(Spec, Vec<Charact
         .zip(files)
         .map(|(m, f)| characteristics(m.model.as_ref(), &s).with_context(|| format!("{}: characteristics", f.display())))
         .collect::<Result<Vec<_>>>()?;
-    Ok((s, chars, models[0].model.nominal_load()))
+    let warnings = models.iter().flat_map(|m| m.warnings.iter().cloned()).collect();
+    Ok((s, chars, models[0].model.nominal_load(), warnings))
 }
 
 /// The table `kingpin analyze` prints for one tyre.
@@ -253,16 +257,19 @@ pub struct Analysis {
     pub spec: Spec,
     /// Each tyre's characteristics.
     pub tyres: Vec<Characteristics>,
+    /// The tyre files' warnings.
+    pub warnings: Vec<String>,
 }
 
 impl Analysis {
     /// Compute (see [`compute`]).
-    pub fn run(files: &[PathBuf], sweep: &SweepOptions) -> Result<Analysis> {
-        let (spec, tyres, _) = compute(files, sweep)?;
+    pub fn run(files: &[PathBuf], sweep: &SweepOptions, allow_defaults: bool) -> Result<Analysis> {
+        let (spec, tyres, _, warnings) = compute(files, sweep, allow_defaults)?;
         Ok(Analysis {
             files: files.to_vec(),
             spec,
             tyres,
+            warnings,
         })
     }
 
@@ -309,8 +316,14 @@ pub struct Comparison {
 
 impl Comparison {
     /// Compare `files` at `load` (default: the first tyre's nominal load) by `weights`.
-    pub fn run(files: &[PathBuf], sweep: &SweepOptions, weights: Vec<(Criterion, f64)>, load: Option<f64>) -> Result<Comparison> {
-        let (spec, tyres, nominal) = compute(files, sweep)?;
+    pub fn run(
+        files: &[PathBuf],
+        sweep: &SweepOptions,
+        weights: Vec<(Criterion, f64)>,
+        load: Option<f64>,
+        allow_defaults: bool,
+    ) -> Result<Comparison> {
+        let (spec, tyres, nominal, warnings) = compute(files, sweep, allow_defaults)?;
         let load = match load {
             Some(l) if l.is_finite() && l > 0.0 => l,
             Some(l) => bail!("--load must be a positive load in N, got {l}"),
@@ -322,6 +335,7 @@ impl Comparison {
                 files: files.to_vec(),
                 spec,
                 tyres,
+                warnings,
             },
             load,
             weights,

@@ -28,7 +28,7 @@ pub struct DataOptions {
 pub fn read(path: &Path, input: &DataOptions) -> Result<Run> {
     let mapping = match &input.map {
         Some(m) => {
-            let text = crate::error::read_text(m)?;
+            let text = crate::files::read_text(m)?;
             Some(Mapping::from_toml(&text, &m.display().to_string())?)
         }
         None => None,

@@ -110,14 +110,17 @@ pub(crate) struct Prepared {
     pub(crate) objective: String,
 }
 
-fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>) -> Result<Prepared> {
-    let text = crate::error::read_text(path)?;
+fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>, allow_defaults: bool) -> Result<(Prepared, Vec<String>)> {
+    let text = crate::files::read_text(path)?;
     let study: Study = toml::from_str(&text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
     let base = path.parent().unwrap_or(Path::new("."));
     let tyre = crate::tyre::relative_to(base, &study.tyre);
-    let model: Arc<dyn TireModel> = match tyre_override {
-        Some(m) => m,
-        None => Arc::from(crate::tyre::load_model(&tyre)?),
+    let (model, warnings): (Arc<dyn TireModel>, Vec<String>) = match tyre_override {
+        Some(m) => (m, Vec::new()),
+        None => {
+            let (m, w) = crate::tyre::load_model(&tyre, allow_defaults)?;
+            (Arc::from(m), w)
+        }
     };
     if !(study.load_n.is_finite() && study.load_n > 0.0) {
         bail!("{}: load_n must be a positive load in N, got {}", path.display(), study.load_n);
@@ -188,14 +191,17 @@ fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>) -> Result<Pre
             (o.response.clone(), goal)
         }
     };
-    Ok(Prepared {
-        model,
-        study,
-        factors,
-        design,
-        goal,
-        objective,
-    })
+    Ok((
+        Prepared {
+            model,
+            study,
+            factors,
+            design,
+            goal,
+            objective,
+        },
+        warnings,
+    ))
 }
 
 /// The set-up of a design point (factor values in natural units) on the study's fixed values.
@@ -246,6 +252,8 @@ fn setup(p: &Prepared, v: &[f64]) -> Setup {
 /// A design evaluated: the responses at every run, a surface per response, the objective's
 /// optimum and best run.
 pub struct Evaluated {
+    /// The tyre file's warnings.
+    pub warnings: Vec<String>,
     study: PathBuf,
     p: Prepared,
     pts: Vec<Vec<f64>>,
@@ -292,8 +300,13 @@ impl Evaluated {
 /// Evaluate a DOE study file, on `tyre_override` (a model in memory) instead of the file's tyre
 /// when given;
 /// `tick(done, total)` is called once per design point evaluated (from any thread).
-pub fn evaluate(study: &Path, tyre_override: Option<Arc<dyn TireModel>>, tick: &(dyn Fn(usize, usize) + Sync)) -> Result<Evaluated> {
-    let p = prepare(study, tyre_override)?;
+pub fn evaluate(
+    study: &Path,
+    tyre_override: Option<Arc<dyn TireModel>>,
+    allow_defaults: bool,
+    tick: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Evaluated> {
+    let (p, warnings) = prepare(study, tyre_override, allow_defaults)?;
     let pts = doe::points(&p.factors, &p.design).map_err(|e| Error::invalid(format!("{}: {e}", study.display())))?;
     let done = std::sync::atomic::AtomicUsize::new(0);
     let alpha_max = p.study.alpha_max_deg / DEG;
@@ -334,6 +347,7 @@ pub fn evaluate(study: &Path, tyre_override: Option<Arc<dyn TireModel>>, tick: &
         })
         .unwrap_or(0);
     Ok(Evaluated {
+        warnings,
         study: study.to_path_buf(),
         p,
         pts,

@@ -79,6 +79,10 @@ pub struct EpsOptions {
     /// Friction coefficient of the parking (standstill) scrub torque.
     #[cfg_attr(feature = "clap", arg(long, default_value_t = EpsOptions::default().parking_friction))]
     pub parking_friction: f64,
+    /// Use a property file that lacks core coefficients (FNOMIN, UNLOADED_RADIUS, PCY1, PDY1,
+    /// PKY1, PCX1, PDX1, PKX1) with the Magic Formula defaults instead of refusing it.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub allow_defaults: bool,
 }
 
 impl Default for EpsOptions {
@@ -103,6 +107,7 @@ impl Default for EpsOptions {
             screw_lead_mm: None,
             wheel_rate_deg_s: 360.0,
             parking_friction: 0.8,
+            allow_defaults: false,
         }
     }
 }
@@ -122,6 +127,8 @@ pub enum ForceModel {
 
 /// The EPS map of a vehicle.
 pub struct EpsRun {
+    /// The tyre file's warnings.
+    pub warnings: Vec<String>,
     /// The options.
     pub options: EpsOptions,
     /// The vehicle file.
@@ -150,7 +157,7 @@ impl EpsRun {
         let mut v = crate::steer::read_vehicle(path)?;
         a.apply_column(&mut v)?;
         let base = path.parent().unwrap_or(Path::new("."));
-        let (mf, tir) = crate::steer::vehicle_tyre(&v, base)?;
+        let (mf, tir, warnings) = crate::steer::vehicle_tyre(&v, base, a.allow_defaults)?;
         let tyre = a.linear_tyre(mf.as_ref())?;
         let forces: &dyn TireModel = match a.model {
             ForceModel::Linear => &tyre,
@@ -161,6 +168,7 @@ impl EpsRun {
         let assist = assist(&boost, &map, a.wheel_rate_deg_s / DEG, v.rack_gain);
         let (parking, parking_json) = parking(&v, mf.as_ref(), &boost, a.parking_friction)?;
         Ok(EpsRun {
+            warnings,
             options: a.clone(),
             file: path.to_path_buf(),
             vehicle: v,

@@ -123,23 +123,6 @@ macro_rules! bail {
 }
 pub(crate) use bail;
 
-/// Read a text file, naming it on error.
-pub fn read_text(path: &std::path::Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|e| Error::io("read", path, e))
-}
-
-/// Write `text` to `path` atomically: a temporary file beside it, then a rename (an interrupted
-/// run leaves the old file or the new one, never half of one).
-pub fn write_atomic(path: &std::path::Path, text: &[u8]) -> Result<()> {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.kingpin-tmp"));
-    std::fs::write(&tmp, text).map_err(|e| Error::io("write", &tmp, e))?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        Error::io("write", path, e)
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -158,7 +141,9 @@ mod tests {
     #[test]
     fn context_names_the_step_and_keeps_the_cause() {
         let missing = std::path::Path::new("/no/such/dir/x.toml");
-        let e = read_text(missing).context("step 1 (read) of study.toml").expect_err("no file");
+        let e = crate::files::read_text(missing)
+            .context("step 1 (read) of study.toml")
+            .expect_err("no file");
         let msg = chain(&e);
         assert!(
             msg.starts_with("step 1 (read) of study.toml: cannot read /no/such/dir/x.toml: "),
@@ -166,25 +151,5 @@ mod tests {
         );
         let e: Result<()> = None.context("no radius range");
         assert_eq!(chain(&e.expect_err("none")), "no radius range");
-    }
-
-    #[test]
-    fn atomic_writes_replace_the_file_and_leave_no_temporary() {
-        let dir = std::env::temp_dir().join(format!("kingpin-atomic-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).expect("dir");
-        let f = dir.join("out.tir");
-        write_atomic(&f, b"old").expect("write");
-        write_atomic(&f, b"new").expect("write");
-        assert_eq!(std::fs::read(&f).expect("read"), b"new");
-        let names: Vec<_> = std::fs::read_dir(&dir)
-            .expect("list")
-            .filter_map(|e| e.ok())
-            .map(|e| e.file_name())
-            .collect();
-        assert_eq!(names.len(), 1, "{names:?}");
-        // into a folder that does not exist: an error naming the temporary file's folder
-        let e = write_atomic(&dir.join("missing/out.tir"), b"x").expect_err("no folder");
-        assert!(e.to_string().contains("missing"), "{e}");
-        let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -40,6 +40,7 @@ pub mod steer;
 pub mod study;
 
 pub mod error;
+pub mod files;
 pub mod fit;
 
 pub mod tyre;

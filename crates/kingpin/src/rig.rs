@@ -149,7 +149,7 @@ pub struct RigRun {
 impl RigRun {
     /// Run `a.test` on the physical tyre in `path`.
     pub fn run(path: &Path, a: &RigOptions) -> Result<RigRun> {
-        let text = crate::error::read_text(path)?;
+        let text = crate::files::read_text(path)?;
         let t = BrushTire::from_toml(&text, &path.display().to_string())?;
         let c = Conditions::new(&t, a)?;
         let result = match a.test {

@@ -46,6 +46,10 @@ pub struct SteerOptions {
     /// With --loads: friction of the parking scrub torque.
     #[cfg_attr(feature = "clap", arg(long, requires = "loads", default_value_t = SteerOptions::default().parking_friction))]
     pub parking_friction: f64,
+    /// Use a property file that lacks core coefficients (FNOMIN, UNLOADED_RADIUS, PCY1, PDY1,
+    /// PKY1, PCX1, PDX1, PKX1) with the Magic Formula defaults instead of refusing it.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub allow_defaults: bool,
 }
 
 /// `--transfer`.
@@ -73,6 +77,8 @@ pub enum Optimise {
 /// `kingpin steer`: the analyses of a vehicle file with its tyre, and the steering loads when
 /// asked for.
 pub struct Steering {
+    /// The tyre file's warnings.
+    pub warnings: Vec<String>,
     /// The vehicle file.
     pub file: PathBuf,
     /// The tyre's file (or a note that it is inline).
@@ -96,13 +102,14 @@ impl Default for SteerOptions {
             speed_kph: None,
             steer_sweep_deg: None,
             parking_friction: 0.8,
+            allow_defaults: false,
         }
     }
 }
 
 /// Read a vehicle file.
 pub fn read_vehicle(path: &Path) -> Result<Vehicle> {
-    let text = crate::error::read_text(path)?;
+    let text = crate::files::read_text(path)?;
     Ok(Vehicle::parse(&text, &path.display().to_string())?)
 }
 
@@ -112,7 +119,7 @@ impl Steering {
         let mut v = read_vehicle(path)?;
         a.apply(&mut v)?;
         let base = path.parent().unwrap_or(Path::new("."));
-        let (tyre, tyre_path) = vehicle_tyre(&v, base)?;
+        let (tyre, tyre_path, warnings) = vehicle_tyre(&v, base, a.allow_defaults)?;
         let r = analyse(&v, tyre.as_ref()).with_context(|| format!("{}: analysis", path.display()))?;
         let loads = if a.loads {
             Some(steering_loads(a, &v, tyre.as_ref(), &r).with_context(|| format!("{}: steering loads", path.display()))?)
@@ -120,6 +127,7 @@ impl Steering {
             None
         };
         Ok(Steering {
+            warnings,
             file: path.to_path_buf(),
             tyre_path,
             vehicle: v,
@@ -191,13 +199,14 @@ impl SteerOptions {
 
 /// The vehicle's tyre (a file relative to the vehicle file, or its inline linear tyre) and a
 /// name for reports.
-pub fn vehicle_tyre(v: &Vehicle, base: &Path) -> Result<(Box<dyn kingpin_tire::TireModel>, PathBuf)> {
+pub fn vehicle_tyre(v: &Vehicle, base: &Path, allow_defaults: bool) -> Result<(Box<dyn kingpin_tire::TireModel>, PathBuf, Vec<String>)> {
     match (&v.tyre_file, &v.linear_tyre) {
         (Some(f), _) => {
             let p = crate::tyre::relative_to(base, Path::new(f));
-            Ok((crate::tyre::load_model(&p)?, p))
+            let (m, w) = crate::tyre::load_model(&p, allow_defaults)?;
+            Ok((m, p, w))
         }
-        (None, Some(l)) => Ok((Box::new(*l), PathBuf::from("(linear tyre in the vehicle file)"))),
+        (None, Some(l)) => Ok((Box::new(*l), PathBuf::from("(linear tyre in the vehicle file)"), Vec::new())),
         (None, None) => bail!("the vehicle file names no tyre"),
     }
 }

@@ -219,7 +219,7 @@ fn slug(name: &str) -> String {
 impl Study {
     /// Read the study file.
     pub fn read(path: &Path) -> Result<StudyFile> {
-        let text = crate::error::read_text(path)?;
+        let text = crate::files::read_text(path)?;
         let s: StudyFile = toml::from_str(&text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
         if s.tyre.len() < 2 {
             bail!("{}: a study compares two or more [[tyre]]s", path.display());
@@ -229,14 +229,14 @@ impl Study {
 
     /// Run steps 1 to 8 of the study in `path`; the fitted tyres and virtual runs are written
     /// into `out_dir`, where the report goes.
-    pub fn run(path: &Path, out_dir: &Path, on: &mut dyn FnMut(StudyEvent)) -> Result<Study> {
+    pub fn run(path: &Path, out_dir: &Path, allow_defaults: bool, on: &mut dyn FnMut(StudyEvent)) -> Result<Study> {
         let s = Study::read(path)?;
         let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
         let rel = |p: &Path| crate::tyre::relative_to(&base, p);
-        std::fs::create_dir_all(out_dir).map_err(|e| Error::io("create", out_dir, e))?;
+        guard_outputs(&s, path, out_dir, &rel)?;
         // 1-2: read and fit the tyres that come as data, load the others
         let tyres: Vec<(PathBuf, Box<dyn TireModel>)> = step(1, "read, segment and fit the tyres given as test data", path, on, |on| {
-            s.tyre.iter().map(|t| tyre_of(t, &rel, out_dir, on)).collect()
+            s.tyre.iter().map(|t| tyre_of(t, &rel, out_dir, allow_defaults, on)).collect()
         })?;
         let (tyre_files, models): (Vec<PathBuf>, Vec<Box<dyn TireModel>>) = tyres.into_iter().unzip();
         on(StudyEvent::Note(format!(
@@ -264,7 +264,7 @@ impl Study {
         )));
         let doe = match &s.doe {
             Some(d) => Some(step(4, "design of experiments on the chosen tyre", path, on, |_| {
-                crate::doe::evaluate(&rel(&d.file), Some(Arc::clone(&chosen_model)), &|_, _| {})
+                crate::doe::evaluate(&rel(&d.file), Some(Arc::clone(&chosen_model)), allow_defaults, &|_, _| {})
             })?),
             None => {
                 on(StudyEvent::Note("[4/9] design of experiments: no [doe] in the study".into()));
@@ -315,23 +315,63 @@ impl Study {
     }
 }
 
+/// Before any work: the report folder can be written, every tyre has its own name (and so its
+/// own fitted `.tir` and virtual run), and nothing the study writes is one of its inputs.
+fn guard_outputs(s: &StudyFile, path: &Path, out_dir: &Path, rel: &dyn Fn(&Path) -> PathBuf) -> Result<()> {
+    crate::files::check_folder(out_dir)?;
+    for (k, a) in s.tyre.iter().enumerate() {
+        if let Some(b) = s.tyre[k + 1..].iter().find(|b| slug(&b.name) == slug(&a.name)) {
+            bail!(
+                "{}: tyres \"{}\" and \"{}\" would write the same files ({}.tir): give them different names",
+                path.display(),
+                a.name,
+                b.name,
+                slug(&a.name)
+            );
+        }
+    }
+    let mut inputs: Vec<PathBuf> = vec![path.to_path_buf(), rel(&s.vehicle)];
+    inputs.extend(s.doe.iter().map(|d| rel(&d.file)));
+    for t in &s.tyre {
+        inputs.extend(t.tir.iter().chain(&t.synth).chain(&t.data).map(|f| rel(f)));
+    }
+    let mut outputs = Vec::new();
+    for t in s.tyre.iter().filter(|t| t.tir.is_none()) {
+        outputs.push(out_dir.join(format!("{}.tir", slug(&t.name))));
+        if t.synth.is_some() {
+            outputs.push(out_dir.join(format!("{}_virtual.dat", slug(&t.name))));
+        }
+    }
+    let outs: Vec<&Path> = outputs.iter().map(|p| p.as_path()).collect();
+    let ins: Vec<&Path> = inputs.iter().map(|p| p.as_path()).collect();
+    crate::files::refuse_overwrite(&outs, &ins)
+}
+
 /// One `[[tyre]]`: its file and model; a tyre of data (or of virtual data) is fitted in memory
 /// and its `.tir` written into `out_dir`.
 fn tyre_of(
     t: &TireEntry,
     rel: &dyn Fn(&Path) -> PathBuf,
     out_dir: &Path,
+    allow_defaults: bool,
     on: &mut dyn FnMut(StudyEvent),
 ) -> Result<(PathBuf, Box<dyn TireModel>)> {
+    let mut load = |f: &Path| -> Result<Box<dyn TireModel>> {
+        let (m, warnings) = crate::tyre::load_model(f, allow_defaults)?;
+        for w in warnings {
+            on(StudyEvent::Note(format!("warning: {w}")));
+        }
+        Ok(m)
+    };
     let runs: Vec<DataRun> = match (&t.tir, &t.synth, t.data.is_empty()) {
         (Some(f), None, true) => {
             let f = rel(f);
-            let m = crate::tyre::load_model(&f)?;
+            let m = load(&f)?;
             return Ok((f, m));
         }
         (None, Some(src), true) => {
             let src = rel(src);
-            let model = crate::tyre::load_model(&src)?;
+            let model = load(&src)?;
             let run = virtual_run(model.as_ref())?;
             let out = out_dir.join(format!("{}_virtual.dat", slug(&t.name)));
             kingpin_data::io::write(&run, &out, None)?;
@@ -354,7 +394,7 @@ fn tyre_of(
     let job = FitJob::default();
     let mut fitted = crate::fit::fit_runs(runs, crate::fit::template(&job)?, false, &job, &mut |p| on(StudyEvent::Fit(p)))?;
     let out = out_dir.join(format!("{}.tir", slug(&t.name)));
-    crate::error::write_atomic(&out, fitted.model.to_tir().as_bytes())?;
+    crate::files::write_atomic(&out, fitted.model.to_tir().as_bytes())?;
     fitted.model.source = Some(out.clone());
     on(StudyEvent::Note(format!(
         "written {} ({}; tir check: {})",

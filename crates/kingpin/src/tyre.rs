@@ -52,6 +52,8 @@ pub struct Loaded {
     pub path: PathBuf,
     /// For a tyre of test data, its measured load levels \[N\].
     pub measured_loads: Option<Vec<f64>>,
+    /// The reader's warnings.
+    pub warnings: Vec<String>,
 }
 
 /// True for the extensions that name a tyre model rather than test data.
@@ -60,31 +62,66 @@ pub fn is_model_file(path: &Path) -> bool {
         .is_some_and(|e| e.eq_ignore_ascii_case("tir") || e.eq_ignore_ascii_case("toml"))
 }
 
-/// A Magic Formula tyre from its property file.
+/// A Magic Formula tyre from its property file, as it is (for `tir check`, `tir show` and the
+/// fit template; everything that evaluates a tyre goes through [`vet`]).
 pub fn load_mf(path: &Path) -> Result<kingpin_mf::MagicFormula> {
     Ok(kingpin_mf::MagicFormula::from_file(path)?)
 }
 
-/// A tyre model: a `.toml` is a physical (brush) tyre, anything else a property file.
-pub fn load_model(path: &Path) -> Result<Box<dyn TireModel>> {
+/// The coefficients without which a property file describes no particular tyre: the nominal
+/// load and radius, and the shape, peak and stiffness of Fy and Fx.
+pub const CORE_KEYS: [&str; 8] = ["FNOMIN", "UNLOADED_RADIUS", "PCY1", "PDY1", "PKY1", "PCX1", "PDX1", "PKX1"];
+
+/// What a property file must pass before it is evaluated: `tir check` does not call it
+/// unusable (the failed checks are named), and none of [`CORE_KEYS`] is defaulted unless
+/// `allow_defaults`. Returns the reader's warnings (a key given twice, a line it could not
+/// read, ...), each naming the file.
+pub fn vet(mf: &kingpin_mf::MagicFormula, allow_defaults: bool) -> Result<Vec<String>> {
+    use kingpin_mf::check::Severity;
+    let file = mf
+        .source
+        .as_ref()
+        .map_or_else(|| "the property file".to_string(), |p| p.display().to_string());
+    let report = kingpin_mf::check::check(mf);
+    if !report.usable() {
+        let why: Vec<String> = report.of(Severity::Error).map(|f| f.message.clone()).collect();
+        bail!("{file} is unusable (`kingpin tir check` fails): {}", why.join("; "));
+    }
+    let missing: Vec<&str> = CORE_KEYS.iter().copied().filter(|k| mf.defaulted.contains(k)).collect();
+    if !missing.is_empty() && !allow_defaults {
+        bail!(
+            "{file} lacks {} ({} of {} keys defaulted): the Magic Formula defaults would stand in for this tyre; pass --allow-defaults to use them anyway",
+            missing.join(", "),
+            mf.defaulted.len(),
+            mf.defaulted.len() + mf.present.len()
+        );
+    }
+    Ok(mf.warnings.iter().map(|w| format!("{file}: {w}")).collect())
+}
+
+/// A tyre model for evaluation: a `.toml` is a physical (brush) tyre, anything else a property
+/// file, [`vet`]ted; with the reader's warnings.
+pub fn load_model(path: &Path, allow_defaults: bool) -> Result<(Box<dyn TireModel>, Vec<String>)> {
     if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {
-        let text = crate::error::read_text(path)?;
-        Ok(Box::new(kingpin_physics::brush::BrushTire::from_toml(
-            &text,
-            &path.display().to_string(),
-        )?))
+        let text = crate::files::read_text(path)?;
+        let t = kingpin_physics::brush::BrushTire::from_toml(&text, &path.display().to_string())?;
+        Ok((Box::new(t), Vec::new()))
     } else {
-        Ok(Box::new(load_mf(path)?))
+        let mf = load_mf(path)?;
+        let warnings = vet(&mf, allow_defaults)?;
+        Ok((Box::new(mf), warnings))
     }
 }
 
 /// Any tyre: a model file ([`load_model`]) or test data made into a tyre of its sweeps.
-pub fn load(path: &Path, data: &FromData) -> Result<Loaded> {
+pub fn load(path: &Path, data: &FromData, allow_defaults: bool) -> Result<Loaded> {
     if is_model_file(path) {
+        let (model, warnings) = load_model(path, allow_defaults)?;
         return Ok(Loaded {
-            model: load_model(path)?,
+            model,
             path: path.to_path_buf(),
             measured_loads: None,
+            warnings,
         });
     }
     let run = crate::data::read(path, &crate::data::DataOptions::default())?;
@@ -117,6 +154,7 @@ pub fn load(path: &Path, data: &FromData) -> Result<Loaded> {
         model: Box::new(t),
         path: path.to_path_buf(),
         measured_loads: Some(loads),
+        warnings: Vec::new(),
     })
 }
 

@@ -291,10 +291,10 @@ def eps(vehicle: PathLike, **options: Any) -> Dict[str, Any]:
     return _arrays(json.loads(_kingpin.eps(os.fspath(vehicle), _options(**options))))
 
 
-def doe(study: PathLike) -> Dict[str, Any]:
+def doe(study: PathLike, allow_defaults: bool = False) -> Dict[str, Any]:
     """``kingpin doe STUDY --json``: the runs, a quadratic response surface per response and the
     objective's optimum."""
-    return _arrays(json.loads(_kingpin.doe(os.fspath(study))))
+    return _arrays(json.loads(_kingpin.doe(os.fspath(study), allow_defaults)))
 
 
 def rig(tyre: PathLike, test: str, output: Optional[PathLike] = None, **options: Any) -> Dict[str, Any]:
@@ -305,8 +305,8 @@ def rig(tyre: PathLike, test: str, output: Optional[PathLike] = None, **options:
     return _arrays(json.loads(_kingpin.rig(os.fspath(tyre), _options(test=test, **options), out)))
 
 
-def study(path: PathLike, report: Optional[PathLike] = None) -> Dict[str, Any]:
+def study(path: PathLike, report: Optional[PathLike] = None, allow_defaults: bool = False) -> Dict[str, Any]:
     """``kingpin study STUDY --json``: fit, compare and choose, DOE, steering, loads, EPS; the
     report is written into ``report`` (default: a ``report`` folder beside the study)."""
     rep = None if report is None else os.fspath(report)
-    return _arrays(json.loads(_kingpin.study(os.fspath(path), rep)))
+    return _arrays(json.loads(_kingpin.study(os.fspath(path), rep, allow_defaults)))

@@ -1,0 +1,213 @@
+//! Nothing lost, nothing silent (issue 22, the part built so far): one row per case, each run in
+//! a fresh folder, with the expected outcome and every input's bytes checked unchanged after the
+//! run. Rows are (name, files to make, arguments, expected exit code, text stderr must contain).
+
+mod common;
+use common::{kingpin, root};
+use std::path::{Path, PathBuf};
+
+/// A file of the case: its name in the case's folder and its bytes.
+enum Src {
+    /// A repository file, copied.
+    Copy(&'static str),
+    /// A repository file with every line starting with one of these keys removed.
+    Without(&'static str, &'static [&'static str]),
+    /// A repository file with a line added after the line that starts with `after`.
+    Plus(&'static str, &'static str, &'static str),
+    /// A repository file with one text replaced.
+    Replace(&'static str, &'static str, &'static str),
+    /// Literal text.
+    Text(&'static str),
+}
+
+struct Case {
+    name: &'static str,
+    files: &'static [(&'static str, Src)],
+    args: &'static [&'static str],
+    code: i32,
+    stderr: &'static str,
+}
+
+const TIR61: &str = "tests/fixtures/tir/simscape__MagicFormula61_Paramerters.tir";
+const UNSTABLE: &str = "tests/fixtures/tir/simscape__Model_Unstable.tir";
+const RUN: &str = "tests/fixtures/ttc/synthetic_cornering_subset.dat";
+const TRUCK: &str = "examples/truck_315_80R22.5.toml";
+const SWEEP: &str = "examples/sweep.csv";
+
+const VEHICLE: &str = r#"
+name = "guard test"
+hardpoint_axes = "lotus"
+hardpoint_unit = "mm"
+[mass]
+total_kg = 1400.0
+front_fraction = 0.58
+cg_height_m = 0.55
+unsprung_front_kg = 80.0
+unsprung_rear_kg = 80.0
+unsprung_height_m = 0.3
+[dimensions]
+wheelbase_m = 2.6
+track_front_m = 1.5
+track_rear_m = 1.5
+[roll]
+stiffness_front_nm_per_deg = 1000.0
+stiffness_rear_nm_per_deg = 800.0
+centre_front_m = 0.05
+centre_rear_m = 0.1
+[tyre]
+file = "t.tir"
+"#;
+
+/// The passenger car with its tyre file `t.tir` beside it.
+const PASSENGER: Src = Src::Replace(
+    "examples/vehicles/passenger.toml",
+    "../../tests/fixtures/tir/chrono__mf_185_80R14.tir",
+    "t.tir",
+);
+
+const CASES: &[Case] = &[
+    // ---- never lose data: an output that is an input, refused before any work
+    Case { name: "eval -o the input table", files: &[("t.tir", Src::Copy(TIR61)), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "in.csv"], code: 2, stderr: "refusing to write in.csv: it is the input in.csv" },
+    Case { name: "eval -o the tir", files: &[("t.tir", Src::Copy(TIR61)), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "t.tir"], code: 2, stderr: "refusing to write t.tir" },
+    Case { name: "eval -o ./the tir (another spelling)", files: &[("t.tir", Src::Copy(TIR61)), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "./t.tir"], code: 2, stderr: "it is the input t.tir" },
+    Case { name: "eval -o sub/../the tir", files: &[("t.tir", Src::Copy(TIR61)), ("in.csv", Src::Copy(SWEEP)), ("sub/keep", Src::Text(""))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "sub/../t.tir"], code: 2, stderr: "refusing to write" },
+    Case { name: "tir convert -o the input", files: &[("t.tir", Src::Copy(TIR61))], args: &["tir", "convert", "t.tir", "-o", "t.tir"], code: 2, stderr: "refusing to write t.tir" },
+    Case { name: "convert -o the input", files: &[("r.dat", Src::Copy(RUN))], args: &["convert", "r.dat", "-o", "r.dat"], code: 2, stderr: "refusing to write r.dat" },
+    Case { name: "synth -o the tir", files: &[("t.tir", Src::Copy(TIR61))], args: &["synth", "t.tir", "-o", "t.tir"], code: 2, stderr: "refusing to write t.tir" },
+    Case { name: "fit X.dat -o X.dat", files: &[("r.dat", Src::Copy(RUN))], args: &["fit", "r.dat", "-o", "r.dat"], code: 2, stderr: "refusing to write r.dat" },
+    Case { name: "fit --json onto the data", files: &[("r.dat", Src::Copy(RUN))], args: &["fit", "r.dat", "-o", "out.tir", "--json", "r.dat"], code: 2, stderr: "refusing to write r.dat" },
+    Case { name: "fit --template T -o T", files: &[("r.dat", Src::Copy(RUN)), ("t.tir", Src::Copy(TIR61))], args: &["fit", "r.dat", "--template", "t.tir", "-o", "t.tir"], code: 2, stderr: "refusing to write t.tir" },
+    Case { name: "fit -o and --json the same file", files: &[("r.dat", Src::Copy(RUN))], args: &["fit", "r.dat", "-o", "out.tir", "--json", "./out.tir"], code: 2, stderr: "two outputs are the same file" },
+    Case { name: "rig protocol -o the tyre", files: &[("t.toml", Src::Copy(TRUCK))], args: &["rig", "t.toml", "--test", "protocol", "-o", "t.toml"], code: 2, stderr: "refusing to write t.toml" },
+    // ---- unwritable outputs fail before the work
+    Case { name: "fit into a folder that does not exist", files: &[("r.dat", Src::Copy(RUN))], args: &["fit", "r.dat", "-o", "missing/out.tir"], code: 2, stderr: "cannot write missing/out.tir" },
+    Case { name: "eval into a folder that does not exist", files: &[("t.tir", Src::Copy(TIR61)), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "missing/out.csv"], code: 2, stderr: "cannot write missing/out.csv" },
+    Case { name: "eval onto a folder", files: &[("t.tir", Src::Copy(TIR61)), ("in.csv", Src::Copy(SWEEP)), ("dir/keep", Src::Text(""))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "dir"], code: 2, stderr: "is a folder" },
+    Case { name: "fit --report under a file", files: &[("r.dat", Src::Copy(RUN))], args: &["fit", "r.dat", "-o", "out.tir", "--report", "r.dat/rep"], code: 2, stderr: "cannot create r.dat/rep" },
+    Case { name: "analyze --report under a file", files: &[("t.tir", Src::Copy(TIR61))], args: &["analyze", "t.tir", "--report", "t.tir/rep"], code: 2, stderr: "cannot create t.tir/rep" },
+    // ---- property files: unusable ones and missing core coefficients refused, duplicates warned
+    Case { name: "eval refuses an unusable tir", files: &[("u.tir", Src::Copy(UNSTABLE)), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "u.tir", "-i", "in.csv"], code: 2, stderr: "u.tir is unusable (`kingpin tir check` fails)" },
+    Case { name: "analyze refuses an unusable tir", files: &[("u.tir", Src::Copy(UNSTABLE))], args: &["analyze", "u.tir"], code: 2, stderr: "is unusable" },
+    Case { name: "compare refuses an unusable tir", files: &[("t.tir", Src::Copy(TIR61)), ("u.tir", Src::Copy(UNSTABLE))], args: &["compare", "t.tir", "u.tir"], code: 2, stderr: "u.tir is unusable" },
+    Case { name: "eps refuses an unusable vehicle tyre", files: &[("t.tir", Src::Copy(UNSTABLE)), ("v.toml", PASSENGER)], args: &["eps", "v.toml"], code: 2, stderr: "t.tir is unusable" },
+    Case { name: "steer refuses a vehicle tyre without PDY1", files: &[("t.tir", Src::Without(TIR61, &["PDY1 "])), ("v.toml", PASSENGER)], args: &["steer", "v.toml"], code: 2, stderr: "lacks PDY1" },
+    Case { name: "steer --allow-defaults takes it", files: &[("t.tir", Src::Without(TIR61, &["PDY1 "])), ("v.toml", PASSENGER)], args: &["steer", "v.toml", "--allow-defaults"], code: 0, stderr: "" },
+    Case { name: "doe refuses an unusable tyre", files: &[("t.tir", Src::Copy(UNSTABLE)), ("d.toml", Src::Replace("examples/doe/fsae_camber_pressure.toml", "../../tests/fixtures/ttc/truth_fsae_10in.tir", "t.tir"))], args: &["doe", "d.toml"], code: 2, stderr: "t.tir is unusable" },
+    Case { name: "steer refuses an unusable vehicle tyre", files: &[("t.tir", Src::Copy(UNSTABLE)), ("v.toml", PASSENGER)], args: &["steer", "v.toml"], code: 2, stderr: "t.tir is unusable" },
+    Case { name: "eval refuses a tir without PDY1", files: &[("t.tir", Src::Without(TIR61, &["PDY1 "])), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv"], code: 2, stderr: "lacks PDY1" },
+    Case { name: "eval refuses a tir without FNOMIN and PKX1", files: &[("t.tir", Src::Without(TIR61, &["FNOMIN", "PKX1 "])), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv"], code: 2, stderr: "lacks FNOMIN, PKX1" },
+    Case { name: "eval --allow-defaults takes it", files: &[("t.tir", Src::Without(TIR61, &["PDY1 "])), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv", "--allow-defaults"], code: 0, stderr: "rows evaluated" },
+    Case { name: "analyze refuses a tir without PCY1", files: &[("t.tir", Src::Without(TIR61, &["PCY1 "]))], args: &["analyze", "t.tir"], code: 2, stderr: "lacks PCY1" },
+    Case { name: "eval warns of a key given twice", files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0")), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"], code: 0, stderr: "warning: t.tir: line" },
+    Case { name: "analyze warns of a key given twice", files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0"))], args: &["analyze", "t.tir"], code: 0, stderr: "is given again" },
+    // ---- study: its own files never overwrite its inputs; tyre names unique
+    Case { name: "study with two tyres of the same name", files: &[("t.tir", Src::Copy(TIR61)), ("v.toml", Src::Text(VEHICLE)), ("s.toml", Src::Text("name = \"x\"\nvehicle = \"v.toml\"\n[[tyre]]\nname = \"A\"\ntir = \"t.tir\"\n[[tyre]]\nname = \"A\"\ntir = \"t.tir\"\n"))], args: &["study", "s.toml", "--report", "rep"], code: 2, stderr: "tyres \"A\" and \"A\" would write the same files" },
+    Case { name: "study fitting over one of its inputs", files: &[("t.tir", Src::Copy(TIR61)), ("r.dat", Src::Copy(RUN)), ("v.toml", Src::Text(VEHICLE)), ("s.toml", Src::Text("name = \"x\"\nvehicle = \"v.toml\"\n[[tyre]]\nname = \"t\"\ndata = [\"r.dat\"]\n[[tyre]]\nname = \"B\"\ntir = \"t.tir\"\n"))], args: &["study", "s.toml", "--report", "."], code: 2, stderr: "refusing to write ./t.tir: it is the input" },
+];
+
+fn make(dir: &Path, files: &[(&str, Src)]) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut made = Vec::new();
+    for (name, src) in files {
+        let p = dir.join(name);
+        if let Some(parent) = p.parent() {
+            std::fs::create_dir_all(parent).expect("folder");
+        }
+        let bytes = match src {
+            Src::Copy(f) => std::fs::read(root().join(f)).expect("fixture"),
+            Src::Without(f, keys) => {
+                let text = std::fs::read_to_string(root().join(f)).expect("fixture");
+                text.lines()
+                    .filter(|l| !keys.iter().any(|k| l.trim_start().starts_with(k)))
+                    .map(|l| format!("{l}\n"))
+                    .collect::<String>()
+                    .into_bytes()
+            }
+            Src::Plus(f, after, line) => {
+                let text = std::fs::read_to_string(root().join(f)).expect("fixture");
+                let mut out = String::new();
+                for l in text.lines() {
+                    out.push_str(l);
+                    out.push('\n');
+                    if l.trim_start().starts_with(after) {
+                        out.push_str(line);
+                        out.push('\n');
+                    }
+                }
+                out.into_bytes()
+            }
+            Src::Replace(f, from, to) => std::fs::read_to_string(root().join(f))
+                .expect("fixture")
+                .replace(from, to)
+                .into_bytes(),
+            Src::Text(t) => t.as_bytes().to_vec(),
+        };
+        std::fs::write(&p, &bytes).expect("write");
+        made.push((p, bytes));
+    }
+    made
+}
+
+#[test]
+fn every_case_refuses_warns_or_succeeds_as_stated_and_leaves_its_inputs_alone() {
+    let base = std::env::temp_dir().join(format!("kingpin-guard-{}", std::process::id()));
+    let mut failures = Vec::new();
+    for (i, c) in CASES.iter().enumerate() {
+        let dir = base.join(format!("{i:03}"));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).expect("case folder");
+        let inputs = make(&dir, c.files);
+        let out = kingpin().current_dir(&dir).args(c.args).output().expect("run");
+        let err = String::from_utf8_lossy(&out.stderr);
+        let code = out.status.code().unwrap_or(-1);
+        if code != c.code || !err.contains(c.stderr) || err.contains("panicked") {
+            failures.push(format!("{}: exit {code} (want {}), stderr: {err}", c.name, c.code));
+        }
+        for (p, bytes) in &inputs {
+            if std::fs::read(p).ok().as_ref() != Some(bytes) {
+                failures.push(format!("{}: input {} changed", c.name, p.display()));
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&base);
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases failed:\n{}",
+        failures.len(),
+        CASES.len(),
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn output_into_a_closed_pipe_ends_quietly() {
+    use std::io::Read;
+    use std::process::{Command, Stdio};
+    let bin = assert_cmd::cargo::cargo_bin("kingpin");
+    let fixture = root().join(RUN);
+    let f = fixture.display().to_string();
+    let car = root().join("examples/vehicles/passenger.toml").display().to_string();
+    // outputs larger than a pipe's buffer (64 KiB), so that writing meets the closed pipe
+    let mut inspect = vec!["inspect".to_string(), "--json".to_string()];
+    inspect.extend(std::iter::repeat_n(f, 12));
+    for args in [
+        inspect,
+        ["steer", &car, "--json", "--loads", "--speed-kph", "40"].map(String::from).to_vec(),
+        ["eps", &car, "--json"].map(String::from).to_vec(),
+    ] {
+        let mut child = Command::new(&bin)
+            .args(&args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("spawn");
+        // read a few bytes, then close the pipe as `| head -c 10` would
+        let mut first = [0u8; 10];
+        let mut stdout = child.stdout.take().expect("stdout");
+        let _ = stdout.read(&mut first);
+        drop(stdout);
+        let out = child.wait_with_output().expect("wait");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        assert!(out.status.success(), "{args:?}: {:?} {err}", out.status);
+    }
+}

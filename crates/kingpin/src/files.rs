@@ -1,0 +1,159 @@
+//! Files at the boundary: reading with the path in the error, atomic writes, and the guards that
+//! keep a run from losing data (an output that is one of the inputs, an output that cannot be
+//! written, found before any work).
+
+use crate::error::{Error, Result};
+use std::path::{Path, PathBuf};
+
+/// Read a text file, naming it on error.
+pub fn read_text(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|e| Error::io("read", path, e))
+}
+
+/// Write `text` to `path` atomically: a temporary file beside it, then a rename (an interrupted
+/// run leaves the old file or the new one, never half of one).
+pub fn write_atomic(path: &Path, text: &[u8]) -> Result<()> {
+    let tmp = temporary(path);
+    std::fs::write(&tmp, text).map_err(|e| Error::io("write", &tmp, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Error::io("write", path, e)
+    })
+}
+
+fn temporary(path: &Path) -> PathBuf {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    path.with_file_name(format!(".{name}.kingpin-tmp"))
+}
+
+/// The canonical form of a path that may not exist yet: links and `.`/`..` resolved in its
+/// folder, the file name kept.
+pub fn canonical(path: &Path) -> PathBuf {
+    if let Ok(p) = std::fs::canonicalize(path) {
+        return p;
+    }
+    let parent = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    match (std::fs::canonicalize(parent), path.file_name()) {
+        (Ok(dir), Some(name)) => dir.join(name),
+        _ => path.to_path_buf(),
+    }
+}
+
+/// Refuse, before any work, to write an output over one of the inputs (compared as canonical
+/// paths, so `./a.tir`, `dir/../a.tir` and links are the same file).
+pub fn refuse_overwrite(outputs: &[&Path], inputs: &[&Path]) -> Result<()> {
+    for out in outputs {
+        let o = canonical(out);
+        if let Some(i) = inputs.iter().find(|i| canonical(i) == o) {
+            return Err(Error::invalid(format!(
+                "refusing to write {}: it is the input {} (give another output path)",
+                out.display(),
+                i.display()
+            )));
+        }
+    }
+    for (k, a) in outputs.iter().enumerate() {
+        if let Some(b) = outputs[k + 1..].iter().find(|b| canonical(b) == canonical(a)) {
+            return Err(Error::invalid(format!(
+                "two outputs are the same file: {} and {}",
+                a.display(),
+                b.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Fail before any work if `path` cannot be written: its folder must exist and take a new file,
+/// and it must not be a folder itself.
+pub fn check_writable(path: &Path) -> Result<()> {
+    if path.is_dir() {
+        return Err(Error::invalid(format!("cannot write {}: it is a folder", path.display())));
+    }
+    let tmp = temporary(path);
+    std::fs::write(&tmp, b"").map_err(|e| Error::io("write", path, e))?;
+    let _ = std::fs::remove_file(&tmp);
+    Ok(())
+}
+
+/// Fail before any work if the report folder cannot be made or written into.
+pub fn check_folder(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io("create", dir, e))?;
+    check_writable(&dir.join("index.html"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("kingpin-files-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).expect("dir");
+        dir
+    }
+
+    #[test]
+    fn atomic_writes_replace_the_file_and_leave_no_temporary() {
+        let dir = std::env::temp_dir().join(format!("kingpin-atomic-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("dir");
+        let f = dir.join("out.tir");
+        write_atomic(&f, b"old").expect("write");
+        write_atomic(&f, b"new").expect("write");
+        assert_eq!(std::fs::read(&f).expect("read"), b"new");
+        let names: Vec<_> = std::fs::read_dir(&dir)
+            .expect("list")
+            .filter_map(|e| e.ok())
+            .map(|e| e.file_name())
+            .collect();
+        assert_eq!(names.len(), 1, "{names:?}");
+        // into a folder that does not exist: an error naming the temporary file's folder
+        let e = write_atomic(&dir.join("missing/out.tir"), b"x").expect_err("no folder");
+        assert!(e.to_string().contains("missing"), "{e}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn an_output_that_is_an_input_is_refused_whatever_its_spelling() {
+        let dir = scratch("same");
+        let input = dir.join("a.tir");
+        std::fs::write(&input, "x").expect("write");
+        let dotted = dir.join(".").join("a.tir");
+        let up = dir.join("sub").join("..").join("a.tir");
+        std::fs::create_dir_all(dir.join("sub")).expect("sub");
+        for out in [&input, &dotted, &up] {
+            let e = refuse_overwrite(&[out], &[&input]).expect_err("same file");
+            assert!(
+                e.to_string().contains("refusing to write") && e.to_string().contains("a.tir"),
+                "{e}"
+            );
+        }
+        #[cfg(unix)]
+        {
+            let link = dir.join("link.tir");
+            std::os::unix::fs::symlink(&input, &link).expect("link");
+            assert!(refuse_overwrite(&[&link], &[&input]).is_err(), "a link to the input");
+        }
+        assert!(refuse_overwrite(&[&dir.join("b.tir")], &[&input]).is_ok());
+        assert!(
+            refuse_overwrite(&[&dir.join("b.tir"), &dir.join("./b.tir")], &[&input]).is_err(),
+            "two outputs"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn unwritable_outputs_fail_before_the_work() {
+        let dir = scratch("unwritable");
+        assert!(check_writable(&dir.join("out.tir")).is_ok());
+        assert!(!dir.join(".out.tir.kingpin-tmp").exists(), "the probe is removed");
+        let e = check_writable(&dir.join("missing/out.tir")).expect_err("no folder");
+        assert!(e.to_string().contains("missing"), "{e}");
+        let e = check_writable(&dir).expect_err("a folder");
+        assert!(e.to_string().contains("is a folder"), "{e}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
