@@ -88,12 +88,21 @@ impl FitProgress {
         use kingpin::fit::Progress;
         use kingpin_fit::staged::Event;
         match p {
-            Progress::Read { run, secs } => eprintln!(
-                "{}: {} samples, {} sweeps (read and segmented in {secs:.1} s)",
-                run.path.display(),
-                run.run.len(),
-                run.segments.segments.len(),
-            ),
+            Progress::Read { run, secs } => {
+                eprintln!(
+                    "{}: {} samples, {} sweeps (read and segmented in {secs:.1} s)",
+                    run.path.display(),
+                    run.run.len(),
+                    run.segments.segments.len(),
+                );
+                if run.segments.skipped > 0 {
+                    eprintln!(
+                        "warning: {}: {} samples skipped (a non-finite Fz, P, IA, V, SA or SR); the sweeps around them are used",
+                        run.path.display(),
+                        run.segments.skipped
+                    );
+                }
+            }
             Progress::Warning(w) | Progress::Fit(Event::Warning(w)) => eprintln!(
                 "{}",
                 if w.starts_with("unloaded radius") {

@@ -509,6 +509,15 @@ fn eval(a: EvalArgs) -> Result<i32> {
     let text = read_text(&a.input)?;
     let src = if a.input == "-" { "<stdin>" } else { a.input.as_str() };
     let pts = parse_input(&text, src)?;
+    let hits = mf.limits_hit(&pts, &opts);
+    if !hits.is_empty() {
+        let list: Vec<String> = hits.iter().map(|(what, n)| format!("{n} with {what}")).collect();
+        eprintln!(
+            "warning: the file's input limits move some of the {} rows (as MFeval warns; --no-limits evaluates them as given): {}",
+            pts.len(),
+            list.join(", ")
+        );
+    }
     let mut out = vec![TireOutput::default(); pts.len()];
     mf.evaluate_batch(&pts, &opts, &mut out)?;
     let mut s = String::new();

@@ -100,6 +100,21 @@ const CASES: &[Case] = &[
     Case { name: "analyze refuses a tir without PCY1", files: &[("t.tir", Src::Without(TIR61, &["PCY1 "]))], args: &["analyze", "t.tir"], code: 2, stderr: "lacks PCY1" },
     Case { name: "eval warns of a key given twice", files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0")), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"], code: 0, stderr: "warning: t.tir: line" },
     Case { name: "analyze warns of a key given twice", files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0"))], args: &["analyze", "t.tir"], code: 0, stderr: "is given again" },
+    // ---- inputs the model's limits move: counted and named, as MFeval warns
+    Case {
+        name: "eval counts the rows beyond ALPMAX and KPUMAX",
+        files: &[("t.tir", Src::Copy(TIR61)), ("in.csv", Src::Text("Fz,kappa,alpha,gamma,phit,Vx\n4000,0,1.2,0,0,16\n4000,1.5,0,0,0,16\n4000,0,0.1,0,0,16\n"))],
+        args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"],
+        code: 0,
+        stderr: "some of the 3 rows (as MFeval warns; --no-limits evaluates them as given): 1 with slip angle above ALPMAX = 0.96, 1 with slip ratio above KPUMAX = 1",
+    },
+    Case {
+        name: "eval counts a negative load and a slow row",
+        files: &[("t.tir", Src::Copy(TIR61)), ("in.csv", Src::Text("Fz,kappa,alpha,gamma,phit,Vx\n-100,0,0.1,0,0,16\n4000,0,0.1,0,0,0.5\n"))],
+        args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"],
+        code: 0,
+        stderr: "1 with load below zero (no contact: zero forces), 1 with speed below VXLOW = 1 m/s (low-speed model)",
+    },
     // ---- study: its own files never overwrite its inputs; tyre names unique
     Case { name: "study with two tyres of the same name", files: &[("t.tir", Src::Copy(TIR61)), ("v.toml", Src::Text(VEHICLE)), ("s.toml", Src::Text("name = \"x\"\nvehicle = \"v.toml\"\n[[tyre]]\nname = \"A\"\ntir = \"t.tir\"\n[[tyre]]\nname = \"A\"\ntir = \"t.tir\"\n"))], args: &["study", "s.toml", "--report", "rep"], code: 2, stderr: "tyres \"A\" and \"A\" would write the same files" },
     Case { name: "study fitting over one of its inputs", files: &[("t.tir", Src::Copy(TIR61)), ("r.dat", Src::Copy(RUN)), ("v.toml", Src::Text(VEHICLE)), ("s.toml", Src::Text("name = \"x\"\nvehicle = \"v.toml\"\n[[tyre]]\nname = \"t\"\ndata = [\"r.dat\"]\n[[tyre]]\nname = \"B\"\ntir = \"t.tir\"\n"))], args: &["study", "s.toml", "--report", "."], code: 2, stderr: "refusing to write ./t.tir: it is the input" },

@@ -141,6 +141,9 @@ pub struct Segmentation {
     pub levels: Levels,
     /// Settled stretches that were not sweeps (holds).
     pub holds: usize,
+    /// Samples skipped because a condition or slip channel (Fz, P, IA, V, SA, SR) is not finite
+    /// there; the blocks around them are segmented on their own.
+    pub skipped: usize,
 }
 
 impl Segmentation {
@@ -183,7 +186,10 @@ impl Prefix {
         s.push(0.0);
         let mut acc = 0.0;
         for v in x {
-            acc += v;
+            // (a non-finite sample counts as 0: the blocks end before it, so no mean spans it)
+            if v.is_finite() {
+                acc += v;
+            }
             s.push(acc);
         }
         Prefix(s)
@@ -268,18 +274,28 @@ struct Cand {
 }
 
 /// Step 1: blocks of samples between gaps in time (or time running backwards).
-fn time_blocks(t: &[f64], dt: f64) -> Vec<(usize, usize)> {
+fn time_blocks(t: &[f64], dt: f64, bad: &[bool]) -> Vec<(usize, usize)> {
     let n = t.len();
     let mut blocks = Vec::new();
-    let mut a = 0;
+    let mut a = usize::from(bad.first() == Some(&true));
     for i in 1..n {
         let d = t[i] - t[i - 1];
-        if d > (5.0 * dt).max(0.5) || d < 0.0 {
-            blocks.push((a, i));
+        if bad[i] {
+            // a non-finite sample ends the block; the next one starts after it
+            if i > a {
+                blocks.push((a, i));
+            }
+            a = i + 1;
+        } else if d > (5.0 * dt).max(0.5) || d < 0.0 {
+            if i > a {
+                blocks.push((a, i));
+            }
             a = i;
         }
     }
-    blocks.push((a, n));
+    if n > a {
+        blocks.push((a, n));
+    }
     blocks
 }
 
@@ -473,7 +489,11 @@ pub fn segment(run: &Run, o: &SegmentOptions) -> Segmentation {
     let prefix: Vec<Prefix> = conds.iter().map(|(x, _)| Prefix::new(x)).collect();
 
     // 1. blocks, 2. settled stretches cut on drift, 3. single sweeps with their swept variable
-    let blocks = time_blocks(&t, dt);
+    let bad: Vec<bool> = (0..n)
+        .map(|i| [fz, p, ia, v, sa, sl].iter().any(|x| !x[i].is_finite()) || !t[i].is_finite())
+        .collect();
+    let skipped = bad.iter().filter(|b| **b).count();
+    let blocks = time_blocks(&t, dt, &bad);
     let raw = settled_stretches(&blocks, &conds, &prefix, w, min_len);
     let (cands, holds) = candidates(raw, sa, sl, [fz, p, ia, v], o, min_len);
     // 4. levels
@@ -537,5 +557,10 @@ pub fn segment(run: &Run, o: &SegmentOptions) -> Segmentation {
         inclination_rad: lv[2].clone(),
         speed_mps: lv[3].clone(),
     };
-    Segmentation { segments, levels, holds }
+    Segmentation {
+        segments,
+        levels,
+        holds,
+        skipped,
+    }
 }

@@ -236,3 +236,37 @@ fn warmups_can_be_included() {
         assert_eq!((a.start, a.end), (b.start, b.end));
     }
 }
+
+/// One non-finite sample in a condition channel (Fz, P, ...) used to end the segmentation there
+/// (half the sweeps and a whole pressure level lost, without a word): the blocks around it are
+/// segmented on their own, and the skipped samples are counted.
+#[test]
+fn a_non_finite_sample_skips_itself_not_the_rest_of_the_run() {
+    let mf = tyre();
+    let p = Protocol::cornering(vec![4000.0, 2000.0, 6000.0], vec![220e3, 260e3], vec![0.0, 0.035]);
+    let clean = generate(&mf, &p).expect("run");
+    let want = segment(&clean, &SegmentOptions::default());
+    assert_eq!(want.skipped, 0);
+    for signal in [Signal::Fz, Signal::Pressure, Signal::SlipAngle] {
+        let mut run = clean.clone();
+        let ch = run.channels.iter_mut().find(|c| c.signal == Some(signal)).expect("channel");
+        let k = ch.values.len() / 3;
+        ch.values[k] = f64::NAN;
+        let got = segment(&run, &SegmentOptions::default());
+        assert_eq!(got.skipped, 1, "{signal:?}");
+        assert_eq!(got.levels.pressure_pa.len(), 2, "{signal:?}: every pressure level stays");
+        assert_eq!(got.levels.load_n.len(), 3, "{signal:?}");
+        // the sweep holding the sample may be cut in two, no sweep is lost
+        let sweeps = |s: &kingpin_data::segment::Segmentation| s.segments.iter().filter(|x| x.kind != Kind::Warmup).count();
+        assert!(
+            sweeps(&got) >= sweeps(&want) && sweeps(&got) <= sweeps(&want) + 1,
+            "{signal:?}: {} against {}",
+            sweeps(&got),
+            sweeps(&want)
+        );
+        assert!(
+            got.segments.iter().all(|s| !(s.start..s.end).contains(&k)),
+            "{signal:?}: no sweep holds the sample"
+        );
+    }
+}

@@ -437,6 +437,71 @@ impl MagicFormula {
         solver::evaluate(&self.params, self.version, opts, op)
     }
 
+    /// How many of `points` the input limits move (when `opts.limits` is on, as MFeval warns):
+    /// for each limit that acts on at least one point, its description and the count. The
+    /// limits are those of [`MfOptions::limits`]: slip angle to ALPMIN..ALPMAX, inclination to
+    /// CAMMIN..CAMMAX, slip ratio to KPUMIN..KPUMAX, load above FZMAX and (the low-load
+    /// reduction) below FZMIN, pressure to PRESMIN..PRESMAX, and the low-speed model below VXLOW.
+    pub fn limits_hit(&self, points: &[OperatingPoint], opts: &MfOptions) -> Vec<(String, usize)> {
+        if !opts.limits {
+            return Vec::new();
+        }
+        let m = &self.params;
+        type Test<'a> = (String, Box<dyn Fn(&OperatingPoint) -> bool + 'a>);
+        let p_of = |op: &OperatingPoint| if op.p == 0.0 { m.INFLPRES } else { op.p };
+        let tests: Vec<Test> = vec![
+            (
+                format!("slip angle below ALPMIN = {}", m.ALPMIN),
+                Box::new(|op| op.alpha < m.ALPMIN),
+            ),
+            (
+                format!("slip angle above ALPMAX = {}", m.ALPMAX),
+                Box::new(|op| op.alpha > m.ALPMAX),
+            ),
+            (
+                format!("inclination below CAMMIN = {}", m.CAMMIN),
+                Box::new(|op| op.gamma < m.CAMMIN),
+            ),
+            (
+                format!("inclination above CAMMAX = {}", m.CAMMAX),
+                Box::new(|op| op.gamma > m.CAMMAX),
+            ),
+            (
+                format!("slip ratio below KPUMIN = {}", m.KPUMIN),
+                Box::new(|op| op.kappa < m.KPUMIN),
+            ),
+            (
+                format!("slip ratio above KPUMAX = {}", m.KPUMAX),
+                Box::new(|op| op.kappa > m.KPUMAX),
+            ),
+            (format!("load above FZMAX = {} N", m.FZMAX), Box::new(|op| op.fz > m.FZMAX)),
+            ("load below zero (no contact: zero forces)".to_string(), Box::new(|op| op.fz < 0.0)),
+            (
+                format!("load below FZMIN = {} N (low-load reduction)", m.FZMIN),
+                Box::new(|op| op.fz >= 0.0 && op.fz < m.FZMIN),
+            ),
+            (
+                format!("pressure below PRESMIN = {} Pa", m.PRESMIN),
+                Box::new(move |op| p_of(op) < m.PRESMIN),
+            ),
+            (
+                format!("pressure above PRESMAX = {} Pa", m.PRESMAX),
+                Box::new(move |op| p_of(op) > m.PRESMAX),
+            ),
+            (
+                format!("speed below VXLOW = {} m/s (low-speed model)", m.VXLOW),
+                Box::new(|op| op.vx.abs() < m.VXLOW),
+            ),
+        ];
+        tests
+            .into_iter()
+            .filter_map(|(what, hit)| {
+                let n = points.iter().filter(|op| hit(op)).count();
+                (n > 0).then_some((what, n))
+            })
+            .collect()
+    }
+
     /// Evaluate many points in parallel into `out` (same length as `inputs`), in blocks of
     /// eight with the CPU's AVX2 (sixteen with AVX-512 when built with the `avx512` feature;
     /// one at a time without either), within a few ulp of [`Self::evaluate`].

@@ -72,6 +72,7 @@ pub fn summary(path: &std::path::Path, run: &Run) -> Value {
             o
         }).collect::<Vec<_>>(),
         "holds": seg.holds,
+        "skipped_samples": seg.skipped,
         "info": run.meta.info.iter().map(|(k, v)| (k.clone(), json!(v))).collect::<serde_json::Map<String, Value>>(),
     })
 }
@@ -101,6 +102,13 @@ pub fn summary_text(s: &Value) -> String {
             "  rows with NaN: {} (first: {})",
             s["nan_rows"]["count"],
             s["nan_rows"]["first"]
+        );
+    }
+    if s["skipped_samples"].as_u64().unwrap_or(0) > 0 {
+        outln!(
+            out,
+            "  {} samples skipped by the segmentation (a non-finite Fz, P, IA, V, SA or SR; the sweeps around them are kept)",
+            s["skipped_samples"]
         );
     }
     let mut list = |k: &str, scale: f64, unit: &str| {
