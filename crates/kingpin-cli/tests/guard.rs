@@ -100,6 +100,21 @@ const CASES: &[Case] = &[
     Case { name: "analyze refuses a tir without PCY1", files: &[("t.tir", Src::Without(TIR61, &["PCY1 "]))], args: &["analyze", "t.tir"], code: 2, stderr: "lacks PCY1" },
     Case { name: "eval warns of a key given twice", files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0")), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"], code: 0, stderr: "warning: t.tir: line" },
     Case { name: "analyze warns of a key given twice", files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0"))], args: &["analyze", "t.tir"], code: 0, stderr: "is given again" },
+    // ---- units that cannot be right
+    Case {
+        name: "eval refuses a tir whose LENGTH makes R0 0.3 mm",
+        files: &[("t.tir", Src::Replace(TIR61, "LENGTH                    \t = 'meter'", "LENGTH = 'millimeter'")), ("in.csv", Src::Copy(SWEEP))],
+        args: &["eval", "t.tir", "-i", "in.csv"],
+        code: 2,
+        stderr: "is LENGTH in [UNITS] right?",
+    },
+    Case {
+        name: "analyze refuses NOMPRES 2.6e11 Pa",
+        files: &[("t.tir", Src::Plus(TIR61, "NOMPRES", "NOMPRES = 2.6e11"))],
+        args: &["analyze", "t.tir"],
+        code: 2,
+        stderr: "NOMPRES = 2.6e11 Pa is outside what a tyre has",
+    },
     // ---- inputs the model's limits move: counted and named, as MFeval warns
     Case {
         name: "eval counts the rows beyond ALPMAX and KPUMAX",
@@ -114,6 +129,34 @@ const CASES: &[Case] = &[
         args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"],
         code: 0,
         stderr: "1 with load below zero (no contact: zero forces), 1 with speed below VXLOW = 1 m/s (low-speed model)",
+    },
+    Case {
+        name: "study with a negative load",
+        files: &[("t.tir", Src::Copy(TIR61)), ("v.toml", PASSENGER), ("s.toml", Src::Text("name = \"x\"\nvehicle = \"v.toml\"\n[[tyre]]\nname = \"A\"\ntir = \"t.tir\"\n[[tyre]]\nname = \"B\"\ntir = \"t.tir\"\n[selection]\nload_n = -1100.0\n"))],
+        args: &["study", "s.toml", "--report", "rep"],
+        code: 2,
+        stderr: "[selection] load_n = -1100 must be positive",
+    },
+    Case {
+        name: "study with an empty speed list",
+        files: &[("t.tir", Src::Copy(TIR61)), ("v.toml", PASSENGER), ("s.toml", Src::Text("name = \"x\"\nvehicle = \"v.toml\"\n[[tyre]]\nname = \"A\"\ntir = \"t.tir\"\n[[tyre]]\nname = \"B\"\ntir = \"t.tir\"\n[eps]\nspeeds_kph = []\n"))],
+        args: &["study", "s.toml", "--report", "rep"],
+        code: 2,
+        stderr: "[eps] speeds_kph is empty",
+    },
+    Case {
+        name: "study with a zero speed",
+        files: &[("t.tir", Src::Copy(TIR61)), ("v.toml", PASSENGER), ("s.toml", Src::Text("name = \"x\"\nvehicle = \"v.toml\"\n[[tyre]]\nname = \"A\"\ntir = \"t.tir\"\n[[tyre]]\nname = \"B\"\ntir = \"t.tir\"\n[eps]\nspeeds_kph = [0.0, 50.0]\n"))],
+        args: &["study", "s.toml", "--report", "rep"],
+        code: 2,
+        stderr: "[eps] speeds_kph: 0 is not a speed above 0.5 km/h",
+    },
+    Case {
+        name: "study with a hollow column thicker than itself",
+        files: &[("t.tir", Src::Copy(TIR61)), ("v.toml", PASSENGER), ("s.toml", Src::Text("name = \"x\"\nvehicle = \"v.toml\"\n[[tyre]]\nname = \"A\"\ntir = \"t.tir\"\n[[tyre]]\nname = \"B\"\ntir = \"t.tir\"\n[column]\nouter_diameter_mm = 19.0\ninner_diameter_mm = 25.0\n"))],
+        args: &["study", "s.toml", "--report", "rep"],
+        code: 2,
+        stderr: "[column] inner_diameter_mm = 25 must be at least 0 and below outer_diameter_mm = 19",
     },
     // ---- study: its own files never overwrite its inputs; tyre names unique
     Case { name: "study with two tyres of the same name", files: &[("t.tir", Src::Copy(TIR61)), ("v.toml", Src::Text(VEHICLE)), ("s.toml", Src::Text("name = \"x\"\nvehicle = \"v.toml\"\n[[tyre]]\nname = \"A\"\ntir = \"t.tir\"\n[[tyre]]\nname = \"A\"\ntir = \"t.tir\"\n"))], args: &["study", "s.toml", "--report", "rep"], code: 2, stderr: "tyres \"A\" and \"A\" would write the same files" },

@@ -119,6 +119,30 @@ fn dimensions(mf: &MagicFormula, add: &mut dyn FnMut(Severity, String)) {
             add(Severity::Error, format!("{key} = {v} must be positive"));
         }
     }
+    // values no tyre has: most often a wrong unit in [UNITS] (LENGTH = 'millimeter' with a
+    // radius written in metres) or a value in other units than the file says
+    for (key, v, lo, hi, unit, severity, cause) in [
+        (
+            "UNLOADED_RADIUS",
+            m.UNLOADED_RADIUS,
+            0.05,
+            3.0,
+            "m",
+            Severity::Error,
+            "LENGTH in [UNITS]",
+        ),
+        ("FNOMIN", m.FNOMIN, 10.0, 5e5, "N", Severity::Error, "FORCE in [UNITS]"),
+        ("NOMPRES", m.NOMPRES, 1e4, 2e6, "Pa", Severity::Error, "PRESSURE in [UNITS]"),
+        ("WIDTH", m.WIDTH, 0.02, 2.0, "m", Severity::Warning, "LENGTH in [UNITS]"),
+        ("LONGVL", m.LONGVL, 0.1, 200.0, "m/s", Severity::Warning, "VELOCITY in [UNITS]"),
+    ] {
+        if v > 0.0 && !(lo..=hi).contains(&v) {
+            add(
+                severity,
+                format!("{key} = {v:e} {unit} is outside what a tyre has ({lo:e} to {hi:e} {unit}): is {cause} right?"),
+            );
+        }
+    }
     if m.RIM_RADIUS >= m.UNLOADED_RADIUS {
         add(
             Severity::Error,

@@ -142,6 +142,53 @@ fn eps_steer() -> f64 {
     90.0
 }
 
+impl StudyFile {
+    /// The values that cannot be right (a load, a diameter, a speed that is not positive, an
+    /// empty list), named with their section.
+    pub fn check(&self) -> std::result::Result<(), String> {
+        let positive = |what: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(format!("{what} = {v} must be positive"))
+            }
+        };
+        if let Some(l) = self.selection.load_n {
+            positive("[selection] load_n", l)?;
+        }
+        if let Some((k, w)) = self.selection.weights.iter().find(|(_, w)| !w.is_finite()) {
+            return Err(format!("[selection] weights: {k} = {w} is not a number"));
+        }
+        if let Some(c) = &self.column {
+            positive("[column] outer_diameter_mm", c.outer_diameter_mm)?;
+            positive("[column] yield_mpa", c.yield_mpa)?;
+            if !(c.inner_diameter_mm >= 0.0 && c.inner_diameter_mm < c.outer_diameter_mm) {
+                return Err(format!(
+                    "[column] inner_diameter_mm = {} must be at least 0 and below outer_diameter_mm = {}",
+                    c.inner_diameter_mm, c.outer_diameter_mm
+                ));
+            }
+        }
+        if let Some(e) = &self.eps {
+            if e.speeds_kph.is_empty() {
+                return Err("[eps] speeds_kph is empty: give one or more speeds".into());
+            }
+            for v in &e.speeds_kph {
+                if !(v.is_finite() && *v > 0.5) {
+                    return Err(format!("[eps] speeds_kph: {v} is not a speed above 0.5 km/h"));
+                }
+            }
+            positive("[eps] steer_max_deg", e.steer_max_deg)?;
+        }
+        for t in &self.tyre {
+            if t.name.trim().is_empty() {
+                return Err("a [[tyre]] has an empty name".into());
+            }
+        }
+        Ok(())
+    }
+}
+
 /// What the study tells its caller as it goes.
 pub enum StudyEvent<'a> {
     /// Step `n` of 9 starts.
@@ -224,6 +271,7 @@ impl Study {
         if s.tyre.len() < 2 {
             bail!("{}: a study compares two or more [[tyre]]s", path.display());
         }
+        s.check().map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
         Ok(s)
     }
 
