@@ -10,6 +10,7 @@ pub fn inspect(a: InspectArgs) -> Result<i32> {
     let mut all = Vec::new();
     for f in &a.files {
         let run = read(f, &a.input)?;
+        crate::warn_all(&kingpin::data::warnings(f, &run));
         let s = summary(f, &run);
         if !a.json {
             say!("{}", summary_text(&s));
@@ -27,6 +28,7 @@ pub fn convert(a: ConvertArgs) -> Result<i32> {
     let map = a.input.map.as_deref();
     crate::guard_paths(&[&a.output], &[&[a.input_file.as_path()], map.as_slice()].concat())?;
     let mut run = read(&a.input_file, &a.input)?;
+    crate::warn_all(&kingpin::data::warnings(&a.input_file, &run));
     let (n, first) = run.nan_rows();
     if n > 0 {
         if a.drop_nan {

@@ -115,6 +115,28 @@ const CASES: &[Case] = &[
         code: 2,
         stderr: "NOMPRES = 2.6e11 Pa is outside what a tyre has",
     },
+    Case {
+        name: "inspect warns of SA in rad reaching 12",
+        files: &[("r.dat", Src::Replace(RUN, "sec\tkph\trpm\tdeg\tdeg", "sec\tkph\trpm\trad\tdeg"))],
+        args: &["inspect", "r.dat"],
+        code: 0,
+        stderr: "channel SA (SlipAngle): values reach",
+    },
+    Case {
+        name: "inspect warns of FZ in kN by the header but N by the values",
+        files: &[("r.dat", Src::Replace(RUN, "N\tN\tN\tN-m", "N\tN\tkN\tN-m"))],
+        args: &["inspect", "r.dat"],
+        code: 0,
+        stderr: "its unit is 'kN': newtons read as kN?",
+    },
+    Case {
+        name: "fit warns of FZ in kN by the header but N by the values",
+        files: &[("r.dat", Src::Replace(RUN, "N\tN\tN\tN-m", "N\tN\tkN\tN-m"))],
+        args: &["fit", "r.dat", "-o", "out.tir", "--stages", "fy0"],
+        // and the tyre it makes has FNOMIN 1e6 N, which tir check calls unusable: exit 1
+        code: 1,
+        stderr: "newtons read as kN?",
+    },
     // ---- inputs the model's limits move: counted and named, as MFeval warns
     Case {
         name: "eval counts the rows beyond ALPMAX and KPUMAX",

@@ -7,6 +7,7 @@
 //! * `run`: the one in-memory form, [`Run`] (named columns tagged with a [`Signal`], metadata).
 //! * [`ttc`], [`mat`] (and `mat73`, MAT v7.3 through HDF5), [`tydex`], [`csvfile`]: the
 //!   formats; [`io`] reads and writes by extension.
+//! * [`plausible`]: channels whose values cannot be in the unit they are said to be in.
 //! * [`segment`]: a run cut into sweeps with their condition levels, warm-ups and repeats.
 //! * [`filter`]: decimation, revolution averages, zero-phase Butterworth, mirroring.
 //! * [`synth`]: TTC-like virtual runs from any tyre model, with seeded noise.
@@ -21,6 +22,7 @@ pub mod filter;
 pub mod io;
 pub mod mat;
 mod mat73;
+pub mod plausible;
 mod run;
 pub mod segment;
 pub mod synth;

@@ -42,6 +42,15 @@ pub fn read(path: &Path, input: &DataOptions) -> Result<Run> {
     Ok(io::read(path, input.convention, Some(&csv))?)
 }
 
+/// The warnings about a run's values (channels whose values cannot be in the unit they are said
+/// to be in), each naming the file.
+pub fn warnings(path: &Path, run: &Run) -> Vec<String> {
+    kingpin_data::plausible::check(run)
+        .into_iter()
+        .map(|w| format!("{}: {w}", path.display()))
+        .collect()
+}
+
 /// The inspect summary of one run (the JSON schema of the README).
 pub fn summary(path: &std::path::Path, run: &Run) -> Value {
     let seg = segment(run, &SegmentOptions::default());
@@ -73,6 +82,7 @@ pub fn summary(path: &std::path::Path, run: &Run) -> Value {
         }).collect::<Vec<_>>(),
         "holds": seg.holds,
         "skipped_samples": seg.skipped,
+        "warnings": warnings(path, run),
         "info": run.meta.info.iter().map(|(k, v)| (k.clone(), json!(v))).collect::<serde_json::Map<String, Value>>(),
     })
 }

@@ -253,6 +253,9 @@ pub fn read_runs(files: &[PathBuf], data: &DataOptions, include_warmup: bool, on
         if include_warmup {
             seg.include_warmups();
         }
+        for w in crate::data::warnings(f, &run) {
+            on(Progress::Warning(w));
+        }
         let r = DataRun {
             path: f.clone(),
             run,

@@ -125,6 +125,7 @@ pub fn load(path: &Path, data: &FromData, allow_defaults: bool) -> Result<Loaded
         });
     }
     let run = crate::data::read(path, &crate::data::DataOptions::default())?;
+    let warnings = crate::data::warnings(path, &run);
     let seg = kingpin_data::segment::segment(&run, &kingpin_data::segment::SegmentOptions::default());
     let (choice, order) = match data.curve {
         Curve::Magic => (kingpin_fit::sweep::CurveChoice::Magic, None),
@@ -154,7 +155,7 @@ pub fn load(path: &Path, data: &FromData, allow_defaults: bool) -> Result<Loaded
         model: Box::new(t),
         path: path.to_path_buf(),
         measured_loads: Some(loads),
-        warnings: Vec::new(),
+        warnings,
     })
 }
 
