@@ -14,8 +14,8 @@ enum Src {
     Without(&'static str, &'static [&'static str]),
     /// A repository file with a line added after the line that starts with `after`.
     Plus(&'static str, &'static str, &'static str),
-    /// A repository file with one text replaced.
-    Replace(&'static str, &'static str, &'static str),
+    /// A repository file with texts replaced.
+    Replace(&'static str, &'static [(&'static str, &'static str)]),
     /// Literal text.
     Text(&'static str),
 }
@@ -59,11 +59,8 @@ file = "t.tir"
 "#;
 
 /// The passenger car with its tyre file `t.tir` beside it.
-const PASSENGER: Src = Src::Replace(
-    "examples/vehicles/passenger.toml",
-    "../../tests/fixtures/tir/chrono__mf_185_80R14.tir",
-    "t.tir",
-);
+const TYRE_PATH: &str = "../../tests/fixtures/tir/chrono__mf_185_80R14.tir";
+const PASSENGER: Src = Src::Replace("examples/vehicles/passenger.toml", &[(TYRE_PATH, "t.tir")]);
 
 const CASES: &[Case] = &[
     // ---- never lose data: an output that is an input, refused before any work
@@ -92,7 +89,7 @@ const CASES: &[Case] = &[
     Case { name: "eps refuses an unusable vehicle tyre", files: &[("t.tir", Src::Copy(UNSTABLE)), ("v.toml", PASSENGER)], args: &["eps", "v.toml"], code: 2, stderr: "t.tir is unusable" },
     Case { name: "steer refuses a vehicle tyre without PDY1", files: &[("t.tir", Src::Without(TIR61, &["PDY1 "])), ("v.toml", PASSENGER)], args: &["steer", "v.toml"], code: 2, stderr: "lacks PDY1" },
     Case { name: "steer --allow-defaults takes it", files: &[("t.tir", Src::Without(TIR61, &["PDY1 "])), ("v.toml", PASSENGER)], args: &["steer", "v.toml", "--allow-defaults"], code: 0, stderr: "" },
-    Case { name: "doe refuses an unusable tyre", files: &[("t.tir", Src::Copy(UNSTABLE)), ("d.toml", Src::Replace("examples/doe/fsae_camber_pressure.toml", "../../tests/fixtures/ttc/truth_fsae_10in.tir", "t.tir"))], args: &["doe", "d.toml"], code: 2, stderr: "t.tir is unusable" },
+    Case { name: "doe refuses an unusable tyre", files: &[("t.tir", Src::Copy(UNSTABLE)), ("d.toml", Src::Replace("examples/doe/fsae_camber_pressure.toml", &[("../../tests/fixtures/ttc/truth_fsae_10in.tir", "t.tir")]))], args: &["doe", "d.toml"], code: 2, stderr: "t.tir is unusable" },
     Case { name: "steer refuses an unusable vehicle tyre", files: &[("t.tir", Src::Copy(UNSTABLE)), ("v.toml", PASSENGER)], args: &["steer", "v.toml"], code: 2, stderr: "t.tir is unusable" },
     Case { name: "eval refuses a tir without PDY1", files: &[("t.tir", Src::Without(TIR61, &["PDY1 "])), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv"], code: 2, stderr: "lacks PDY1" },
     Case { name: "eval refuses a tir without FNOMIN and PKX1", files: &[("t.tir", Src::Without(TIR61, &["FNOMIN", "PKX1 "])), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv"], code: 2, stderr: "lacks FNOMIN, PKX1" },
@@ -103,7 +100,7 @@ const CASES: &[Case] = &[
     // ---- units that cannot be right
     Case {
         name: "eval refuses a tir whose LENGTH makes R0 0.3 mm",
-        files: &[("t.tir", Src::Replace(TIR61, "LENGTH                    \t = 'meter'", "LENGTH = 'millimeter'")), ("in.csv", Src::Copy(SWEEP))],
+        files: &[("t.tir", Src::Replace(TIR61, &[("LENGTH                    \t = 'meter'", "LENGTH = 'millimeter'")])), ("in.csv", Src::Copy(SWEEP))],
         args: &["eval", "t.tir", "-i", "in.csv"],
         code: 2,
         stderr: "is LENGTH in [UNITS] right?",
@@ -117,25 +114,39 @@ const CASES: &[Case] = &[
     },
     Case {
         name: "inspect warns of SA in rad reaching 12",
-        files: &[("r.dat", Src::Replace(RUN, "sec\tkph\trpm\tdeg\tdeg", "sec\tkph\trpm\trad\tdeg"))],
+        files: &[("r.dat", Src::Replace(RUN, &[("sec\tkph\trpm\tdeg\tdeg", "sec\tkph\trpm\trad\tdeg")]))],
         args: &["inspect", "r.dat"],
         code: 0,
         stderr: "channel SA (SlipAngle): values reach",
     },
     Case {
         name: "inspect warns of FZ in kN by the header but N by the values",
-        files: &[("r.dat", Src::Replace(RUN, "N\tN\tN\tN-m", "N\tN\tkN\tN-m"))],
+        files: &[("r.dat", Src::Replace(RUN, &[("N\tN\tN\tN-m", "N\tN\tkN\tN-m")]))],
         args: &["inspect", "r.dat"],
         code: 0,
         stderr: "its unit is 'kN': newtons read as kN?",
     },
     Case {
         name: "fit warns of FZ in kN by the header but N by the values",
-        files: &[("r.dat", Src::Replace(RUN, "N\tN\tN\tN-m", "N\tN\tkN\tN-m"))],
+        files: &[("r.dat", Src::Replace(RUN, &[("N\tN\tN\tN-m", "N\tN\tkN\tN-m")]))],
         args: &["fit", "r.dat", "-o", "out.tir", "--stages", "fy0"],
         // and the tyre it makes has FNOMIN 1e6 N, which tir check calls unusable: exit 1
         code: 1,
         stderr: "newtons read as kN?",
+    },
+    Case {
+        name: "steer refuses hardpoints in mm under hardpoint_unit m",
+        files: &[("t.tir", Src::Copy(TIR61)), ("v.toml", Src::Replace("examples/vehicles/passenger.toml", &[("hardpoint_unit = \"mm\"", "hardpoint_unit = \"m\""), (TYRE_PATH, "t.tir")]))],
+        args: &["steer", "v.toml", "--allow-defaults"],
+        code: 2,
+        stderr: "hardpoints span",
+    },
+    Case {
+        name: "steer warns of a track that disagrees with the hardpoints",
+        files: &[("t.tir", Src::Copy("tests/fixtures/tir/chrono__mf_185_80R14.tir")), ("v.toml", Src::Replace("examples/vehicles/passenger.toml", &[("track_front_m = 1.30", "track_front_m = 1.60"), (TYRE_PATH, "t.tir")]))],
+        args: &["steer", "v.toml"],
+        code: 0,
+        stderr: "dimensions.track_front_m = 1.6 m, but the wheel centre's hardpoint gives a track of 1.300 m",
     },
     // ---- inputs the model's limits move: counted and named, as MFeval warns
     Case {
@@ -215,9 +226,11 @@ fn make(dir: &Path, files: &[(&str, Src)]) -> Vec<(PathBuf, Vec<u8>)> {
                 }
                 out.into_bytes()
             }
-            Src::Replace(f, from, to) => std::fs::read_to_string(root().join(f))
-                .expect("fixture")
-                .replace(from, to)
+            Src::Replace(f, pairs) => pairs
+                .iter()
+                .fold(std::fs::read_to_string(root().join(f)).expect("fixture"), |t, (from, to)| {
+                    t.replace(from, to)
+                })
                 .into_bytes(),
             Src::Text(t) => t.as_bytes().to_vec(),
         };

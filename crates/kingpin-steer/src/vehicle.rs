@@ -34,6 +34,9 @@ pub struct Vehicle {
     pub inclination: f64,
     /// The analysis ranges.
     pub analysis: AnalysisSpec,
+    /// What the file holds that looks wrong but can be used (a track that disagrees with the
+    /// hardpoints, ...), each naming the file.
+    pub warnings: Vec<String>,
 }
 
 impl Vehicle {
@@ -146,6 +149,55 @@ impl Vehicle {
             loaded_radius: c.loaded_radius_m,
             rack_axis: c.rack_axis.unwrap_or([0.0, 1.0, 0.0]),
         };
+        // hardpoints no corner has: most often the wrong hardpoint_unit
+        let pts = [
+            corner.lower_front,
+            corner.lower_rear,
+            corner.lower_ball,
+            corner.upper_front,
+            corner.upper_rear,
+            corner.upper_ball,
+            corner.tie_inner,
+            corner.tie_outer,
+            corner.wheel_centre,
+            corner.spindle,
+        ];
+        let span = pts
+            .iter()
+            .flat_map(|a| {
+                pts.iter()
+                    .map(move |b| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt())
+            })
+            .fold(0.0f64, f64::max);
+        if span > 2.0 {
+            return Err(bad(
+                "hardpoint_unit",
+                span,
+                &format!(
+                    "the front corner's hardpoints span {span:.1} m, more than any corner: hardpoint_unit = \"{}\" but are they in mm?",
+                    f.hardpoint_unit
+                ),
+            ));
+        }
+        if span < 0.05 {
+            return Err(bad(
+                "hardpoint_unit",
+                span,
+                &format!(
+                    "the front corner's hardpoints span {:.1} mm, less than any corner: hardpoint_unit = \"{}\" but are they in m?",
+                    span * 1e3,
+                    f.hardpoint_unit
+                ),
+            ));
+        }
+        let mut warnings = Vec::new();
+        let track_from_points = 2.0 * corner.wheel_centre[1].abs();
+        if (track_from_points - f.dimensions.track_front_m).abs() > 0.1 * f.dimensions.track_front_m {
+            warnings.push(format!(
+                "{file}: dimensions.track_front_m = {} m, but the wheel centre's hardpoint gives a track of {track_from_points:.3} m; the load transfer uses {} m",
+                f.dimensions.track_front_m, f.dimensions.track_front_m
+            ));
+        }
         let left = if corner.wheel_centre[1] > 0.0 { corner } else { corner.mirrored() };
         // the linkage must assemble at the static position
         Solver::new(left)
@@ -182,6 +234,7 @@ impl Vehicle {
             linear_tyre: f.tyre.linear,
             inclination: f.tyre.inclination_deg.to_radians(),
             analysis: f.analysis,
+            warnings,
         })
     }
 }

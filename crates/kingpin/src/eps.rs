@@ -157,7 +157,8 @@ impl EpsRun {
         let mut v = crate::steer::read_vehicle(path)?;
         a.apply_column(&mut v)?;
         let base = path.parent().unwrap_or(Path::new("."));
-        let (mf, tir, warnings) = crate::steer::vehicle_tyre(&v, base, a.allow_defaults)?;
+        let (mf, tir, tyre_warnings) = crate::steer::vehicle_tyre(&v, base, a.allow_defaults)?;
+        let warnings = [v.warnings.clone(), tyre_warnings].concat();
         let tyre = a.linear_tyre(mf.as_ref())?;
         let forces: &dyn TireModel = match a.model {
             ForceModel::Linear => &tyre,

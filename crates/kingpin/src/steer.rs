@@ -119,7 +119,8 @@ impl Steering {
         let mut v = read_vehicle(path)?;
         a.apply(&mut v)?;
         let base = path.parent().unwrap_or(Path::new("."));
-        let (tyre, tyre_path, warnings) = vehicle_tyre(&v, base, a.allow_defaults)?;
+        let (tyre, tyre_path, tyre_warnings) = vehicle_tyre(&v, base, a.allow_defaults)?;
+        let warnings = [v.warnings.clone(), tyre_warnings].concat();
         let r = analyse(&v, tyre.as_ref()).with_context(|| format!("{}: analysis", path.display()))?;
         let loads = if a.loads {
             Some(steering_loads(a, &v, tyre.as_ref(), &r).with_context(|| format!("{}: steering loads", path.display()))?)
