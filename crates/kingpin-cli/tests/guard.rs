@@ -97,6 +97,35 @@ const CASES: &[Case] = &[
     Case { name: "analyze refuses a tir without PCY1", files: &[("t.tir", Src::Without(TIR61, &["PCY1 "]))], args: &["analyze", "t.tir"], code: 2, stderr: "lacks PCY1" },
     Case { name: "eval warns of a key given twice", files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0")), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"], code: 0, stderr: "warning: t.tir: line" },
     Case { name: "analyze warns of a key given twice", files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0"))], args: &["analyze", "t.tir"], code: 0, stderr: "is given again" },
+    // ---- property files written by other tools
+    Case {
+        name: "a blank value is absent, with a warning naming the line",
+        files: &[("t.tir", Src::Replace(TIR61, &[("ROAD_INCREMENT            \t = 0.01", "ROAD_INCREMENT = ")])), ("in.csv", Src::Copy(SWEEP))],
+        args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"],
+        code: 0,
+        stderr: "ROAD_INCREMENT has no value; treated as absent",
+    },
+    Case {
+        name: "a blank core coefficient is refused without --allow-defaults",
+        files: &[("t.tir", Src::Replace(TIR61, &[("PDY1                      \t = 1.0184", "PDY1 =")])), ("in.csv", Src::Copy(SWEEP))],
+        args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"],
+        code: 2,
+        stderr: "lacks PDY1",
+    },
+    Case {
+        name: "text in a key the steady state does not use is a warning",
+        files: &[("t.tir", Src::Replace(TIR61, &[("MASS                      \t = 10 ", "MASS = kg ")])), ("in.csv", Src::Copy(SWEEP))],
+        args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"],
+        code: 0,
+        stderr: "MASS = kg is not a number; the steady-state model does not use MASS",
+    },
+    Case {
+        name: "text in a coefficient is an error naming the line",
+        files: &[("t.tir", Src::Replace(TIR61, &[("PKY1                      \t = ", "PKY1 = high ! ")])), ("in.csv", Src::Copy(SWEEP))],
+        args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"],
+        code: 2,
+        stderr: "key PKY1 has value",
+    },
     // ---- units that cannot be right
     Case {
         name: "eval refuses a tir whose LENGTH makes R0 0.3 mm",

@@ -165,16 +165,6 @@ pub enum TirError {
     /// The file could not be read.
     #[error(transparent)]
     Read(#[from] tir::ReadError),
-    /// `KEY =` with nothing where a number belongs.
-    #[error("{file}:{line}: key {key} has no value (a number is expected)")]
-    BlankValue {
-        /// File.
-        file: String,
-        /// Line.
-        line: usize,
-        /// Key.
-        key: String,
-    },
     /// A value that is not a number where a number belongs.
     #[error("{file}:{line}: key {key} has value '{value}', which is not a number")]
     NotNumeric {
@@ -248,6 +238,29 @@ pub struct MagicFormula {
 }
 
 const META_BLOCKS: &[&str] = &["MDI_HEADER", "UNITS"];
+
+/// Whether the steady-state evaluation reads the key: not the mass and inertia, the transient
+/// and ADAMS switches of [MODEL], the structural frequencies and dampings, nor the enveloping
+/// ellipsoids.
+fn steady_state_uses(info: &params::ParamInfo) -> bool {
+    let k = info.key;
+    !(info.block == "INERTIA"
+        || matches!(
+            k,
+            "ROAD_INCREMENT"
+                | "ROAD_DIRECTION"
+                | "USER_SUB_ID"
+                | "N_TIRE_STATES"
+                | "USE_MODE"
+                | "HMAX_LOCAL"
+                | "TIME_SWITCH_INTEG"
+                | "SWITCH_INTEG"
+        )
+        || k.starts_with("FREQ_")
+        || k.starts_with("DAMP_")
+        || k.starts_with("ELLIPS_")
+        || k.starts_with("ENV_C"))
+}
 
 impl MagicFormula {
     /// Read a property file.
@@ -329,12 +342,24 @@ impl MagicFormula {
                                 holds_param = true;
                                 let v = match &e.value {
                                     Value::Number(v) => *v,
+                                    // other tools leave what they did not fit blank: absent
                                     Value::Blank => {
-                                        return Err(TirError::BlankValue {
-                                            file,
-                                            line: e.line,
-                                            key: e.key.clone(),
-                                        })
+                                        warnings.push(format!(
+                                            "line {}: {} has no value; treated as absent (the default {} is used)",
+                                            e.line, e.key, info.default
+                                        ));
+                                        continue;
+                                    }
+                                    // text where the steady-state model does not look: noted
+                                    _ if !steady_state_uses(info) => {
+                                        warnings.push(format!(
+                                            "line {}: {} = {} is not a number; the steady-state model does not use {}, so it is ignored",
+                                            e.line,
+                                            e.key,
+                                            e.raw.trim(),
+                                            e.key
+                                        ));
+                                        continue;
                                     }
                                     _ => {
                                         return Err(TirError::NotNumeric {

@@ -118,9 +118,24 @@ fn units_are_converted_to_si() {
 
 #[test]
 fn bad_values_name_file_line_and_key() {
-    let e = MagicFormula::from_tir_str("[MODEL]\nFITTYP = 61\n[VERTICAL]\nFNOMIN =\n").expect_err("blank");
-    assert!(matches!(&e, TirError::BlankValue { line: 4, key, .. } if key == "FNOMIN"), "{e}");
-    assert_eq!(e.to_string(), "<input>:4: key FNOMIN has no value (a number is expected)");
+    // a blank value (as other tools write what they did not fit) is absent, with a warning that
+    // names the line; the commands that evaluate a tyre then refuse a core key defaulted
+    let mf = MagicFormula::from_tir_str("[MODEL]\nFITTYP = 61\n[VERTICAL]\nFNOMIN =\n").expect("blank is absent");
+    assert!(mf.defaulted.contains(&"FNOMIN"));
+    assert!(
+        mf.warnings
+            .iter()
+            .any(|w| w == "line 4: FNOMIN has no value; treated as absent (the default 4000 is used)"),
+        "{:?}",
+        mf.warnings
+    );
+    // text in a key the steady-state model does not use is noted; in a coefficient it is an error
+    let mf = MagicFormula::from_tir_str("[MODEL]\nFITTYP = 61\n[INERTIA]\nMASS = kg\n").expect("unused key");
+    assert!(
+        mf.warnings.iter().any(|w| w.starts_with("line 4: MASS = kg is not a number")),
+        "{:?}",
+        mf.warnings
+    );
     let e = MagicFormula::from_tir_str("[MODEL]\nFITTYP = 61\n[VERTICAL]\nFNOMIN = 'heavy'\n").expect_err("text");
     assert!(matches!(&e, TirError::NotNumeric { line: 4, .. }), "{e}");
     let e = MagicFormula::from_tir_str("[UNITS]\nFORCE = 'stone'\n[MODEL]\nFITTYP = 61\n").expect_err("unit");
