@@ -26,7 +26,7 @@ pub(crate) fn point_bar() -> indicatif::ProgressBar {
 pub fn run(a: DoeArgs) -> Result<i32> {
     a.out.check()?;
     let bar = point_bar();
-    let e = kingpin::doe::evaluate(&a.study, None, a.checks.allow_defaults, &|done, n| {
+    let e = kingpin::doe::evaluate(&a.study, None, a.checks.checks(), &|done, n| {
         bar.set_length(n as u64);
         bar.set_position(done as u64);
     })?;

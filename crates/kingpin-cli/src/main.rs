@@ -160,6 +160,20 @@ pub(crate) struct TyreChecks {
     /// PKY1, PCX1, PDX1, PKX1) with the Magic Formula defaults instead of refusing it.
     #[arg(long)]
     pub(crate) allow_defaults: bool,
+    /// Refuse a property file the reader has warnings about (a key given twice, a blank value,
+    /// text where a number belongs in a key the steady state does not use).
+    #[arg(long)]
+    pub(crate) strict: bool,
+}
+
+impl TyreChecks {
+    /// The library's form.
+    pub(crate) fn checks(self) -> kingpin::tyre::Checks {
+        kingpin::tyre::Checks {
+            allow_defaults: self.allow_defaults,
+            strict: self.strict,
+        }
+    }
 }
 
 /// Each warning on stderr.
@@ -492,7 +506,7 @@ fn eval(a: EvalArgs) -> Result<i32> {
     let input = (a.input != "-").then(|| Path::new(&a.input));
     guard(&[&a.output], &[&[a.tir.as_path()], input.as_slice()].concat())?;
     let mf = load(&a.tir)?;
-    warn_all(&kingpin::tyre::vet(&mf, a.checks.allow_defaults)?);
+    warn_all(&kingpin::tyre::vet(&mf, a.checks.checks())?);
     let opts = match a.use_mode {
         Some(m) => {
             let mut o = MfOptions::from_use_mode(m)?;

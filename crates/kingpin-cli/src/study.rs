@@ -22,7 +22,7 @@ pub fn run(a: StudyArgs) -> Result<i32> {
     // the report always goes somewhere: a `report` folder beside the study by default
     let out_dir = a.out.report.clone().unwrap_or_else(|| base.join("report"));
     let mut fit = crate::data::FitProgress::new();
-    let study = Study::run(&a.study, &out_dir, a.checks.allow_defaults, &mut |e| match e {
+    let study = Study::run(&a.study, &out_dir, a.checks.checks(), &mut |e| match e {
         StudyEvent::Step { n, name } => eprintln!("[{n}/9] {name} ..."),
         StudyEvent::Done { secs } => eprintln!("      done in {secs:.1} s"),
         StudyEvent::Note(s) => eprintln!("{s}"),

@@ -42,7 +42,7 @@ pub struct CompareArgs {
 
 pub fn analyze(a: AnalyzeArgs) -> Result<i32> {
     a.out.check()?;
-    let r = Analysis::run(&a.files, &a.sweep, a.checks.allow_defaults)?;
+    let r = Analysis::run(&a.files, &a.sweep, a.checks.checks())?;
     warn_all(&r.warnings);
     a.out.emit(|| Ok(r.to_json()), || Ok(r.text()), || Ok(r.report()))?;
     Ok(0)
@@ -51,7 +51,7 @@ pub fn analyze(a: AnalyzeArgs) -> Result<i32> {
 pub fn compare(a: CompareArgs) -> Result<i32> {
     a.out.check()?;
     let w = weights(&a.weights)?;
-    let r = Comparison::run(&a.files, &a.sweep, w, a.load, a.checks.allow_defaults)?;
+    let r = Comparison::run(&a.files, &a.sweep, w, a.load, a.checks.checks())?;
     warn_all(&r.analysis.warnings);
     a.out.emit(|| Ok(r.to_json()), || Ok(r.text()?), || Ok(r.report()))?;
     Ok(0)

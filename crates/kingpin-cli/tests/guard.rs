@@ -126,6 +126,20 @@ const CASES: &[Case] = &[
         code: 2,
         stderr: "key PKY1 has value",
     },
+    Case {
+        name: "--strict refuses what the reader warns about",
+        files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0")), ("in.csv", Src::Copy(SWEEP))],
+        args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv", "--strict"],
+        code: 2,
+        stderr: "PDY1 is given again; the last value is used (--strict refuses what the reader warns about)",
+    },
+    Case {
+        name: "steer --strict too",
+        files: &[("t.tir", Src::Replace(TIR61, &[("ROAD_INCREMENT            \t = 0.01", "ROAD_INCREMENT = ")])), ("v.toml", PASSENGER)],
+        args: &["steer", "v.toml", "--strict"],
+        code: 2,
+        stderr: "--strict refuses",
+    },
     // ---- units that cannot be right
     Case {
         name: "eval refuses a tir whose LENGTH makes R0 0.3 mm",

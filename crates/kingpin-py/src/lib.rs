@@ -276,6 +276,14 @@ fn fit_files(py: Python<'_>, paths: Vec<PathBuf>, job: &str, template: Option<Ti
     Ok((tire, report))
 }
 
+/// The property-file checks of the evaluating commands.
+fn checks(allow_defaults: bool) -> kingpin::tyre::Checks {
+    kingpin::tyre::Checks {
+        allow_defaults,
+        strict: false,
+    }
+}
+
 /// Options from a JSON object (absent fields take their defaults), naming the command on error.
 fn options<T: serde::de::DeserializeOwned>(what: &str, json: &str) -> PyResult<T> {
     serde_json::from_str(json).map_err(|e| err(format!("{what} options: {e}")))
@@ -309,7 +317,7 @@ fn eps(py: Python<'_>, vehicle: PathBuf, options: &str) -> PyResult<String> {
 #[pyo3(signature = (study, allow_defaults=false))]
 fn doe(py: Python<'_>, study: PathBuf, allow_defaults: bool) -> PyResult<String> {
     py.allow_threads(|| -> kingpin::Result<String> {
-        let e = kingpin::doe::evaluate(&study, None, allow_defaults, &|_, _| {})?;
+        let e = kingpin::doe::evaluate(&study, None, checks(allow_defaults), &|_, _| {})?;
         Ok(e.to_json()?.to_string())
     })
     .map_err(err)
@@ -342,7 +350,7 @@ fn rig(py: Python<'_>, tyre: PathBuf, options: &str, output: Option<PathBuf>) ->
 fn study(py: Python<'_>, study: PathBuf, report: Option<PathBuf>, allow_defaults: bool) -> PyResult<String> {
     py.allow_threads(|| -> kingpin::Result<String> {
         let out_dir = report.unwrap_or_else(|| study.parent().unwrap_or(std::path::Path::new(".")).join("report"));
-        let s = kingpin::study::Study::run(&study, &out_dir, allow_defaults, &mut |_| {})?;
+        let s = kingpin::study::Study::run(&study, &out_dir, checks(allow_defaults), &mut |_| {})?;
         let page = s.report().write(&out_dir)?;
         Ok(s.to_json(&page).to_string())
     })

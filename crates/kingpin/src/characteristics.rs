@@ -103,17 +103,14 @@ pub fn spec(a: &SweepOptions, first: &dyn TireModel) -> Result<Spec> {
 
 /// The characteristics of the tyres in `files` on the same sweeps, with the sweep
 /// specification and the first tyre's nominal load.
-pub fn compute(files: &[PathBuf], a: &SweepOptions, allow_defaults: bool) -> Result<(Spec, Vec<Characteristics>, f64, Vec<String>)> {
+pub fn compute(files: &[PathBuf], a: &SweepOptions, checks: crate::tyre::Checks) -> Result<(Spec, Vec<Characteristics>, f64, Vec<String>)> {
     let from = FromData {
         curve: a.curve,
         order: a.order,
         pressure: a.pressure_kpa.map(|p| p * 1e3),
         inclination: a.inclination_deg / DEG,
     };
-    let models: Vec<crate::tyre::Loaded> = files
-        .iter()
-        .map(|f| crate::tyre::load(f, &from, allow_defaults))
-        .collect::<Result<_>>()?;
+    let models: Vec<crate::tyre::Loaded> = files.iter().map(|f| crate::tyre::load(f, &from, checks)).collect::<Result<_>>()?;
     let mut s = spec(a, models[0].model.as_ref())?;
     if a.loads.is_empty() {
         // a tyre of test data first: its measured loads
@@ -263,8 +260,8 @@ pub struct Analysis {
 
 impl Analysis {
     /// Compute (see [`compute`]).
-    pub fn run(files: &[PathBuf], sweep: &SweepOptions, allow_defaults: bool) -> Result<Analysis> {
-        let (spec, tyres, _, warnings) = compute(files, sweep, allow_defaults)?;
+    pub fn run(files: &[PathBuf], sweep: &SweepOptions, checks: crate::tyre::Checks) -> Result<Analysis> {
+        let (spec, tyres, _, warnings) = compute(files, sweep, checks)?;
         Ok(Analysis {
             files: files.to_vec(),
             spec,
@@ -321,9 +318,9 @@ impl Comparison {
         sweep: &SweepOptions,
         weights: Vec<(Criterion, f64)>,
         load: Option<f64>,
-        allow_defaults: bool,
+        checks: crate::tyre::Checks,
     ) -> Result<Comparison> {
-        let (spec, tyres, nominal, warnings) = compute(files, sweep, allow_defaults)?;
+        let (spec, tyres, nominal, warnings) = compute(files, sweep, checks)?;
         let load = match load {
             Some(l) if l.is_finite() && l > 0.0 => l,
             Some(l) => bail!("--load must be a positive load in N, got {l}"),

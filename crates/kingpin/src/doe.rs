@@ -110,7 +110,7 @@ pub(crate) struct Prepared {
     pub(crate) objective: String,
 }
 
-fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>, allow_defaults: bool) -> Result<(Prepared, Vec<String>)> {
+fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>, checks: crate::tyre::Checks) -> Result<(Prepared, Vec<String>)> {
     let text = crate::files::read_text(path)?;
     let study: Study = toml::from_str(&text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
     let base = path.parent().unwrap_or(Path::new("."));
@@ -118,7 +118,7 @@ fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>, allow_default
     let (model, warnings): (Arc<dyn TireModel>, Vec<String>) = match tyre_override {
         Some(m) => (m, Vec::new()),
         None => {
-            let (m, w) = crate::tyre::load_model(&tyre, allow_defaults)?;
+            let (m, w) = crate::tyre::load_model(&tyre, checks)?;
             (Arc::from(m), w)
         }
     };
@@ -303,10 +303,10 @@ impl Evaluated {
 pub fn evaluate(
     study: &Path,
     tyre_override: Option<Arc<dyn TireModel>>,
-    allow_defaults: bool,
+    checks: crate::tyre::Checks,
     tick: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Evaluated> {
-    let (p, warnings) = prepare(study, tyre_override, allow_defaults)?;
+    let (p, warnings) = prepare(study, tyre_override, checks)?;
     let pts = doe::points(&p.factors, &p.design).map_err(|e| Error::invalid(format!("{}: {e}", study.display())))?;
     let done = std::sync::atomic::AtomicUsize::new(0);
     let alpha_max = p.study.alpha_max_deg / DEG;

@@ -83,6 +83,10 @@ pub struct EpsOptions {
     /// PKY1, PCX1, PDX1, PKX1) with the Magic Formula defaults instead of refusing it.
     #[cfg_attr(feature = "clap", arg(long))]
     pub allow_defaults: bool,
+    /// Refuse a property file the reader has warnings about (a key given twice, a blank value,
+    /// text where a number belongs in a key the steady state does not use).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub strict: bool,
 }
 
 impl Default for EpsOptions {
@@ -108,6 +112,7 @@ impl Default for EpsOptions {
             wheel_rate_deg_s: 360.0,
             parking_friction: 0.8,
             allow_defaults: false,
+            strict: false,
         }
     }
 }
@@ -157,7 +162,7 @@ impl EpsRun {
         let mut v = crate::steer::read_vehicle(path)?;
         a.apply_column(&mut v)?;
         let base = path.parent().unwrap_or(Path::new("."));
-        let (mf, tir, tyre_warnings) = crate::steer::vehicle_tyre(&v, base, a.allow_defaults)?;
+        let (mf, tir, tyre_warnings) = crate::steer::vehicle_tyre(&v, base, a.checks())?;
         let warnings = [v.warnings.clone(), tyre_warnings].concat();
         let tyre = a.linear_tyre(mf.as_ref())?;
         let forces: &dyn TireModel = match a.model {
@@ -487,4 +492,14 @@ fn parking(
         Err(e) => json!({"error": e}),
     };
     Ok((parking, parking_json))
+}
+
+impl EpsOptions {
+    /// How strictly the vehicle's property file is taken.
+    pub fn checks(&self) -> crate::tyre::Checks {
+        crate::tyre::Checks {
+            allow_defaults: self.allow_defaults,
+            strict: self.strict,
+        }
+    }
 }

@@ -50,6 +50,10 @@ pub struct SteerOptions {
     /// PKY1, PCX1, PDX1, PKX1) with the Magic Formula defaults instead of refusing it.
     #[cfg_attr(feature = "clap", arg(long))]
     pub allow_defaults: bool,
+    /// Refuse a property file the reader has warnings about (a key given twice, a blank value,
+    /// text where a number belongs in a key the steady state does not use).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub strict: bool,
 }
 
 /// `--transfer`.
@@ -103,6 +107,7 @@ impl Default for SteerOptions {
             steer_sweep_deg: None,
             parking_friction: 0.8,
             allow_defaults: false,
+            strict: false,
         }
     }
 }
@@ -119,7 +124,7 @@ impl Steering {
         let mut v = read_vehicle(path)?;
         a.apply(&mut v)?;
         let base = path.parent().unwrap_or(Path::new("."));
-        let (tyre, tyre_path, tyre_warnings) = vehicle_tyre(&v, base, a.allow_defaults)?;
+        let (tyre, tyre_path, tyre_warnings) = vehicle_tyre(&v, base, a.checks())?;
         let warnings = [v.warnings.clone(), tyre_warnings].concat();
         let r = analyse(&v, tyre.as_ref()).with_context(|| format!("{}: analysis", path.display()))?;
         let loads = if a.loads {
@@ -200,11 +205,15 @@ impl SteerOptions {
 
 /// The vehicle's tyre (a file relative to the vehicle file, or its inline linear tyre) and a
 /// name for reports.
-pub fn vehicle_tyre(v: &Vehicle, base: &Path, allow_defaults: bool) -> Result<(Box<dyn kingpin_tire::TireModel>, PathBuf, Vec<String>)> {
+pub fn vehicle_tyre(
+    v: &Vehicle,
+    base: &Path,
+    checks: crate::tyre::Checks,
+) -> Result<(Box<dyn kingpin_tire::TireModel>, PathBuf, Vec<String>)> {
     match (&v.tyre_file, &v.linear_tyre) {
         (Some(f), _) => {
             let p = crate::tyre::relative_to(base, Path::new(f));
-            let (m, w) = crate::tyre::load_model(&p, allow_defaults)?;
+            let (m, w) = crate::tyre::load_model(&p, checks)?;
             Ok((m, p, w))
         }
         (None, Some(l)) => Ok((Box::new(*l), PathBuf::from("(linear tyre in the vehicle file)"), Vec::new())),
@@ -513,4 +522,14 @@ pub fn loads_text(l: &Loads) -> String {
         None => outln!(out, "  parking: not computed ({})", l.parking_error.as_deref().unwrap_or("")),
     }
     out
+}
+
+impl SteerOptions {
+    /// How strictly the vehicle's property file is taken.
+    pub fn checks(&self) -> crate::tyre::Checks {
+        crate::tyre::Checks {
+            allow_defaults: self.allow_defaults,
+            strict: self.strict,
+        }
+    }
 }

@@ -277,14 +277,14 @@ impl Study {
 
     /// Run steps 1 to 8 of the study in `path`; the fitted tyres and virtual runs are written
     /// into `out_dir`, where the report goes.
-    pub fn run(path: &Path, out_dir: &Path, allow_defaults: bool, on: &mut dyn FnMut(StudyEvent)) -> Result<Study> {
+    pub fn run(path: &Path, out_dir: &Path, checks: crate::tyre::Checks, on: &mut dyn FnMut(StudyEvent)) -> Result<Study> {
         let s = Study::read(path)?;
         let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
         let rel = |p: &Path| crate::tyre::relative_to(&base, p);
         guard_outputs(&s, path, out_dir, &rel)?;
         // 1-2: read and fit the tyres that come as data, load the others
         let tyres: Vec<(PathBuf, Box<dyn TireModel>)> = step(1, "read, segment and fit the tyres given as test data", path, on, |on| {
-            s.tyre.iter().map(|t| tyre_of(t, &rel, out_dir, allow_defaults, on)).collect()
+            s.tyre.iter().map(|t| tyre_of(t, &rel, out_dir, checks, on)).collect()
         })?;
         let (tyre_files, models): (Vec<PathBuf>, Vec<Box<dyn TireModel>>) = tyres.into_iter().unzip();
         on(StudyEvent::Note(format!(
@@ -312,7 +312,7 @@ impl Study {
         )));
         let doe = match &s.doe {
             Some(d) => Some(step(4, "design of experiments on the chosen tyre", path, on, |_| {
-                crate::doe::evaluate(&rel(&d.file), Some(Arc::clone(&chosen_model)), allow_defaults, &|_, _| {})
+                crate::doe::evaluate(&rel(&d.file), Some(Arc::clone(&chosen_model)), checks, &|_, _| {})
             })?),
             None => {
                 on(StudyEvent::Note("[4/9] design of experiments: no [doe] in the study".into()));
@@ -401,11 +401,11 @@ fn tyre_of(
     t: &TireEntry,
     rel: &dyn Fn(&Path) -> PathBuf,
     out_dir: &Path,
-    allow_defaults: bool,
+    checks: crate::tyre::Checks,
     on: &mut dyn FnMut(StudyEvent),
 ) -> Result<(PathBuf, Box<dyn TireModel>)> {
     let mut load = |f: &Path| -> Result<Box<dyn TireModel>> {
-        let (m, warnings) = crate::tyre::load_model(f, allow_defaults)?;
+        let (m, warnings) = crate::tyre::load_model(f, checks)?;
         for w in warnings {
             on(StudyEvent::Note(format!("warning: {w}")));
         }

@@ -72,11 +72,20 @@ pub fn load_mf(path: &Path) -> Result<kingpin_mf::MagicFormula> {
 /// load and radius, and the shape, peak and stiffness of Fy and Fx.
 pub const CORE_KEYS: [&str; 8] = ["FNOMIN", "UNLOADED_RADIUS", "PCY1", "PDY1", "PKY1", "PCX1", "PDX1", "PKX1"];
 
+/// How strictly a property file is taken by the commands that evaluate it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Checks {
+    /// Use a file that lacks some of [`CORE_KEYS`] with the Magic Formula defaults.
+    pub allow_defaults: bool,
+    /// Refuse a file the reader has warnings about (a key given twice, a blank value, ...).
+    pub strict: bool,
+}
+
 /// What a property file must pass before it is evaluated: `tir check` does not call it
-/// unusable (the failed checks are named), and none of [`CORE_KEYS`] is defaulted unless
-/// `allow_defaults`. Returns the reader's warnings (a key given twice, a line it could not
-/// read, ...), each naming the file.
-pub fn vet(mf: &kingpin_mf::MagicFormula, allow_defaults: bool) -> Result<Vec<String>> {
+/// unusable (the failed checks are named), none of [`CORE_KEYS`] is defaulted unless
+/// `checks.allow_defaults`, and with `checks.strict` the reader has no warnings. Returns the
+/// reader's warnings (a key given twice, a line it could not read, ...), each naming the file.
+pub fn vet(mf: &kingpin_mf::MagicFormula, checks: Checks) -> Result<Vec<String>> {
     use kingpin_mf::check::Severity;
     let file = mf
         .source
@@ -88,7 +97,7 @@ pub fn vet(mf: &kingpin_mf::MagicFormula, allow_defaults: bool) -> Result<Vec<St
         bail!("{file} is unusable (`kingpin tir check` fails): {}", why.join("; "));
     }
     let missing: Vec<&str> = CORE_KEYS.iter().copied().filter(|k| mf.defaulted.contains(k)).collect();
-    if !missing.is_empty() && !allow_defaults {
+    if !missing.is_empty() && !checks.allow_defaults {
         bail!(
             "{file} lacks {} ({} of {} keys defaulted): the Magic Formula defaults would stand in for this tyre; pass --allow-defaults to use them anyway",
             missing.join(", "),
@@ -96,27 +105,30 @@ pub fn vet(mf: &kingpin_mf::MagicFormula, allow_defaults: bool) -> Result<Vec<St
             mf.defaulted.len() + mf.present.len()
         );
     }
+    if checks.strict && !mf.warnings.is_empty() {
+        bail!("{file}: {} (--strict refuses what the reader warns about)", mf.warnings.join("; "));
+    }
     Ok(mf.warnings.iter().map(|w| format!("{file}: {w}")).collect())
 }
 
 /// A tyre model for evaluation: a `.toml` is a physical (brush) tyre, anything else a property
 /// file, [`vet`]ted; with the reader's warnings.
-pub fn load_model(path: &Path, allow_defaults: bool) -> Result<(Box<dyn TireModel>, Vec<String>)> {
+pub fn load_model(path: &Path, checks: Checks) -> Result<(Box<dyn TireModel>, Vec<String>)> {
     if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {
         let text = crate::files::read_text(path)?;
         let t = kingpin_physics::brush::BrushTire::from_toml(&text, &path.display().to_string())?;
         Ok((Box::new(t), Vec::new()))
     } else {
         let mf = load_mf(path)?;
-        let warnings = vet(&mf, allow_defaults)?;
+        let warnings = vet(&mf, checks)?;
         Ok((Box::new(mf), warnings))
     }
 }
 
 /// Any tyre: a model file ([`load_model`]) or test data made into a tyre of its sweeps.
-pub fn load(path: &Path, data: &FromData, allow_defaults: bool) -> Result<Loaded> {
+pub fn load(path: &Path, data: &FromData, checks: Checks) -> Result<Loaded> {
     if is_model_file(path) {
-        let (model, warnings) = load_model(path, allow_defaults)?;
+        let (model, warnings) = load_model(path, checks)?;
         return Ok(Loaded {
             model,
             path: path.to_path_buf(),
