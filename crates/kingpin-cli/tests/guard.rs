@@ -59,6 +59,8 @@ file = "t.tir"
 "#;
 
 /// The passenger car with its tyre file `t.tir` beside it.
+const DOE: &str = "examples/doe/fsae_camber_pressure.toml";
+const DOE_TYRE: &str = "../../tests/fixtures/ttc/truth_fsae_10in.tir";
 const TYRE_PATH: &str = "../../tests/fixtures/tir/chrono__mf_185_80R14.tir";
 const PASSENGER: Src = Src::Replace("examples/vehicles/passenger.toml", &[(TYRE_PATH, "t.tir")]);
 
@@ -190,6 +192,42 @@ const CASES: &[Case] = &[
         args: &["steer", "v.toml"],
         code: 0,
         stderr: "dimensions.track_front_m = 1.6 m, but the wheel centre's hardpoint gives a track of 1.300 m",
+    },
+    Case {
+        name: "analyze warns of loads far outside FZMIN..FZMAX",
+        files: &[("t.tir", Src::Copy("tests/fixtures/ttc/truth_fsae_10in.tir"))],
+        args: &["analyze", "t.tir", "--loads", "300,700,5000"],
+        code: 0,
+        stderr: "loads 5000 N lie far outside its FZMIN..FZMAX (100 to 2500 N)",
+    },
+    Case {
+        name: "compare warns of them too, and the report has a Warnings section",
+        files: &[("t.tir", Src::Copy("tests/fixtures/ttc/truth_fsae_10in.tir")), ("b.tir", Src::Copy("examples/fsae/tyre_b_lower_grip.tir"))],
+        args: &["compare", "t.tir", "b.tir", "--loads", "300,700,5000", "--report", "rep"],
+        code: 0,
+        stderr: "far outside its FZMIN..FZMAX",
+    },
+    // ---- DOE factors outside what the tyre was made for
+    Case {
+        name: "doe refuses camber levels up to 90 deg",
+        files: &[("t.tir", Src::Copy("tests/fixtures/ttc/truth_fsae_10in.tir")), ("d.toml", Src::Replace(DOE, &[(DOE_TYRE, "t.tir"), ("levels = [0.0, 2.0, 4.0]", "levels = [0.0, 45.0, 90.0]")]))],
+        args: &["doe", "d.toml"],
+        code: 2,
+        stderr: "factor camber 0 to 90 deg leaves the range of the tyre's file",
+    },
+    Case {
+        name: "doe refuses pressures up to 5000 kPa",
+        files: &[("t.tir", Src::Copy("tests/fixtures/ttc/truth_fsae_10in.tir")), ("d.toml", Src::Replace(DOE, &[(DOE_TYRE, "t.tir"), ("levels = [68.95, 82.74, 96.53]", "range = [0.0, 5000.0]")]))],
+        args: &["doe", "d.toml"],
+        code: 2,
+        stderr: "factor pressure 0 to 5000 kPa leaves the range",
+    },
+    Case {
+        name: "doe takes the shipped design",
+        files: &[("t.tir", Src::Copy("tests/fixtures/ttc/truth_fsae_10in.tir")), ("d.toml", Src::Replace(DOE, &[(DOE_TYRE, "t.tir")]))],
+        args: &["doe", "d.toml"],
+        code: 0,
+        stderr: "",
     },
     // ---- inputs the model's limits move: counted and named, as MFeval warns
     Case {

@@ -927,6 +927,16 @@ impl TireModel for MagicFormula {
         })?;
         Ok(solver::evaluate(&self.params, self.version, &MfOptions::default(), op))
     }
+    fn validity(&self) -> Option<kingpin_tire::Validity> {
+        let m = &self.params;
+        let stated = |a: &str, b: &str| self.present.contains(&a) && self.present.contains(&b);
+        Some(kingpin_tire::Validity {
+            load: (m.FZMIN, m.FZMAX),
+            inclination: (m.CAMMIN, m.CAMMAX),
+            pressure: (self.version != MfVersion::Mf52 && stated("PRESMIN", "PRESMAX")).then_some((m.PRESMIN, m.PRESMAX)),
+        })
+    }
+
     fn nominal_load(&self) -> f64 {
         self.params.FNOMIN
     }

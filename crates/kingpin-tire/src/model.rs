@@ -53,6 +53,12 @@ pub trait TireModel: Send + Sync {
         None
     }
 
+    /// The ranges of load, inclination and pressure the model was made for (a property file's
+    /// FZMIN..FZMAX, CAMMIN..CAMMAX, PRESMIN..PRESMAX), if it states them.
+    fn validity(&self) -> Option<Validity> {
+        None
+    }
+
     /// The derivative of every output with respect to one input at `op` (each field of the
     /// result is d(field)/d(`wrt`), in SI per SI).
     ///
@@ -63,6 +69,17 @@ pub trait TireModel: Send + Sync {
     fn derivative(&self, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
         richardson(self, op, wrt)
     }
+}
+
+/// The ranges a model was made for, each (low, high) in SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Validity {
+    /// Vertical load \[N\].
+    pub load: (f64, f64),
+    /// Inclination \[rad\].
+    pub inclination: (f64, f64),
+    /// Inflation pressure \[Pa\], where the model has pressure terms.
+    pub pressure: Option<(f64, f64)>,
 }
 
 /// An input of a steady-state tyre model, as a variable to differentiate with respect to.

@@ -65,6 +65,36 @@ impl Default for SweepOptions {
     }
 }
 
+/// The loads far outside what a tyre was made for (its file's FZMIN..FZMAX) or measured at (a
+/// tyre of test data): below half the low end or above 1.5 times the high end.
+pub fn outside_loads(m: &crate::tyre::Loaded, loads: &[f64]) -> Option<String> {
+    let (range, what) = match (m.model.validity(), &m.measured_loads) {
+        (Some(v), _) => (v.load, "its FZMIN..FZMAX"),
+        (None, Some(l)) if !l.is_empty() => (
+            (
+                l.iter().copied().fold(f64::INFINITY, f64::min),
+                l.iter().copied().fold(0.0, f64::max),
+            ),
+            "its measured loads",
+        ),
+        _ => return None,
+    };
+    let far: Vec<String> = loads
+        .iter()
+        .filter(|l| **l > 1.5 * range.1 || (range.0 > 0.0 && **l < 0.5 * range.0))
+        .map(|l| format!("{l:.0}"))
+        .collect();
+    (!far.is_empty()).then(|| {
+        format!(
+            "{}: loads {} N lie far outside {what} ({:.0} to {:.0} N): its numbers there are extrapolated",
+            m.model.name(),
+            far.join(", "),
+            range.0,
+            range.1
+        )
+    })
+}
+
 /// The sweep specification the options ask for, around the first tyre's defaults.
 pub fn spec(a: &SweepOptions, first: &dyn TireModel) -> Result<Spec> {
     let mut s = Spec::for_model(first);
@@ -123,7 +153,10 @@ pub fn compute(files: &[PathBuf], a: &SweepOptions, checks: crate::tyre::Checks)
         .zip(files)
         .map(|(m, f)| characteristics(m.model.as_ref(), &s).with_context(|| format!("{}: characteristics", f.display())))
         .collect::<Result<Vec<_>>>()?;
-    let warnings = models.iter().flat_map(|m| m.warnings.iter().cloned()).collect();
+    let mut warnings: Vec<String> = models.iter().flat_map(|m| m.warnings.iter().cloned()).collect();
+    for m in &models {
+        warnings.extend(outside_loads(m, &s.loads));
+    }
     Ok((s, chars, models[0].model.nominal_load(), warnings))
 }
 
@@ -275,6 +308,7 @@ impl Analysis {
         json!({
             "spec": self.spec,
             "tyres": self.tyres.iter().map(summary_json).collect::<Vec<_>>(),
+            "warnings": self.warnings,
         })
     }
 
@@ -294,7 +328,7 @@ impl Analysis {
             },
             subtitle: "Seed 001's reading of a tyre: grip, stiffness, load and camber sensitivity, aligning moment, trail".into(),
             inputs: inputs(&self.files, &self.spec),
-            sections: sections(chars),
+            sections: warnings_section(&self.warnings).into_iter().chain(sections(chars)).collect(),
         }
     }
 }
@@ -348,6 +382,7 @@ impl Comparison {
             "reference_load_n": self.load,
             "weights": w.iter().map(|(c, x)| (c.key(), *x)).collect::<std::collections::BTreeMap<_, _>>(),
             "tyres": self.analysis.tyres.iter().map(summary_json).collect::<Vec<_>>(),
+            "warnings": self.analysis.warnings,
             "ranking": self.ranked.iter().map(|r| json!({
                 "index": r.index,
                 "name": r.name,
@@ -406,7 +441,8 @@ impl Comparison {
     /// The HTML report.
     pub fn report(&self) -> Report {
         let chars = &self.analysis.tyres;
-        let mut secs = vec![ranking_section(&self.ranked, self.load, &self.weights)];
+        let mut secs: Vec<_> = warnings_section(&self.analysis.warnings).into_iter().collect();
+        secs.push(ranking_section(&self.ranked, self.load, &self.weights));
         secs.extend(sections(chars));
         Report {
             title: format!(
@@ -418,4 +454,13 @@ impl Comparison {
             sections: secs,
         }
     }
+}
+
+/// The warnings as the report's first section (none without warnings).
+fn warnings_section(warnings: &[String]) -> Option<kingpin_report::Section> {
+    (!warnings.is_empty()).then(|| kingpin_report::Section {
+        title: "Warnings".into(),
+        text: warnings.to_vec(),
+        ..kingpin_report::Section::default()
+    })
 }

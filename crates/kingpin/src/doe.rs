@@ -191,6 +191,7 @@ fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>, checks: crate
             (o.response.clone(), goal)
         }
     };
+    within_model(path, model.as_ref(), &factors, &study)?;
     Ok((
         Prepared {
             model,
@@ -202,6 +203,45 @@ fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>, checks: crate
         },
         warnings,
     ))
+}
+
+/// The factor ranges and fixed values must lie inside what the tyre was made for (its file's
+/// CAMMIN..CAMMAX and PRESMIN..PRESMAX), or without stated ranges inside what any tyre takes
+/// (camber within 15 deg, pressure 20 to 2000 kPa): an "optimum" at 90 deg of camber or 5000 kPa
+/// is an extrapolation, not a set-up.
+fn within_model(path: &Path, model: &dyn TireModel, factors: &[Factor], study: &Study) -> Result<()> {
+    let v = model.validity();
+    let camber = v.map_or((-15.0, 15.0), |v| (v.inclination.0 * DEG, v.inclination.1 * DEG));
+    let pressure = v.and_then(|v| v.pressure).map_or((20.0, 2000.0), |p| (p.0 / 1e3, p.1 / 1e3));
+    let whose = if v.is_some() { "the tyre's file" } else { "a tyre" };
+    let check = |what: &str, lo: f64, hi: f64, range: (f64, f64), unit: &str| -> Result<()> {
+        let tol = 1e-9 * (range.1 - range.0).abs().max(1.0);
+        if lo < range.0 - tol || hi > range.1 + tol {
+            bail!(
+                "{}: {what} {} to {} {unit} leaves the range of {whose} ({} to {} {unit}): the surface would be extrapolated there",
+                path.display(),
+                fmt_num(lo),
+                fmt_num(hi),
+                fmt_num(range.0),
+                fmt_num(range.1)
+            );
+        }
+        Ok(())
+    };
+    for f in factors {
+        match f.name.as_str() {
+            "camber" => check("factor camber", f.low, f.high, camber, "deg")?,
+            "pressure" => check("factor pressure", f.low, f.high, pressure, "kPa")?,
+            _ => {}
+        }
+    }
+    if !factors.iter().any(|f| f.name == "camber") {
+        check("camber_deg", study.camber_deg, study.camber_deg, camber, "deg")?;
+    }
+    if let (Some(p), false) = (study.pressure_kpa, factors.iter().any(|f| f.name == "pressure")) {
+        check("pressure_kpa", p, p, pressure, "kPa")?;
+    }
+    Ok(())
 }
 
 /// The set-up of a design point (factor values in natural units) on the study's fixed values.
