@@ -213,14 +213,14 @@ const CASES: &[Case] = &[
         files: &[("t.tir", Src::Copy("tests/fixtures/ttc/truth_fsae_10in.tir")), ("d.toml", Src::Replace(DOE, &[(DOE_TYRE, "t.tir"), ("levels = [0.0, 2.0, 4.0]", "levels = [0.0, 45.0, 90.0]")]))],
         args: &["doe", "d.toml"],
         code: 2,
-        stderr: "factor camber 0 to 90 deg leaves the range of the tyre's file",
+        stderr: "factor camber 0 to 90 deg leaves the range of the tyre's file (-6.8755 to 6.8755 deg) by more than its width",
     },
     Case {
         name: "doe refuses pressures up to 5000 kPa",
         files: &[("t.tir", Src::Copy("tests/fixtures/ttc/truth_fsae_10in.tir")), ("d.toml", Src::Replace(DOE, &[(DOE_TYRE, "t.tir"), ("levels = [68.95, 82.74, 96.53]", "range = [0.0, 5000.0]")]))],
         args: &["doe", "d.toml"],
         code: 2,
-        stderr: "factor pressure 0 to 5000 kPa leaves the range",
+        stderr: "factor pressure 0 to 5000 kPa leaves the range of the tyre's file",
     },
     Case {
         name: "doe takes the shipped design",

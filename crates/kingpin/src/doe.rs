@@ -191,7 +191,8 @@ fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>, checks: crate
             (o.response.clone(), goal)
         }
     };
-    within_model(path, model.as_ref(), &factors, &study)?;
+    let mut warnings = warnings;
+    warnings.extend(within_model(path, model.as_ref(), &factors, &study)?);
     Ok((
         Prepared {
             model,
@@ -205,43 +206,50 @@ fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>, checks: crate
     ))
 }
 
-/// The factor ranges and fixed values must lie inside what the tyre was made for (its file's
-/// CAMMIN..CAMMAX and PRESMIN..PRESMAX), or without stated ranges inside what any tyre takes
-/// (camber within 15 deg, pressure 20 to 2000 kPa): an "optimum" at 90 deg of camber or 5000 kPa
-/// is an extrapolation, not a set-up.
-fn within_model(path: &Path, model: &dyn TireModel, factors: &[Factor], study: &Study) -> Result<()> {
+/// The factor ranges and fixed values against what the tyre was made for (its file's
+/// CAMMIN..CAMMAX and PRESMIN..PRESMAX; without stated ranges, what any tyre takes: camber
+/// within 15 deg, pressure 20 to 2000 kPa). Beyond the range by more than its width (at least
+/// 2 deg or 20 kPa) is an error: an "optimum" at 90 deg of camber or 5000 kPa is no set-up.
+/// Outside it by less is a warning: the surface is extrapolated there.
+fn within_model(path: &Path, model: &dyn TireModel, factors: &[Factor], study: &Study) -> Result<Vec<String>> {
     let v = model.validity();
     let camber = v.map_or((-15.0, 15.0), |v| (v.inclination.0 * DEG, v.inclination.1 * DEG));
     let pressure = v.and_then(|v| v.pressure).map_or((20.0, 2000.0), |p| (p.0 / 1e3, p.1 / 1e3));
     let whose = if v.is_some() { "the tyre's file" } else { "a tyre" };
-    let check = |what: &str, lo: f64, hi: f64, range: (f64, f64), unit: &str| -> Result<()> {
+    let mut warnings = Vec::new();
+    let mut check = |what: &str, lo: f64, hi: f64, range: (f64, f64), unit: &str, floor: f64| -> Result<()> {
         let tol = 1e-9 * (range.1 - range.0).abs().max(1.0);
+        let width = (range.1 - range.0).abs().max(floor);
+        let text = format!(
+            "{}: {what} {} to {} {unit} leaves the range of {whose} ({} to {} {unit})",
+            path.display(),
+            fmt_num(lo),
+            fmt_num(hi),
+            fmt_num(range.0),
+            fmt_num(range.1)
+        );
+        if lo < range.0 - width || hi > range.1 + width {
+            bail!("{text} by more than its width: no set-up can be read off there");
+        }
         if lo < range.0 - tol || hi > range.1 + tol {
-            bail!(
-                "{}: {what} {} to {} {unit} leaves the range of {whose} ({} to {} {unit}): the surface would be extrapolated there",
-                path.display(),
-                fmt_num(lo),
-                fmt_num(hi),
-                fmt_num(range.0),
-                fmt_num(range.1)
-            );
+            warnings.push(format!("{text}: the surface is extrapolated there"));
         }
         Ok(())
     };
     for f in factors {
         match f.name.as_str() {
-            "camber" => check("factor camber", f.low, f.high, camber, "deg")?,
-            "pressure" => check("factor pressure", f.low, f.high, pressure, "kPa")?,
+            "camber" => check("factor camber", f.low, f.high, camber, "deg", 2.0)?,
+            "pressure" => check("factor pressure", f.low, f.high, pressure, "kPa", 20.0)?,
             _ => {}
         }
     }
     if !factors.iter().any(|f| f.name == "camber") {
-        check("camber_deg", study.camber_deg, study.camber_deg, camber, "deg")?;
+        check("camber_deg", study.camber_deg, study.camber_deg, camber, "deg", 2.0)?;
     }
     if let (Some(p), false) = (study.pressure_kpa, factors.iter().any(|f| f.name == "pressure")) {
-        check("pressure_kpa", p, p, pressure, "kPa")?;
+        check("pressure_kpa", p, p, pressure, "kPa", 20.0)?;
     }
-    Ok(())
+    Ok(warnings)
 }
 
 /// The set-up of a design point (factor values in natural units) on the study's fixed values.

@@ -311,8 +311,12 @@ impl Study {
             s.tyre[chosen].name, ranked[0].score
         )));
         let doe = match &s.doe {
-            Some(d) => Some(step(4, "design of experiments on the chosen tyre", path, on, |_| {
-                crate::doe::evaluate(&rel(&d.file), Some(Arc::clone(&chosen_model)), checks, &|_, _| {})
+            Some(d) => Some(step(4, "design of experiments on the chosen tyre", path, on, |on| {
+                let e = crate::doe::evaluate(&rel(&d.file), Some(Arc::clone(&chosen_model)), checks, &|_, _| {})?;
+                for w in &e.warnings {
+                    on(StudyEvent::Note(format!("warning: {w}")));
+                }
+                Ok(e)
             })?),
             None => {
                 on(StudyEvent::Note("[4/9] design of experiments: no [doe] in the study".into()));
