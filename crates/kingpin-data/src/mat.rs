@@ -236,6 +236,10 @@ fn text(ty: u32, d: &[u8], dims: &[usize]) -> Result<String, String> {
     if rows == 1 {
         return Ok(chars.into_iter().collect());
     }
+    // the dimensions come from the file: never more rows than characters
+    if rows > chars.len() {
+        return Err(format!("char array of {rows} rows holds only {} characters", chars.len()));
+    }
     let cols = chars.len() / rows;
     let lines: Vec<String> = (0..rows)
         .map(|r| (0..cols).map(|k| chars[r + k * rows]).collect::<String>().trim_end().to_string())
@@ -263,7 +267,11 @@ fn matrix(b: &[u8]) -> Result<(String, Value), String> {
     let complex = flags & 0x0800 != 0;
     let dims: Vec<usize> = numbers(el[1].0, el[1].1)?.iter().map(|v| *v as usize).collect();
     let name = String::from_utf8_lossy(el[2].1).into_owned();
-    let n: usize = dims.iter().product();
+    // (from the file: checked, and never used to size anything beyond the data present)
+    let n: usize = dims
+        .iter()
+        .try_fold(1usize, |a, d| a.checked_mul(*d))
+        .ok_or_else(|| format!("dimensions {dims:?} overflow"))?;
     let value = match class {
         6..=15 => {
             let (ty, d) = *el.get(3).ok_or("numeric array without data")?;
@@ -301,6 +309,7 @@ fn matrix(b: &[u8]) -> Result<(String, Value), String> {
                 .map(|(_, d)| matrix(d).map(|x| x.1))
                 .collect::<Result<Vec<_>, _>>()?;
             let nf = names.len().max(1);
+            let n = n.min(vals.len().div_ceil(nf));
             let fields = names
                 .iter()
                 .enumerate()
@@ -444,6 +453,33 @@ mod tests {
         v.extend_from_slice(&(d.len() as u32).to_le_bytes());
         v.extend(d);
         v
+    }
+
+    /// Found by the fuzzing (crates/kingpin/tests/fuzz.rs): dimensions from the file sized the
+    /// allocation (a char array of 2^30 rows asked for 25.7 GB and aborted the process), and
+    /// their product could overflow. Now they are errors, and a struct never iterates more
+    /// elements than it has.
+    #[test]
+    fn dimensions_from_the_file_size_nothing_beyond_the_data() {
+        let huge_rows = matrix_el(4, &[0x4000_0001, 1], "tireid", &[el(MI_UINT16, &[65, 0, 66, 0])]);
+        let mut f = header();
+        f.extend(huge_rows);
+        let e = parse(&f, "f.mat").expect_err("rows beyond the characters");
+        assert!(e.to_string().contains("holds only 2 characters"), "{e}");
+        let mut f = header();
+        f.extend(matrix_el(6, &[i32::MAX, i32::MAX], "FZ", &[el(MI_DOUBLE, &1.0f64.to_le_bytes())]));
+        let mut g = header();
+        g.extend(matrix_el(
+            2,
+            &[i32::MAX, i32::MAX],
+            "S",
+            &[el(MI_INT32, &5i32.to_le_bytes()), el(MI_INT8, b"name\0")],
+        ));
+        for bytes in [f, g] {
+            let t0 = std::time::Instant::now();
+            let _ = parse(&bytes, "f.mat");
+            assert!(t0.elapsed().as_secs_f64() < 1.0, "no loop over the claimed elements");
+        }
     }
 
     #[test]

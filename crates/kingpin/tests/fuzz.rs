@@ -1,0 +1,293 @@
+//! Structured mutation of real files against every parser: no panic and no hang reachable from
+//! file content. Each parser gets its seed files mutated (truncation, bit flips, random bytes,
+//! spliced sections, lines repeated or dropped, numbers replaced by extreme ones, huge 32-bit
+//! words in binary headers); a parse that returns an error is fine, one that panics or runs
+//! longer than the time limit fails the test and the input is written to `target/fuzz/`.
+//!
+//! `cargo test -p kingpin --test fuzz` runs a short seeded pass (300 cases per parser);
+//! `KINGPIN_FUZZ_CASES=100000 cargo test --release -p kingpin --test fuzz` the long one.
+
+use kingpin_data::segment::{segment, SegmentOptions};
+use kingpin_tire::axes::Convention;
+use std::path::{Path, PathBuf};
+use std::sync::mpsc;
+use std::time::Duration;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// xorshift64*: seeded, platform-independent.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+const EXTREMES: [&str; 9] = ["1e308", "-1e308", "NaN", "inf", "-0", "0", "4294967296", "-1", "1e-320"];
+
+/// One mutation of `seed`; `binary` adds the header-word mutations.
+fn mutate(seed: &[u8], rng: &mut Rng, binary: bool) -> Vec<u8> {
+    let mut b = seed.to_vec();
+    let rounds = 1 + rng.below(3);
+    for _ in 0..rounds {
+        if b.is_empty() {
+            b.push(b'0');
+        }
+        let n = b.len();
+        match rng.below(if binary { 8 } else { 7 }) {
+            0 => b.truncate(rng.below(n)),
+            1 => {
+                for _ in 0..1 + rng.below(8) {
+                    let i = rng.below(b.len());
+                    b[i] ^= 1 << rng.below(8);
+                }
+            }
+            2 => {
+                let i = rng.below(n);
+                let extra: Vec<u8> = (0..1 + rng.below(16)).map(|_| rng.next() as u8).collect();
+                b.splice(i..i, extra);
+            }
+            3 => {
+                // splice: a chunk copied to another place
+                let a = rng.below(n);
+                let len = rng.below((n - a).min(4096)) + 1;
+                let chunk = b[a..(a + len).min(n)].to_vec();
+                let at = rng.below(b.len());
+                b.splice(at..at, chunk);
+            }
+            4 | 5 => {
+                // lines: one repeated or dropped
+                let text = String::from_utf8_lossy(&b).into_owned();
+                let mut lines: Vec<&str> = text.split('\n').collect();
+                if !lines.is_empty() {
+                    let i = rng.below(lines.len());
+                    if rng.below(2) == 0 {
+                        lines.insert(i, lines[i]);
+                    } else {
+                        lines.remove(i);
+                    }
+                }
+                b = lines.join("\n").into_bytes();
+            }
+            6 => {
+                // a number replaced by an extreme one
+                let text = String::from_utf8_lossy(&b).into_owned();
+                let bytes = text.as_bytes();
+                let starts: Vec<usize> = (0..bytes.len())
+                    .filter(|&i| bytes[i].is_ascii_digit() && (i == 0 || !bytes[i - 1].is_ascii_alphanumeric()))
+                    .collect();
+                if !starts.is_empty() {
+                    let s = starts[rng.below(starts.len())];
+                    let e = (s..bytes.len())
+                        .find(|&k| !(bytes[k].is_ascii_digit() || bytes[k] == b'.' || bytes[k] == b'e' || bytes[k] == b'-'))
+                        .unwrap_or(bytes.len());
+                    let mut t = bytes.to_vec();
+                    t.splice(s..e, EXTREMES[rng.below(EXTREMES.len())].bytes());
+                    b = t;
+                }
+            }
+            _ => {
+                // a 32-bit word (a size, a count, a dimension) made huge
+                let i = rng.below(n / 4) * 4;
+                let w = [u32::MAX, 0x7fff_ffff, 0x0100_0000, 0][rng.below(4)].to_le_bytes();
+                for (k, v) in w.iter().enumerate() {
+                    if i + k < b.len() {
+                        b[i + k] = *v;
+                    }
+                }
+            }
+        }
+    }
+    b
+}
+
+/// A parser under test: its name, seed files, whether they are binary, and the parse (from the
+/// bytes, or from a file when it only reads files).
+struct Target {
+    name: &'static str,
+    seeds: Vec<Vec<u8>>,
+    binary: bool,
+    parse: fn(&[u8], &Path),
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn seed_run() -> kingpin_data::Run {
+    kingpin_data::ttc::read_dat(root().join("tests/fixtures/ttc/synthetic_cornering_subset.dat"), Convention::Sae).expect("fixture")
+}
+
+fn targets() -> Vec<Target> {
+    let read = |p: &str| std::fs::read(root().join(p)).expect("fixture");
+    let run = seed_run();
+    vec![
+        Target {
+            name: "tir",
+            seeds: vec![
+                read("tests/fixtures/tir/simscape__MagicFormula61_Paramerters.tir"),
+                read("tests/fixtures/tir/simscape__MagicFormula52_Paramerters.tir"),
+                read("tests/fixtures/tir/chrono__CityBus_Pac02Tire.tir"),
+            ],
+            binary: false,
+            parse: |b, _| {
+                if let Ok(mf) = kingpin_mf::MagicFormula::from_tir_str(&text(b)) {
+                    let _ = kingpin_mf::check::check(&mf);
+                    let op = kingpin_tire::OperatingPoint::new(mf.params.FNOMIN, mf.params.LONGVL).with_slip(0.05, 0.05, 0.01);
+                    let _ = mf.evaluate(&op, &kingpin_mf::MfOptions::default());
+                    let _ = mf.to_tir();
+                }
+            },
+        },
+        Target {
+            name: "ttc-dat",
+            seeds: vec![read("tests/fixtures/ttc/synthetic_cornering_subset.dat")],
+            binary: false,
+            parse: |b, _| {
+                if let Ok(r) = kingpin_data::ttc::parse_dat(&text(b), "fuzz.dat", Convention::Sae) {
+                    let _ = segment(&r, &SegmentOptions::default());
+                    let _ = kingpin_data::plausible::check(&r);
+                }
+            },
+        },
+        Target {
+            name: "mat-v5",
+            seeds: vec![kingpin_data::ttc::write_mat(&run, Convention::Sae)],
+            binary: true,
+            parse: |b, _| {
+                if let Ok(vars) = kingpin_data::mat::parse(b, "fuzz.mat") {
+                    if let Ok(r) = kingpin_data::ttc::from_mat_vars(&vars, "fuzz.mat", Convention::Sae) {
+                        let _ = segment(&r, &SegmentOptions::default());
+                    }
+                }
+            },
+        },
+        Target {
+            name: "mat-v7.3",
+            seeds: vec![read("tests/fixtures/mat73/ttc_cornering_head_v73.mat")],
+            binary: true,
+            parse: |b, dir| {
+                let p = dir.join(format!("fuzz-{:?}.mat", std::thread::current().id()).replace(['(', ')'], ""));
+                std::fs::write(&p, b).expect("write");
+                if let Ok(r) = kingpin_data::io::read(&p, None, None) {
+                    let _ = segment(&r, &SegmentOptions::default());
+                }
+                let _ = std::fs::remove_file(&p);
+            },
+        },
+        Target {
+            name: "tydex",
+            seeds: vec![kingpin_data::tydex::write(&run, Convention::IsoW).into_bytes()],
+            binary: false,
+            parse: |b, _| {
+                if let Ok(r) = kingpin_data::tydex::parse(&text(b), "fuzz.tdx", Convention::IsoW) {
+                    let _ = segment(&r, &SegmentOptions::default());
+                }
+            },
+        },
+        Target {
+            name: "csv",
+            seeds: vec![kingpin_data::csvfile::write(&run, Convention::IsoW).into_bytes()],
+            binary: false,
+            parse: |b, _| {
+                if let Ok(r) = kingpin_data::csvfile::parse(&text(b), "fuzz.csv", &Default::default()) {
+                    let _ = segment(&r, &SegmentOptions::default());
+                }
+            },
+        },
+        Target {
+            name: "vehicle-toml",
+            seeds: vec![read("examples/vehicles/fsae.toml"), read("examples/vehicles/passenger.toml")],
+            binary: false,
+            parse: |b, _| {
+                let _ = kingpin_steer::vehicle::Vehicle::parse(&text(b), "fuzz.toml");
+            },
+        },
+        Target {
+            name: "brush-toml",
+            seeds: vec![read("examples/truck_315_80R22.5.toml")],
+            binary: false,
+            parse: |b, _| {
+                if let Ok(t) = kingpin_physics::brush::BrushTire::from_toml(&text(b), "fuzz.toml") {
+                    use kingpin_tire::TireModel;
+                    let op = kingpin_tire::OperatingPoint::new(t.nominal_load(), 10.0).with_slip(0.0, 0.05, 0.0);
+                    let _ = t.evaluate(&op);
+                }
+            },
+        },
+        Target {
+            name: "study-toml",
+            seeds: vec![read("examples/fsae/study.toml"), read("examples/truck/study.toml")],
+            binary: false,
+            parse: |b, _| {
+                if let Ok(s) = toml::from_str::<kingpin::study::StudyFile>(&text(b)) {
+                    let _ = s.check();
+                }
+            },
+        },
+    ]
+}
+
+fn cases() -> usize {
+    std::env::var("KINGPIN_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(300)
+}
+
+#[test]
+fn no_parser_panics_or_hangs_on_mutated_files() {
+    let out = root().join("target/fuzz");
+    let dir = std::env::temp_dir().join(format!("kingpin-fuzz-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    // panics are caught and reported below, not printed
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let mut failures = Vec::new();
+    let mut summary = Vec::new();
+    for t in targets() {
+        let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ t.name.len() as u64);
+        let n = cases();
+        let mut errors = 0usize;
+        let t0 = std::time::Instant::now();
+        for k in 0..n {
+            let seed = &t.seeds[k % t.seeds.len()];
+            let input = mutate(seed, &mut rng, t.binary);
+            let (tx, rx) = mpsc::channel();
+            let (bytes, d, parse) = (input.clone(), dir.clone(), t.parse);
+            std::thread::spawn(move || {
+                let r = std::panic::catch_unwind(|| parse(&bytes, &d));
+                let _ = tx.send(r.is_ok());
+            });
+            let verdict = match rx.recv_timeout(Duration::from_secs(10)) {
+                Ok(true) => None,
+                Ok(false) => Some("panicked"),
+                Err(_) => Some("took more than 10 s"),
+            };
+            if let Some(what) = verdict {
+                errors += 1;
+                let _ = std::fs::create_dir_all(&out);
+                let f = out.join(format!("{}-{k}.bin", t.name));
+                let _ = std::fs::write(&f, &input);
+                failures.push(format!("{} case {k}: {what} (input in {})", t.name, f.display()));
+                if errors >= 5 {
+                    break;
+                }
+            }
+        }
+        summary.push(format!(
+            "{}: {n} cases, {errors} failures, {:.1} s",
+            t.name,
+            t0.elapsed().as_secs_f64()
+        ));
+    }
+    std::panic::set_hook(hook);
+    let _ = std::fs::remove_dir_all(&dir);
+    eprintln!("{}", summary.join("\n"));
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
