@@ -27,6 +27,7 @@ const UNSUPPORTED_OBJECT: u8 = 16;
 
 /// Parse MAT v7.3 bytes into top-level variables (in the file's link order).
 pub(crate) fn parse(bytes: &[u8]) -> Result<Vec<Variable>, String> {
+    let cap = bytes.len().saturating_mul(64).saturating_add(1 << 20);
     let file = hdf5_pure::File::from_bytes(bytes.to_vec()).map_err(|e| format!("HDF5: {e}"))?;
     let root = file.root();
     let mut out = Vec::new();
@@ -34,14 +35,14 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Vec<Variable>, String> {
         if name.starts_with('#') {
             continue;
         }
-        let value = dataset(&ds, 0).map_err(|m| format!("variable '{name}': {m}"))?;
+        let value = dataset(&ds, 0, cap).map_err(|m| format!("variable '{name}': {m}"))?;
         out.push(Variable { name, value });
     }
     for (name, g) in root.iter_groups().map_err(|e| format!("HDF5 root group: {e}"))? {
         if name.starts_with('#') {
             continue;
         }
-        let value = group(&g, 0).map_err(|m| format!("variable '{name}': {m}"))?;
+        let value = group(&g, 0, cap).map_err(|m| format!("variable '{name}': {m}"))?;
         out.push(Variable { name, value });
     }
     Ok(out)
@@ -75,9 +76,19 @@ fn dims_of(ds: &Dataset) -> Result<Vec<usize>, String> {
     Ok(dims)
 }
 
-fn dataset(ds: &Dataset, depth: usize) -> Result<Value, String> {
+fn dataset(ds: &Dataset, depth: usize, cap: usize) -> Result<Value, String> {
     if depth > MAX_DEPTH {
         return Err("references nested too deeply".into());
+    }
+    // the shape comes from the file: never allocate for more values than a file of this size
+    // can hold (hdf5-pure sizes its buffer, fill values included, from the shape)
+    let shape = ds.shape().map_err(|e| e.to_string())?;
+    let n = shape
+        .iter()
+        .try_fold(1usize, |a, &d| a.checked_mul(d as usize))
+        .ok_or("dataset dimensions overflow")?;
+    if n.saturating_mul(8) > cap {
+        return Err(format!("dataset claims {n} values, more than a file of this size can hold"));
     }
     let attrs = ds.attrs().map_err(|e| e.to_string())?;
     let class = class_of(&attrs);
@@ -105,7 +116,7 @@ fn dataset(ds: &Dataset, depth: usize) -> Result<Value, String> {
                 .map_err(|e| e.to_string())?
                 .into_iter()
                 .enumerate()
-                .map(|(i, o)| object(o, depth + 1).map_err(|m| format!("cell element {}: {m}", i + 1)))
+                .map(|(i, o)| object(o, depth + 1, cap).map_err(|m| format!("cell element {}: {m}", i + 1)))
                 .collect::<Result<Vec<_>, _>>()?;
             Ok(Value::Cell { dims, items })
         }
@@ -136,15 +147,15 @@ fn char_rows(units: &[u16], dims: &[usize]) -> String {
         .join("\n")
 }
 
-fn object(o: Object, depth: usize) -> Result<Value, String> {
+fn object(o: Object, depth: usize, cap: usize) -> Result<Value, String> {
     match o {
-        Object::Dataset(ds) => dataset(&ds, depth),
-        Object::Group(g) => group(&g, depth),
+        Object::Dataset(ds) => dataset(&ds, depth, cap),
+        Object::Group(g) => group(&g, depth, cap),
         _ => Ok(Value::Unsupported(UNSUPPORTED_OBJECT)),
     }
 }
 
-fn group(g: &Group, depth: usize) -> Result<Value, String> {
+fn group(g: &Group, depth: usize, cap: usize) -> Result<Value, String> {
     if depth > MAX_DEPTH {
         return Err("references nested too deeply".into());
     }
@@ -164,16 +175,16 @@ fn group(g: &Group, depth: usize) -> Result<Value, String> {
             ds.dereference()
                 .map_err(|e| format!("field '{name}': {e}"))?
                 .into_iter()
-                .map(|o| object(o, depth + 1))
+                .map(|o| object(o, depth + 1, cap))
                 .collect::<Result<Vec<_>, _>>()
                 .map_err(|m| format!("field '{name}': {m}"))?
         } else {
-            vec![dataset(&ds, depth + 1).map_err(|m| format!("field '{name}': {m}"))?]
+            vec![dataset(&ds, depth + 1, cap).map_err(|m| format!("field '{name}': {m}"))?]
         };
         fields.push((name, values));
     }
     for (name, sub) in g.iter_groups().map_err(|e| e.to_string())? {
-        let v = group(&sub, depth + 1).map_err(|m| format!("field '{name}': {m}"))?;
+        let v = group(&sub, depth + 1, cap).map_err(|m| format!("field '{name}': {m}"))?;
         fields.push((name, vec![v]));
     }
     Ok(Value::Struct { dims, fields })

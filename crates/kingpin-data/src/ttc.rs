@@ -38,6 +38,12 @@ pub(crate) fn build_channels(
     conv: Convention,
     signal_of: impl Fn(&str) -> Option<Signal>,
 ) -> Result<Vec<Channel>, DataError> {
+    if cols.len() != names.len() {
+        return Err(DataError::Format {
+            file: file.into(),
+            message: format!("{} channels are named but the data has {} columns", names.len(), cols.len()),
+        });
+    }
     let mut out = Vec::with_capacity(names.len());
     for (i, name) in names.iter().enumerate() {
         let unit = units.get(i).cloned().unwrap_or_default();

@@ -131,11 +131,17 @@ pub fn parse(text: &str, file: &str, conv: Convention) -> Result<Run, DataError>
             Sec::Comments => comments.push(t.to_string()),
             Sec::Channels => {
                 let tok: Vec<&str> = t.split_whitespace().collect();
-                let nums: Vec<f64> = tok.iter().rev().take(3).map_while(|s| s.parse::<f64>().ok()).collect();
-                let n_num = nums.len();
-                if tok.len() < 2 + n_num.min(tok.len().saturating_sub(2)) {
+                // a name, a unit, then up to three numbers (factor, offsets)
+                if tok.len() < 2 {
                     return Err(syntax(i + 1, format!("channel line '{t}' has no unit")));
                 }
+                let nums: Vec<f64> = tok
+                    .iter()
+                    .rev()
+                    .take(3.min(tok.len() - 2))
+                    .map_while(|s| s.parse::<f64>().ok())
+                    .collect();
+                let n_num = nums.len();
                 let unit = tok[tok.len() - n_num - 1].to_string();
                 // nums are in reverse order: phys offset, meas offset, factor
                 let (factor, meas_off, phys_off) = match n_num {
@@ -419,6 +425,22 @@ pub fn write(run: &Run, conv: Convention) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Found by the fuzzing (crates/kingpin/tests/fuzz.rs): a channel line of numbers only
+    /// indexed before its name, and channels named after **MEASURDATA left the columns short;
+    /// both panicked. Both are errors now.
+    #[test]
+    fn malformed_channel_sections_are_errors_not_panics() {
+        let numbers_only = "**MEASURCHANNELS\n1 2 3\nFZ load N\n**MEASURDATA\n1 2\n**END\n";
+        let r = parse(numbers_only, "f.tdx", Convention::IsoW).expect("a name, a unit and a factor");
+        assert_eq!((r.channels[0].name.as_str(), r.channels[0].source_unit.as_str()), ("1", "2"));
+        let late = "**MEASURDATA\n**MEASURCHANNELS\nFZ load N 1 0 0\nRUNTIME time s 1 0 0\n**END\n";
+        let e = parse(late, "f.tdx", Convention::IsoW).expect_err("no columns for the channels");
+        assert!(e.to_string().contains("2 channels are named but the data has 0 columns"), "{e}");
+        let short = "**MEASURCHANNELS\nX\n**END\n";
+        let e = parse(short, "f.tdx", Convention::IsoW).expect_err("no unit");
+        assert!(e.to_string().contains("has no unit"), "{e}");
+    }
 
     const T: &str = "**HEADER\nRELEASE   Release of TYDEX format                 1.3\nMEASID    id                                      TEST_1\n\
 **COMMENTS\nA cornering test\n**CONSTANTS\nNOMPRES   nominal pressure              Pa        200000\n**MEASURCHANNELS\n\

@@ -5,7 +5,13 @@
 //! longer than the time limit fails the test and the input is written to `target/fuzz/`.
 //!
 //! `cargo test -p kingpin --test fuzz` runs a short seeded pass (300 cases per parser);
-//! `KINGPIN_FUZZ_CASES=100000 cargo test --release -p kingpin --test fuzz` the long one.
+//! `KINGPIN_FUZZ_CASES=100000 cargo test --release -p kingpin --test fuzz` the long one
+//! (`KINGPIN_FUZZ_ONLY=tydex,csv` for some parsers only).
+//!
+//! What it found (fixed, each with a regression test in its crate): a MAT v5 char array whose
+//! dimensions claimed 2^30 rows made the reader allocate 25.7 GB and abort; a MAT v7.3 dataset
+//! whose shape claimed 1.1 PB made hdf5-pure allocate it (now refused against the file's size);
+//! TYDEX channel lines of numbers only, and channels named after `**MEASURDATA`, panicked.
 
 use kingpin_data::segment::{segment, SegmentOptions};
 use kingpin_tire::axes::Convention;
@@ -243,6 +249,7 @@ fn cases() -> usize {
 #[test]
 fn no_parser_panics_or_hangs_on_mutated_files() {
     let out = root().join("target/fuzz");
+    std::fs::create_dir_all(&out).expect("target/fuzz");
     let dir = std::env::temp_dir().join(format!("kingpin-fuzz-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("dir");
     // panics are caught and reported below, not printed
@@ -250,7 +257,11 @@ fn no_parser_panics_or_hangs_on_mutated_files() {
     std::panic::set_hook(Box::new(|_| {}));
     let mut failures = Vec::new();
     let mut summary = Vec::new();
-    for t in targets() {
+    let only = std::env::var("KINGPIN_FUZZ_ONLY").unwrap_or_default();
+    for t in targets()
+        .into_iter()
+        .filter(|t| only.is_empty() || only.split(',').any(|o| o == t.name))
+    {
         let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ t.name.len() as u64);
         let n = cases();
         let mut errors = 0usize;
@@ -258,6 +269,8 @@ fn no_parser_panics_or_hangs_on_mutated_files() {
         for k in 0..n {
             let seed = &t.seeds[k % t.seeds.len()];
             let input = mutate(seed, &mut rng, t.binary);
+            // (kept while the case runs: an abort, such as a failed allocation, leaves it behind)
+            let _ = std::fs::write(out.join(format!("{}-current.bin", t.name)), &input);
             let (tx, rx) = mpsc::channel();
             let (bytes, d, parse) = (input.clone(), dir.clone(), t.parse);
             std::thread::spawn(move || {
@@ -280,14 +293,13 @@ fn no_parser_panics_or_hangs_on_mutated_files() {
                 }
             }
         }
-        summary.push(format!(
-            "{}: {n} cases, {errors} failures, {:.1} s",
-            t.name,
-            t0.elapsed().as_secs_f64()
-        ));
+        let _ = std::fs::remove_file(out.join(format!("{}-current.bin", t.name)));
+        let line = format!("{}: {n} cases, {errors} failures, {:.1} s", t.name, t0.elapsed().as_secs_f64());
+        eprintln!("{line}");
+        summary.push(line);
     }
     std::panic::set_hook(hook);
     let _ = std::fs::remove_dir_all(&dir);
-    eprintln!("{}", summary.join("\n"));
+    eprintln!("{} parsers fuzzed", summary.len());
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
