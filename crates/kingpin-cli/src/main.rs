@@ -87,7 +87,7 @@ each in sub-stages nominal, load, camber, pressure (where the family has them). 
     #[command(
         after_help = "Example:\n  kingpin analyze tests/fixtures/tir/simscape__FSAE_Defaults.tir --report report/\n  kingpin analyze a.tir --loads 300,700,1100 --pressure-kpa 83 --inclination-deg 2 --json\n\n\
 Per load: peak |Fy| and its slip angle, mu_y, cornering stiffness and its coefficient, camber\n\
-stiffness, Mz peak and its slip angle, trail at zero slip, seed 001's energy to peak, Fx peak, mu_x;\n\
+stiffness, Mz peak and its slip angle, trail at zero slip, Swamy et al.'s (2020) energy to peak, Fx peak, mu_x;\n\
 the load sensitivity of mu_y. SI and ISO-W; peaks are magnitudes on the positive-slip side."
     )]
     Analyze(tyre::AnalyzeArgs),
@@ -115,7 +115,7 @@ target (with target = value). A quadratic response surface is fitted to every re
 Static kingpin geometry (castor, kingpin inclination, trails, offsets, scrub radius), bump and\n\
 roll steer, the Ackermann curve over the rack travel with percent Ackermann by definitions A,\n\
 B and C (named in the output), load transfer (Milliken) and the peak lateral acceleration by\n\
-seed 001's iteration and by Milliken's with the tyre, and the toe difference the tyres ask for\n\
+Swamy et al.'s (2020) iteration and by Milliken's with the tyre, and the toe difference the tyres ask for\n\
 over the radius range (loads by --transfer, at the peak or --ay-g) against the linkage, with\n\
 the static toe that meets it best and, with --optimise, the fore/aft shift of the steering\n\
 arm's or the rack's tie-rod points that meets it better. With --loads: the torque chain in\n\
@@ -135,7 +135,7 @@ positions, the rack force by virtual work, the pinion and steering-wheel torque.
     /// Virtual test rig on the physical (brush) tyre: footprint, stiffness, cornering, modal, a protocol run.
     #[command(
         after_help = "Example:\n  kingpin rig examples/truck_315_80R22.5.toml --test cornering --report rig/\n  kingpin rig examples/truck_315_80R22.5.toml --test protocol -o truck.dat && kingpin fit truck.dat -o truck.tir\n\n\
-Tests (seed 002): footprint (contact area and length vs load and pressure), stiffness (vertical\n\
+Tests (after the truck-tyre cornering FE study on a 315/80R22.5): footprint (contact area and length vs load and pressure), stiffness (vertical\n\
 stiffness vs pressure from a load ramp), cornering (Fy, Mz vs slip 0-12 deg over loads, pressures\n\
 and speeds; cornering stiffness as the 0-2 deg slope), modal (first vertical and fore-aft modes\n\
 vs pressure from a 2.5 m drum with a 15 mm cleat, rigid ring, spectrum of the hub forces),\n\

@@ -63,7 +63,7 @@ pub struct SteerReport {
     pub steering_ratio: f64,
     /// Load transfer (Milliken) at 1 g: front and rear axle transfer \[N\], roll gradient [rad/g].
     pub transfer_1g: (f64, f64, f64),
-    /// Peak lateral acceleration by seed 001's iteration [m/s^2], the front loads (outer,
+    /// Peak lateral acceleration by Swamy et al.'s (2020) iteration [m/s^2], the front loads (outer,
     /// inner) \[N\] and the peak forces (outer, inner) \[N\].
     pub peak_ay: (f64, (f64, f64), (f64, f64)),
     /// The same by Milliken's transfer on both axles, with the limiting axle.

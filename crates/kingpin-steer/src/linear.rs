@@ -102,6 +102,6 @@ impl TireModel for LinearTire {
         self.radius
     }
     fn name(&self) -> String {
-        "linear tyre (seed 003)".into()
+        "linear tyre (EPS resistant-torque summary after Jazar 2013)".into()
     }
 }

@@ -268,7 +268,7 @@ impl TransferForm {
     /// Name in reports.
     pub fn describe(self) -> &'static str {
         match self {
-            TransferForm::Seed => "seed 001 equations (1)-(5)",
+            TransferForm::Seed => "Swamy et al. (2020), equations (1)-(5)",
             TransferForm::Milliken => "Milliken, RCVD ch. 16 (roll centres, elastic split, unsprung masses)",
         }
     }

@@ -136,7 +136,7 @@ pub fn peak_lateral(tyre: &dyn TireModel, fz: f64, inclination: f64, speed: f64)
     Ok((a, v))
 }
 
-/// The peak steady-state lateral acceleration by seed 001's iteration: loads from (1)-(4) at
+/// The peak steady-state lateral acceleration by Swamy et al.'s (2020) iteration: loads from (1)-(4) at
 /// the current Ay, each front wheel's peak lateral force at its load and inclination from the
 /// tyre model, Ay = (Fy_outer + Fy_inner) / (rho m) (5), until Ay changes by less than 1e-7
 /// relative. Returns (Ay, loads, peak forces (outer, inner)).

@@ -326,7 +326,8 @@ impl Analysis {
             } else {
                 format!("Tyre characteristics: {} tyres", chars.len())
             },
-            subtitle: "Seed 001's reading of a tyre: grip, stiffness, load and camber sensitivity, aligning moment, trail".into(),
+            subtitle: "Swamy et al.'s (2020) reading of a tyre: grip, stiffness, load and camber sensitivity, aligning moment, trail"
+                .into(),
             inputs: inputs(&self.files, &self.spec),
             sections: warnings_section(&self.warnings).into_iter().chain(sections(chars)).collect(),
         }

@@ -1,5 +1,6 @@
-//! `kingpin rig TYRE.toml --test ...`: the virtual tests of Umsrithong and Sandu's seed 002 on
-//! the physical tyre, and a TTC-like virtual protocol run the fitter can consume.
+//! `kingpin rig TYRE.toml --test ...`: the virtual tests of the truck-tyre cornering study (a
+//! finite-element study of a 315/80R22.5 tyre) on the physical tyre, and a TTC-like virtual
+//! protocol run the fitter can consume.
 
 use crate::error::{bail, Result};
 use kingpin_data::Run;

@@ -286,7 +286,7 @@ pub fn summary_text(v: &Vehicle, r: &SteerReport) -> String {
     );
     let (ay, loads, fys) = r.peak_ay;
     outln!(out,
-        "  peak lateral acceleration (seed 001 (1)-(5)): {:.3} m/s^2 = {:.2} g; front loads {:.1} / {:.1} N, peak forces {:.1} / {:.1} N (outer / inner)",
+        "  peak lateral acceleration (Swamy et al. 2020, (1)-(5)): {:.3} m/s^2 = {:.2} g; front loads {:.1} / {:.1} N, peak forces {:.1} / {:.1} N (outer / inner)",
         ay,
         ay / kingpin_steer::transfer::G,
         loads.0,
@@ -501,7 +501,7 @@ pub fn loads_text(l: &Loads) -> String {
             outln!(out, "    {name:<26} {a:>9.3} {b:>9.3}");
         }
         outln!(out,
-            "    scalar forms (seed 001 Table 5): caster moment Fy r tan(castor) {:.3} / {:.3}, aligning moment about the axis {:.3} / {:.3}",
+            "    scalar forms (Swamy et al. 2020, Table 5): caster moment Fy r tan(castor) {:.3} / {:.3}, aligning moment about the axis {:.3} / {:.3}",
             i.scalar.0, o.scalar.0, i.scalar.1, o.scalar.1
         );
     }

@@ -91,7 +91,7 @@ pub(crate) fn doe_report(
                 obj.r2
             ),
             format!("Best run: {} ({}) with {} {unit}.", best_run + 1, bx.join(", "), fmt_num(response(&res[best_run], &p.objective))),
-            "The steering moment is Mz - t_c Fy: aligning moment plus mechanical (caster) trail times the lateral force (seed 001, section 2.6). steer_peak_ratio is the slip angle of its peak over that of the lateral-force peak; the seed's caster rule wants it just under 1.".into(),
+            "The steering moment is Mz - t_c Fy: aligning moment plus mechanical (caster) trail times the lateral force (Swamy et al. 2020, section 2.6). steer_peak_ratio is the slip angle of its peak over that of the lateral-force peak; their caster rule wants it just under 1.".into(),
         ],
         tables: vec![coef_table],
         charts,

@@ -52,7 +52,7 @@ pub fn eps_report(run: &EpsRun) -> Report {
             .push(Series::line("total", x, pts.iter().map(|p| p.rack_force).collect()).dashed());
     }
     let table = Table {
-        caption: "Linear tyre (seed 003)".into(),
+        caption: "Linear tyre (EPS resistant-torque summary after Jazar 2013)".into(),
         header: vec!["parameter".into(), "value".into()],
         rows: vec![
             vec!["cornering stiffness per load [1/rad]".into(), fmt_num(coef)],
@@ -73,7 +73,7 @@ pub fn eps_report(run: &EpsRun) -> Report {
     };
     let r = Report {
     title: format!("EPS resistant torque: {}", v.name),
-    subtitle: "Seed 003: the tyre forces' moments about the kingpin axes, through the rack, at the pinion and the wheel".into(),
+    subtitle: "EPS resistant torque (after Jazar 2013 and Bhardwaj et al. 2021): the tyre forces' moments about the kingpin axes, through the rack, at the pinion and the wheel".into(),
     inputs: vec![("vehicle".into(), run.file.display().to_string()), ("tyre (for C_alpha)".into(), tir.display().to_string())],
     sections: vec![Section {
         title: "Resistant torque".into(),

@@ -72,7 +72,7 @@ pub fn rig_report(r: &RigRun) -> Report {
             section.charts.push(fy);
             section.charts.push(mz);
             section.tables.push(Table {
-                caption: "Cornering stiffness, slope between 0 and 2 deg (seed 002)".into(),
+                caption: "Cornering stiffness, slope between 0 and 2 deg (as the truck-tyre cornering study takes it)".into(),
                 header: vec!["Fz [kN]".into(), "P [kPa]".into(), "V [km/h]".into(), "C [kN/deg]".into()],
                 rows: c
                     .iter()
@@ -151,7 +151,7 @@ pub fn rig_report(r: &RigRun) -> Report {
     }
     Report {
         title: format!("Virtual rig: {}", r.tyre.name()),
-        subtitle: "Seed 002's virtual tests on the physical tyre".into(),
+        subtitle: "The truck-tyre cornering study's virtual tests on the physical tyre".into(),
         inputs: vec![("tyre".into(), r.file.display().to_string())],
         sections: vec![section],
     }

@@ -131,7 +131,7 @@ pub fn steer_report(file: &Path, tyre: &Path, v: &Vehicle, r: &SteerReport) -> R
                 title: "Load transfer and the tyres' toe need".into(),
                 text: vec![
                     format!(
-                        "Peak lateral acceleration by seed 001's equations (1)-(5): {} m/s^2 ({} g), front wheel loads {} / {} N, peak lateral forces {} / {} N (outer / inner). Milliken at 1 g: front {} N, rear {} N transferred.",
+                        "Peak lateral acceleration by Swamy et al.'s (2020) equations (1)-(5): {} m/s^2 ({} g), front wheel loads {} / {} N, peak lateral forces {} / {} N (outer / inner). Milliken at 1 g: front {} N, rear {} N transferred.",
                         fmt_num(ay),
                         fmt_num(ay / kingpin_steer::transfer::G),
                         fmt_num(loads.0),
@@ -142,7 +142,7 @@ pub fn steer_report(file: &Path, tyre: &Path, v: &Vehicle, r: &SteerReport) -> R
                         fmt_num(r.transfer_1g.1)
                     ),
                     format!(
-                        "Seed 001's equations (6)-(10) with the slip angle of peak lateral force at each wheel's load, at {} {} m/s^2 with the loads by {}; a static toe-in change of {} deg per wheel meets the need best (RMS mismatch left {} deg).",
+                        "Swamy et al.'s (2020) equations (6)-(10) with the slip angle of peak lateral force at each wheel's load, at {} {} m/s^2 with the loads by {}; a static toe-in change of {} deg per wheel meets the need best (RMS mismatch left {} deg).",
                         if r.toe_basis.given { "the given" } else { "the peak" },
                         fmt_num(r.toe_basis.ay),
                         r.toe_basis.transfer_name,

@@ -425,7 +425,7 @@ pub fn sections(tyres: &[Characteristics]) -> Vec<Section> {
         title: "Key numbers".into(),
         text: vec![
             cond,
-            "Energy to peak: seed 001's measure, the area under |Fy| from zero slip to the peak (less is better). Cornering and camber stiffness at zero slip angle; camber stiffness signed in ISO-W.".into(),
+            "Energy to peak: Swamy et al.'s (2020) measure, the area under |Fy| from zero slip to the peak (less is better). Cornering and camber stiffness at zero slip angle; camber stiffness signed in ISO-W.".into(),
         ],
         tables: key_table(tyres),
         ..Section::default()
