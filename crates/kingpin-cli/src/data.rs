@@ -51,6 +51,8 @@ pub fn convert(a: ConvertArgs) -> Result<i32> {
 pub fn synth(a: SynthArgs) -> Result<i32> {
     crate::guard_paths(&[&a.output], &[&a.tir])?;
     let mf = load(&a.tir)?;
+    // virtual data from an unusable or incomplete tyre would be taken for a tyre's
+    crate::warn_all(&kingpin::tyre::vet(&mf, kingpin::tyre::Checks::default())?);
     let run = kingpin::data::synth(&mf, &a.synth)?;
     io::write(&run, &a.output, a.to_convention)?;
     let n_fz = run.signal(Signal::Fz).map_or(0, |v| v.len());

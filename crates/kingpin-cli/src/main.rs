@@ -568,6 +568,7 @@ fn tir(t: TirCommand) -> Result<i32> {
     match t {
         TirCommand::Show { file, json } => {
             let mf = load(&file)?;
+            warn_all(&mf.warnings.iter().map(|w| format!("{}: {w}", file.display())).collect::<Vec<_>>());
             let info = show(&mf);
             if json {
                 sayln!("{}", serde_json::to_string_pretty(&info)?);

@@ -142,6 +142,34 @@ const CASES: &[Case] = &[
         code: 2,
         stderr: "--strict refuses",
     },
+    Case {
+        name: "synth warns of a key given twice",
+        files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0"))],
+        args: &["synth", "t.tir", "-o", "v.dat"],
+        code: 0,
+        stderr: "warning: t.tir: line",
+    },
+    Case {
+        name: "synth refuses an unusable tir",
+        files: &[("u.tir", Src::Copy(UNSTABLE))],
+        args: &["synth", "u.tir", "-o", "v.dat"],
+        code: 2,
+        stderr: "u.tir is unusable",
+    },
+    Case {
+        name: "tir show warns of a key given twice",
+        files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0"))],
+        args: &["tir", "show", "t.tir"],
+        code: 0,
+        stderr: "PDY1 is given again",
+    },
+    Case {
+        name: "fit warns of a key given twice in its template",
+        files: &[("r.dat", Src::Copy(RUN)), ("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0"))],
+        args: &["fit", "r.dat", "--template", "t.tir", "-o", "out.tir", "--stages", "fy0"],
+        code: 0,
+        stderr: "t.tir: line",
+    },
     // ---- units that cannot be right
     Case {
         name: "eval refuses a tir whose LENGTH makes R0 0.3 mm",

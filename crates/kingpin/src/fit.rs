@@ -274,6 +274,12 @@ pub fn read_runs(files: &[PathBuf], data: &DataOptions, include_warmup: bool, on
 pub fn fit_files(files: &[PathBuf], data: &DataOptions, job: &FitJob, on: &mut dyn FnMut(Progress)) -> Result<Fitted> {
     validate(job)?;
     let template = template(job)?;
+    if let Some(t) = &job.template {
+        // the template's coefficients start the fit: the reader's warnings are the user's
+        for w in &template.warnings {
+            on(Progress::Warning(format!("{}: {w}", t.display())));
+        }
+    }
     let runs = read_runs(files, data, job.include_warmup, on)?;
     fit_runs(runs, template, job.template.is_some(), job, on)
 }
