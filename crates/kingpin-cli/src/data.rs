@@ -115,6 +115,7 @@ impl FitProgress {
                     format!("warning: {w}")
                 }
             ),
+            Progress::Note(n) => eprintln!("note: {n}"),
             Progress::Fit(Event::Sweeps { secs, .. }) => eprintln!("  (sweep curve fits: {secs:.1} s)"),
             Progress::Fit(Event::FamilyStart { name, run, subs }) => {
                 eprintln!("fitting {name} on {run} ...");

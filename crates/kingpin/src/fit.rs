@@ -153,6 +153,8 @@ pub enum Progress<'a> {
     Warning(String),
     /// An event of the staged fit.
     Fit(Event<'a>),
+    /// What the fit did not use, and why.
+    Note(String),
 }
 
 /// A staged Magic Formula fit.
@@ -167,6 +169,8 @@ pub struct Fitted {
     pub check: kingpin_mf::check::CheckReport,
     /// The warnings the fit gave.
     pub warnings: Vec<String>,
+    /// What it did not use, and why.
+    pub notes: Vec<String>,
 }
 
 impl Fitted {
@@ -203,6 +207,7 @@ impl Fitted {
             }).collect::<Vec<_>>(),
             "conditions": conditions,
             "warnings": self.warnings,
+            "notes": self.notes,
         });
         if let (Some(o), Some(obj)) = (output, v.as_object_mut()) {
             obj.insert("output".into(), json!(o.display().to_string()));
@@ -363,13 +368,58 @@ pub fn fit_runs(
     })?;
     warnings.extend(fit_warnings);
     let check = kingpin_mf::check::check(&staged.model);
+    let notes = unused_sweeps(&runs, &staged.families);
+    for n in &notes {
+        on(Progress::Note(n.clone()));
+    }
     Ok(Fitted {
         model: staged.model,
         runs,
         families: staged.families,
         check,
         warnings,
+        notes,
     })
+}
+
+/// The sweeps the fit did not use, and why: warm-ups (unless included), and the sweeps of a
+/// family's kind on the runs other than the one it was fitted on (each family is fitted on the
+/// run with the most sweeps of its kind).
+pub fn unused_sweeps(runs: &[DataRun], families: &[FamilyFit]) -> Vec<String> {
+    use kingpin_data::segment::Kind;
+    let mut notes = Vec::new();
+    for r in runs {
+        let warm = r.segments.segments.iter().filter(|s| s.kind == Kind::Warmup).count();
+        if warm > 0 {
+            notes.push(format!(
+                "{}: {warm} warm-up sweeps not used (--include-warmup uses them)",
+                r.path.display()
+            ));
+        }
+    }
+    for fam in families {
+        let swept = match fam.which {
+            kingpin_mf::PureForce::Fy0 | kingpin_mf::PureForce::Mz0 | kingpin_mf::PureForce::Mx => Swept::SlipAngle,
+            _ => Swept::SlipRatio,
+        };
+        for (k, r) in runs.iter().enumerate().filter(|(k, _)| *k != fam.run) {
+            let n = r
+                .segments
+                .segments
+                .iter()
+                .filter(|s| s.swept == swept && s.kind != Kind::Warmup)
+                .count();
+            if n > 0 {
+                notes.push(format!(
+                    "{}: {n} {swept:?} sweeps not used by {} (fitted on {}, the run with the most; run {k})",
+                    r.path.display(),
+                    fam.name,
+                    runs[fam.run].path.display()
+                ));
+            }
+        }
+    }
+    notes
 }
 
 /// The per-sweep polynomials of `--model poly` (and each sweep's basic Magic Formula curve) as
