@@ -31,5 +31,50 @@ pub fn check(run: &Run) -> Vec<String> {
             ));
         }
     }
+    // held positive in compression (ISO-W): mostly negative loads mean the wrong convention
+    if let Some(ch) = run.channels.iter().find(|c| c.signal == Some(Signal::Fz)) {
+        let finite = ch.values.iter().filter(|v| v.is_finite()).count();
+        let negative = ch.values.iter().filter(|v| **v < 0.0).count();
+        if finite > 0 && 2 * negative > finite {
+            out.push(format!(
+                "channel {} (Fz): negative in {negative} of {finite} samples, where Kingpin holds the load positive in compression: is the sign convention right (--convention)?",
+                ch.name
+            ));
+        }
+    }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::run::Channel;
+
+    fn run_with(signal: Signal, name: &str, unit: &str, values: Vec<f64>) -> Run {
+        Run {
+            channels: vec![Channel {
+                name: name.into(),
+                signal: Some(signal),
+                unit: unit.into(),
+                source_unit: unit.into(),
+                values,
+            }],
+            ..Run::default()
+        }
+    }
+
+    #[test]
+    fn values_beyond_their_unit_and_loads_of_the_wrong_sign_are_named() {
+        let sa = run_with(Signal::SlipAngle, "SA", "rad", vec![0.0, 12.0, -12.0]);
+        let w = check(&sa);
+        assert!(
+            w.len() == 1 && w[0].contains("channel SA (SlipAngle): values reach 1.2000e1 rad") && w[0].contains("degrees read as radians?"),
+            "{w:?}"
+        );
+        let fz = run_with(Signal::Fz, "FZ", "N", vec![-1000.0, -1100.0, 50.0]);
+        let w = check(&fz);
+        assert!(w.len() == 1 && w[0].contains("negative in 2 of 3 samples"), "{w:?}");
+        let ok = run_with(Signal::Fz, "FZ", "N", vec![1000.0, 1100.0, -5.0]);
+        assert!(check(&ok).is_empty());
+    }
 }

@@ -183,11 +183,43 @@ pub enum StagedError {
         why: String,
     },
     /// Too few samples for a family.
-    #[error("stage {0}: too little data")]
-    TooLittleData(String),
+    #[error("stage {stage}: too little data ({why})")]
+    TooLittleData {
+        /// The family.
+        stage: String,
+        /// What is missing.
+        why: String,
+    },
     /// No family could be fitted.
     #[error("nothing to fit: the data has no slip-angle or slip-ratio sweeps")]
     Nothing,
+}
+
+/// Why a run gives a family too few samples: the channel it lacks, or loads of the wrong sign
+/// (SAE data read as ISO-W, or the other way), or too few samples on its sweeps.
+fn missing(stage: Stage, run: &Run) -> String {
+    let needed = match stage {
+        Stage::Fy0 | Stage::Fy => [Signal::Fy, Signal::SlipAngle],
+        Stage::Mz0 | Stage::Mz => [Signal::Mz, Signal::SlipAngle],
+        Stage::Mx => [Signal::Mx, Signal::SlipAngle],
+        Stage::Fx0 | Stage::Fx => [Signal::Fx, Signal::SlipRatio],
+        Stage::My => [Signal::My, Signal::SlipRatio],
+    };
+    for s in [Signal::Fz].iter().chain(&needed) {
+        if !run.signal(*s).is_some_and(|v| v.iter().any(|x| x.is_finite())) {
+            return format!("the data has no {s:?} channel");
+        }
+    }
+    if let Some(fz) = run.signal(Signal::Fz) {
+        let negative = fz.iter().filter(|v| **v < 0.0).count();
+        if 2 * negative > fz.len() {
+            return format!(
+                "Fz is negative in {negative} of {} samples: is the sign convention right (--convention)?",
+                fz.len()
+            );
+        }
+    }
+    "fewer than 50 samples on its sweeps".into()
 }
 
 /// The template with its unloaded radius: the options', else (without a template of the
@@ -308,8 +340,10 @@ fn fit_family(
             }
         }
     };
-    let mut fit =
-        fit_pure_observed(which, run, seg, sweeps, model, &fo, &sub(false)).ok_or_else(|| StagedError::TooLittleData(name.into()))?;
+    let mut fit = fit_pure_observed(which, run, seg, sweeps, model, &fo, &sub(false)).ok_or_else(|| StagedError::TooLittleData {
+        stage: name.into(),
+        why: missing(stage, run),
+    })?;
     if let Some(k) = o.holdout {
         // the validation fit: same start, about one sweep in k left out
         let v = fit_pure_observed(
