@@ -144,7 +144,7 @@ impl FitProgress {
                 if let Some(b) = self.bar.take() {
                     b.finish_and_clear();
                 }
-                eprintln!("  ({}: {secs:.1} s)", family.name);
+                eprintln!("  ({}: {secs:.1} s)", family.stage.name());
                 eprint!("{}", kingpin::fit::family_text(family));
             }
         }

@@ -32,6 +32,6 @@ pub fn run(a: DoeArgs) -> Result<i32> {
     })?;
     bar.finish_and_clear();
     warn_all(&e.warnings);
-    a.out.emit(|| Ok(e.to_json()?), || Ok(e.text()?), || Ok(e.report()))?;
+    a.out.emit(|| Ok(e.to_json()), || Ok(e.text()?), || Ok(e.report()))?;
     Ok(0)
 }

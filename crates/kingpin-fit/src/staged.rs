@@ -149,10 +149,8 @@ pub enum Event<'a> {
 /// One fitted family.
 #[derive(Debug, Clone)]
 pub struct FamilyFit {
-    /// Which quantity.
-    pub which: PureForce,
-    /// Its name.
-    pub name: &'static str,
+    /// The family (its quantity, name and sweeps).
+    pub stage: Stage,
     /// Index of the run it was fitted on.
     pub run: usize,
     /// The fit (stage reports with their hold-out quality merged in, conditions).
@@ -404,13 +402,13 @@ pub fn fit_runs(
             });
         }
         let sweeps = sweep_cache[run_index].as_deref().unwrap_or(&[]);
-        let fitted = |k: &str| families.iter().any(|f| f.name == k);
-        if matches!(which, PureForce::Mz0 | PureForce::Mx | PureForce::Fy | PureForce::Mz) && !fitted("fy0") && !o.template_given {
+        let fitted = |k: Stage| families.iter().any(|f| f.stage == k);
+        if matches!(which, PureForce::Mz0 | PureForce::Mx | PureForce::Fy | PureForce::Mz) && !fitted(Stage::Fy0) && !o.template_given {
             on(Event::Warning(format!(
                 "stage {name} rests on Fy0, which is not fitted here (no slip-angle sweeps, no template): MF defaults"
             )));
         }
-        if matches!(which, PureForce::My | PureForce::Fx) && !fitted("fx0") && !o.template_given {
+        if matches!(which, PureForce::My | PureForce::Fx) && !fitted(Stage::Fx0) && !o.template_given {
             on(Event::Warning(format!(
                 "stage {name} rests on Fx0, which is not fitted here (no template): MF defaults"
             )));
@@ -420,8 +418,7 @@ pub fn fit_runs(
         nominal_set = true;
         model = fit.model.clone();
         families.push(FamilyFit {
-            which,
-            name,
+            stage,
             run: run_index,
             fit,
         });

@@ -73,7 +73,13 @@ impl fmt::Display for CheckReport {
     }
 }
 
-/// Keys whose absence matters (they fix the tyre's size and operating point).
+/// The coefficients without which a property file describes no particular tyre: the nominal
+/// load and radius, and the shape, peak and stiffness of Fy and Fx (the evaluating commands
+/// refuse a file that lacks one unless told to use the defaults).
+pub const CORE: [&str; 8] = ["FNOMIN", "UNLOADED_RADIUS", "PCY1", "PDY1", "PKY1", "PCX1", "PDX1", "PKX1"];
+
+/// Keys whose absence matters (they fix the tyre's size and operating point): [`CORE`] and
+/// WIDTH, VERTICAL_STIFFNESS, LONGVL, NOMPRES.
 const IMPORTANT: &[&str] = &[
     "FNOMIN",
     "UNLOADED_RADIUS",
@@ -433,5 +439,16 @@ mod tests {
         let r = check(&load("simscape__MagicFormula52_Paramerters.tir"));
         assert!(r.defaulted.contains(&"NOMPRES"));
         assert!(r.to_string().contains("NOMPRES is absent"));
+    }
+}
+
+#[cfg(test)]
+mod core_tests {
+    /// `tir check` warns about every key the evaluating commands refuse to default.
+    #[test]
+    fn every_core_key_is_an_important_one() {
+        for k in super::CORE {
+            assert!(super::IMPORTANT.contains(&k), "{k}");
+        }
     }
 }

@@ -318,7 +318,7 @@ fn eps(py: Python<'_>, vehicle: PathBuf, options: &str) -> PyResult<String> {
 fn doe(py: Python<'_>, study: PathBuf, allow_defaults: bool) -> PyResult<String> {
     py.allow_threads(|| -> kingpin::Result<String> {
         let e = kingpin::doe::evaluate(&study, None, checks(allow_defaults), &|_, _| {})?;
-        Ok(e.to_json()?.to_string())
+        Ok(e.to_json().to_string())
     })
     .map_err(err)
 }

@@ -409,32 +409,20 @@ pub fn evaluate(
 
 impl Evaluated {
     /// `kingpin doe --json`.
-    pub fn to_json(&self) -> Result<Value> {
-        let Evaluated {
-            p,
-            pts,
-            res,
-            surfaces,
-            x_opt,
-            y_opt,
-            best_run,
-            ..
-        } = self;
-        let (x_opt, y_opt, best_run) = (x_opt.as_slice(), *y_opt, *best_run);
-        surfaces.iter().find(|(n, _)| *n == p.objective).context("objective surface")?;
-        let v = json!({
+    pub fn to_json(&self) -> Value {
+        let p = &self.p;
+        json!({
             "study": self.study.display().to_string(),
             "factors": p.factors,
-            "runs": pts.iter().zip(res.iter()).map(|(x, r)| json!({"factors": x, "responses": r})).collect::<Vec<_>>(),
-            "surfaces": surfaces.iter().map(|(n, s)| json!({
+            "runs": self.pts.iter().zip(&self.res).map(|(x, r)| json!({"factors": x, "responses": r})).collect::<Vec<_>>(),
+            "surfaces": self.surfaces.iter().map(|(n, s)| json!({
                 "response": n,
                 "terms": s.terms.iter().map(|t| t.label(&s.factors)).collect::<Vec<_>>(),
                 "coef": s.coef, "se": s.se, "r2": s.r2, "adj_r2": s.adj_r2, "rmse": s.rmse,
                 "main_effects": s.main_effects(),
             })).collect::<Vec<_>>(),
-            "objective": {"response": p.objective, "goal": p.goal, "optimum": x_opt, "value": y_opt, "best_run": best_run + 1},
-        });
-        Ok(v)
+            "objective": {"response": p.objective, "goal": p.goal, "optimum": self.x_opt, "value": self.y_opt, "best_run": self.best_run + 1},
+        })
     }
 
     /// The tables `kingpin doe` prints.

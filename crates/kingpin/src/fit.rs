@@ -193,7 +193,7 @@ impl Fitted {
             .map(|fam| {
                 json!({
                     "file": self.runs[fam.run].path.display().to_string(),
-                    "family": fam.name,
+                    "family": fam.stage.name(),
                     "conditions": fam.fit.conditions,
                     "holdout_conditions": fam.fit.holdout_conditions,
                 })
@@ -203,7 +203,7 @@ impl Fitted {
             "usable": self.check.usable(),
             "stages": self.families.iter().flat_map(|f| {
                 let file = self.runs[f.run].path.display().to_string();
-                f.fit.stages.iter().map(move |s| json!({"file": file, "family": f.name, "report": s}))
+                f.fit.stages.iter().map(move |s| json!({"file": file, "family": f.stage.name(), "report": s}))
             }).collect::<Vec<_>>(),
             "conditions": conditions,
             "warnings": self.warnings,
@@ -291,9 +291,7 @@ pub fn fit_files(files: &[PathBuf], data: &DataOptions, job: &FitJob, on: &mut d
 
 /// The template a job starts from: its `.tir`, else the defaults of its version.
 pub fn template(job: &FitJob) -> Result<MagicFormula> {
-    let Some(want_version) = job.model.version() else {
-        bail!("--model poly makes a table of sweeps, not a tyre: use fit::poly_table");
-    };
+    let want_version = fitted_version(job)?;
     let template = match &job.template {
         Some(t) => crate::tyre::load_mf(t)?,
         None => {
@@ -305,13 +303,27 @@ pub fn template(job: &FitJob) -> Result<MagicFormula> {
             MagicFormula::from_tir_str(&format!("[MODEL]\nFITTYP = {fittyp}\n"))?
         }
     };
-    if template.version != want_version {
+    same_version(&template, want_version)?;
+    Ok(template)
+}
+
+/// The Magic Formula version a job fits (an error for `--model poly`).
+fn fitted_version(job: &FitJob) -> Result<MfVersion> {
+    let Some(v) = job.model.version() else {
+        bail!("--model poly makes a table of sweeps, not a tyre: use fit::poly_table");
+    };
+    Ok(v)
+}
+
+/// The template must be of the version the job fits.
+fn same_version(template: &MagicFormula, want: MfVersion) -> Result<()> {
+    if template.version != want {
         bail!(
-            "the template is {} but --model asks for {want_version}: pass a template of that version or the matching --model",
+            "the template is {} but --model asks for {want}: pass a template of that version or the matching --model",
             template.version
         );
     }
-    Ok(template)
+    Ok(())
 }
 
 /// The staged Magic Formula fit of runs in memory, from `template` (see [`template`]);
@@ -324,15 +336,8 @@ pub fn fit_runs(
     on: &mut dyn FnMut(Progress),
 ) -> Result<Fitted> {
     validate(job)?;
-    let Some(want_version) = job.model.version() else {
-        bail!("--model poly makes a table of sweeps, not a tyre: use fit::poly_table");
-    };
-    if template.version != want_version {
-        bail!(
-            "the template is {} but --model asks for {want_version}: pass a template of that version or the matching --model",
-            template.version
-        );
-    }
+    let want_version = fitted_version(job)?;
+    same_version(&template, want_version)?;
     let mut warnings = Vec::new();
     if want_version == MfVersion::Mf52 {
         for r in &runs {
@@ -398,10 +403,7 @@ pub fn unused_sweeps(runs: &[DataRun], families: &[FamilyFit]) -> Vec<String> {
         }
     }
     for fam in families {
-        let swept = match fam.which {
-            kingpin_mf::PureForce::Fy0 | kingpin_mf::PureForce::Mz0 | kingpin_mf::PureForce::Mx => Swept::SlipAngle,
-            _ => Swept::SlipRatio,
-        };
+        let swept = fam.stage.swept();
         for (k, r) in runs.iter().enumerate().filter(|(k, _)| *k != fam.run) {
             let n = r
                 .segments
@@ -413,7 +415,7 @@ pub fn unused_sweeps(runs: &[DataRun], families: &[FamilyFit]) -> Vec<String> {
                 notes.push(format!(
                     "{}: {n} {swept:?} sweeps not used by {} (fitted on {}, the run with the most; run {k})",
                     r.path.display(),
-                    fam.name,
+                    fam.stage.name(),
                     runs[fam.run].path.display()
                 ));
             }
@@ -496,7 +498,7 @@ pub fn poly_table(files: &[PathBuf], data: &DataOptions, order: usize, include_w
 pub fn family_text(fam: &FamilyFit) -> String {
     use kingpin_mf::PureForce;
     let mut out = String::new();
-    let unit = if matches!(fam.which, PureForce::Mz0 | PureForce::Mx | PureForce::My | PureForce::Mz) {
+    let unit = if matches!(fam.stage.quantity(), PureForce::Mz0 | PureForce::Mx | PureForce::My | PureForce::Mz) {
         "N m"
     } else {
         "N"

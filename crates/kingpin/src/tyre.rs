@@ -68,9 +68,7 @@ pub fn load_mf(path: &Path) -> Result<kingpin_mf::MagicFormula> {
     Ok(kingpin_mf::MagicFormula::from_file(path)?)
 }
 
-/// The coefficients without which a property file describes no particular tyre: the nominal
-/// load and radius, and the shape, peak and stiffness of Fy and Fx.
-pub const CORE_KEYS: [&str; 8] = ["FNOMIN", "UNLOADED_RADIUS", "PCY1", "PDY1", "PKY1", "PCX1", "PDX1", "PKX1"];
+pub use kingpin_mf::check::CORE as CORE_KEYS;
 
 /// How strictly a property file is taken by the commands that evaluate it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

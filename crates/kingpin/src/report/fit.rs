@@ -35,13 +35,6 @@ fn quantity(which: PureForce) -> (&'static str, &'static str) {
     }
 }
 
-fn swept(which: PureForce) -> Swept {
-    match which {
-        PureForce::Fy0 | PureForce::Mz0 | PureForce::Mx => Swept::SlipAngle,
-        _ => Swept::SlipRatio,
-    }
-}
-
 /// The report of a fit: `model` is the final model, `runs` the data, `families` what was fitted.
 pub fn fit_report(
     model: &MagicFormula,
@@ -132,21 +125,21 @@ fn family_section(
     stages: &[(String, StageReport)],
     opts: &MfOptions,
 ) -> Section {
-    let (what, unit) = quantity(fam.which);
+    let (what, unit) = quantity(fam.stage.quantity());
     let (_, run, seg) = &runs[fam.run];
-    let samples = pure_samples(run, seg, fam.which, 2);
-    let slip = |op: &kingpin_tire::OperatingPoint| match swept(fam.which) {
+    let samples = pure_samples(run, seg, fam.stage.quantity(), 2);
+    let slip = |op: &kingpin_tire::OperatingPoint| match fam.stage.swept() {
         Swept::SlipAngle => op.alpha * DEG,
         Swept::SlipRatio => op.kappa * 100.0,
     };
-    let x_label = match swept(fam.which) {
+    let x_label = match fam.stage.swept() {
         Swept::SlipAngle => "slip angle alpha [deg]",
         Swept::SlipRatio => "slip ratio kappa [%]",
     };
     let mut segs: Vec<usize> = samples.iter().map(|(k, _)| *k).collect();
     segs.dedup();
     let chosen = shown_sweeps(&segs, seg);
-    let mut chart = Chart::new(format!("{}: data and model", fam.name), x_label, format!("{what} [{unit}]"));
+    let mut chart = Chart::new(format!("{}: data and model", fam.stage.name()), x_label, format!("{what} [{unit}]"));
     for (c, k) in chosen.iter().enumerate() {
         let sg = &seg.segments[*k];
         let label = format!(
@@ -154,7 +147,7 @@ fn family_section(
             sg.load_n,
             deg0(sg.inclination_rad),
             sg.pressure_pa / 1e3,
-            if swept(fam.which) == Swept::SlipRatio && sg.fixed_slip != 0.0 {
+            if fam.stage.swept() == Swept::SlipRatio && sg.fixed_slip != 0.0 {
                 format!(" SA {:.0}°", deg0(sg.fixed_slip))
             } else {
                 String::new()
@@ -163,7 +156,7 @@ fn family_section(
         let mut pts: Vec<(f64, f64, f64)> = samples
             .iter()
             .filter(|(s, _)| s == k)
-            .map(|(_, s)| (slip(&s.op), s.y, model.pure_force(fam.which, &s.op, opts, None).0))
+            .map(|(_, s)| (slip(&s.op), s.y, model.pure_force(fam.stage.quantity(), &s.op, opts, None).0))
             .collect();
         pts.sort_by(|a, b| a.0.total_cmp(&b.0));
         chart
@@ -182,10 +175,10 @@ fn family_section(
     let res: Vec<(f64, f64)> = samples
         .iter()
         .step_by(thin)
-        .map(|(_, s)| (slip(&s.op), s.y - model.pure_force(fam.which, &s.op, opts, None).0))
+        .map(|(_, s)| (slip(&s.op), s.y - model.pure_force(fam.stage.quantity(), &s.op, opts, None).0))
         .collect();
     let resid = Chart::new(
-        format!("{}: residuals (data - model)", fam.name),
+        format!("{}: residuals (data - model)", fam.stage.name()),
         x_label,
         format!("residual [{unit}]"),
     )
@@ -217,10 +210,10 @@ fn family_section(
         .iter()
         .rev()
         .map(|(_, st)| st)
-        .find(|st| st.name.split(' ').next() == Some(fam.name))
+        .find(|st| st.name.split(' ').next() == Some(fam.stage.name()))
         .map(coefficient_table);
     Section {
-        title: format!("{} ({what})", fam.name),
+        title: format!("{} ({what})", fam.stage.name()),
         text: vec![format!(
             "Fitted on {} ({} samples at every 2nd). Data against the final model on four of its sweeps; residuals over all of them.",
             runs[fam.run].0.display(),
