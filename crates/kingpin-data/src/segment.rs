@@ -4,12 +4,21 @@
 //!    0.5 s).
 //! 2. **Settled stretches**: within a block, a sample is settled when the moving means (over
 //!    `window_s`) of load, pressure, inclination and speed just before and just after it differ by
-//!    less than their tolerances; settled samples form candidate segments, which are cut again
+//!    less than their tolerances (within a window of a block's edge, the nearest sample a whole
+//!    window inside decides); settled samples form candidate segments, which are cut again
 //!    wherever a condition has drifted by more than its tolerance from the segment's start.
-//!    Transients between settings fall out; stretches shorter than `min_duration_s` are dropped.
+//!    A rig holding a load against the tyre's force leaves it rippling (in the real TTC run of
+//!    the tests, the 0.5-s means of Fz move by about 100 N within one cycle at 2.7 kN, more than
+//!    the 4 % tolerance): neighbouring pieces of a block whose medians agree within the
+//!    tolerances, with no other condition between them, are one stretch again. Transients
+//!    between settings fall out; stretches shorter than `min_duration_s` are dropped.
 //! 3. **Sweeps**: a stretch holding several sweeps at the same conditions (no time gap, no
 //!    transition between them) is split into cycles: a cycle ends at the first return to near
-//!    zero after the swept variable has passed half its amplitude on both sides.
+//!    zero after the swept variable has passed half its amplitude on each side it sweeps (the
+//!    amplitude of each side on its own: a drive/brake sweep drives less far than it brakes; a
+//!    side reaching less than a quarter of the other is not swept). A piece that is not a whole
+//!    cycle (a stretch cut mid-sweep) joins its neighbour, so a condition's one cycle through
+//!    zero is one sweep.
 //!    **Swept variable**: a segment whose slip angle spans more than `min_sa_span` (5th to 95th
 //!    percentile) is a slip-angle sweep; one whose slip ratio spans more than `min_sr_span` is a
 //!    slip-ratio sweep; others are holds (kept out of the table).
@@ -21,8 +30,9 @@
 //!    sweep's), whatever their conditions. A later sweep at conditions already swept
 //!    is a repeat. Everything else is a sweep.
 //!
-//! Designed for real TTC runs (levels not exactly nominal, uneven sweeps, no time gaps between
-//! settings), checked on the synthetic sets.
+//! Designed for real TTC runs (levels not exactly nominal, uneven sweeps, a rippling load, no
+//! time gaps between settings), checked on the synthetic sets, on virtual runs of the rig's own
+//! protocol (`synth::Protocol::rig_like`) and on a real TTC cornering run.
 
 use crate::run::{Run, Signal};
 use serde::Serialize;
@@ -223,42 +233,51 @@ fn nearest(levels: &[f64], x: f64) -> (usize, f64) {
 }
 
 /// Split a stretch into sweep cycles: a cycle ends at the first return to near zero after the
-/// swept variable has been beyond half its amplitude on both sides. Pieces shorter than
-/// `min_len` join their neighbour. Returns (start, end) offsets.
+/// swept variable has been beyond half its amplitude on each side it sweeps (each side's
+/// amplitude on its own; a side under a quarter of the other's is not swept). Pieces that are
+/// not a whole cycle, or shorter than `min_len`, join their neighbour. Returns (start, end)
+/// offsets.
 fn split_cycles(x: &[f64], min_len: usize) -> Vec<(usize, usize)> {
-    let mut a: Vec<f64> = x.iter().map(|v| v.abs()).collect();
-    let amp = percentile(&mut a, 0.95);
+    let mut up: Vec<f64> = x.iter().copied().filter(|v| *v > 0.0).collect();
+    let mut down: Vec<f64> = x.iter().filter(|v| **v < 0.0).map(|v| -v).collect();
+    let amp_up = if up.is_empty() { 0.0 } else { percentile(&mut up, 0.95) };
+    let amp_down = if down.is_empty() { 0.0 } else { percentile(&mut down, 0.95) };
+    let amp = amp_up.max(amp_down);
     if !(amp > 0.0) {
         return vec![(0, x.len())];
     }
-    let (hi, zero) = (0.5 * amp, 0.1 * amp);
-    let mut cuts = vec![0];
+    let (need_up, need_down) = (amp_up > 0.25 * amp, amp_down > 0.25 * amp);
+    let zero = 0.1 * amp;
+    // (start, end, whole cycle)
+    let mut cuts: Vec<(usize, usize, bool)> = Vec::new();
+    let mut s = 0;
     let (mut pos, mut neg) = (false, false);
     for (i, v) in x.iter().enumerate() {
-        pos |= *v > hi;
-        neg |= *v < -hi;
-        if pos && neg && v.abs() < zero {
-            cuts.push(i + 1);
+        pos |= *v > 0.5 * amp_up;
+        neg |= *v < -0.5 * amp_down;
+        if (pos || !need_up) && (neg || !need_down) && (pos || neg) && v.abs() < zero {
+            cuts.push((s, i + 1, true));
+            s = i + 1;
             pos = false;
             neg = false;
         }
     }
-    if cuts.last() != Some(&x.len()) {
-        cuts.push(x.len());
+    if s < x.len() {
+        cuts.push((s, x.len(), false));
     }
-    let mut out: Vec<(usize, usize)> = Vec::new();
-    for w in cuts.windows(2) {
-        let (s, e) = (w[0], w[1]);
+    let mut out: Vec<(usize, usize, bool)> = Vec::new();
+    for (s, e, whole) in cuts {
         match out.last_mut() {
-            Some(last) if e - s < min_len => last.1 = e,
-            _ => out.push((s, e)),
+            Some(last) if e - s < min_len || !whole => last.1 = e,
+            _ => out.push((s, e, whole && e - s >= min_len)),
         }
     }
-    if out.len() > 1 && out[0].1 - out[0].0 < min_len {
+    // a leading piece that is no whole cycle joins the next
+    if out.len() > 1 && !out[0].2 {
         let first = out.remove(0);
         out[0].0 = first.0;
     }
-    out
+    out.into_iter().map(|(s, e, _)| (s, e)).collect()
 }
 
 /// A tolerance as a function of the value.
@@ -314,6 +333,8 @@ fn settled_stretches(
             continue;
         }
         let settled = |i: usize| -> bool {
+            // within a window of the block's edge, the nearest sample a window inside decides
+            let i = if b - a > 2 * w { i.clamp(a + w, b - w) } else { i };
             let lo = i.saturating_sub(w).max(a);
             let hi = (i + w).min(b);
             if i <= lo || hi <= i {
@@ -338,7 +359,7 @@ fn settled_stretches(
                     .zip(reference)
                     .any(|(((x, tol), pf), r)| (pf.mean(hi.saturating_sub(w).max(s), hi) - r).abs() > tol(x[i]));
                 if drifted {
-                    if i - s >= min_len {
+                    if i - s >= w {
                         raw.push((s, i));
                     }
                     start = None;
@@ -354,7 +375,7 @@ fn settled_stretches(
                     }
                 }
                 (false, Some(s)) => {
-                    if i - s >= min_len {
+                    if i - s >= w {
                         raw.push((s, i));
                     }
                     start = None;
@@ -362,9 +383,83 @@ fn settled_stretches(
                 _ => {}
             }
         }
+        merge_pieces(&mut raw, a, conds, w);
+        extend_pieces(&mut raw, a, b, conds, w);
     }
-
+    raw.retain(|(s, e)| e - s >= min_len);
     raw
+}
+
+/// The stretches of one block (those from `a` on) grown back and forth over the samples the
+/// settled test's windows left at their ends: while the mean of the next few samples (a fifth of
+/// the window) of every condition lies within half its tolerance of the stretch's median, up to the
+/// neighbouring stretch or the block's edge. A cycle that ends at zero slip as the next
+/// condition ramps in keeps its ends.
+fn extend_pieces(pieces: &mut [(usize, usize)], a: usize, b: usize, conds: &[(&[f64], Tolerance); 4], w: usize) {
+    let first = pieces.iter().position(|p| p.0 >= a).unwrap_or(pieces.len());
+    let k = (w / 5).max(1);
+    let n = pieces.len();
+    for j in first..n {
+        let (s, e) = pieces[j];
+        let meds: Vec<f64> = conds.iter().map(|(x, _)| median(&mut x[s..e].to_vec())).collect();
+        let fits = |lo: usize, hi: usize| {
+            conds.iter().zip(&meds).all(|((x, tol), m)| {
+                let mean = x[lo..hi].iter().sum::<f64>() / (hi - lo) as f64;
+                (mean - m).abs() <= 0.5 * tol(*m)
+            })
+        };
+        let floor = if j > first { pieces[j - 1].1 } else { a };
+        let ceil = if j + 1 < n { pieces[j + 1].0 } else { b };
+        let mut ns = s;
+        while ns > floor && fits(ns.saturating_sub(k).max(floor), ns) {
+            ns -= 1;
+        }
+        let mut ne = e;
+        while ne < ceil && fits(ne, (ne + k).min(ceil)) {
+            ne += 1;
+        }
+        pieces[j] = (ns, ne);
+    }
+}
+
+/// How far apart (in tolerances) the medians of two pieces of one condition may lie: the real
+/// run's rippling load puts the medians of pieces of one cycle up to about 1.5 load tolerances
+/// apart at 530 N, while the closest levels of a test plan lie several tolerances apart.
+const RIPPLE: f64 = 2.0;
+
+/// Neighbouring settled pieces of one block (those from `from` on in `pieces`) whose condition
+/// medians agree within [`RIPPLE`] tolerances, with the samples between them at the same conditions
+/// too, become one stretch (a rippling load cuts one condition into pieces).
+fn merge_pieces(pieces: &mut Vec<(usize, usize)>, from: usize, conds: &[(&[f64], Tolerance); 4], w: usize) {
+    let first = pieces.iter().position(|p| p.0 >= from).unwrap_or(pieces.len());
+    let mut out: Vec<(usize, usize)> = pieces[..first].to_vec();
+    let meds = |s: usize, e: usize| conds.iter().map(|(x, _)| median(&mut x[s..e].to_vec())).collect::<Vec<f64>>();
+    let agree = |m1: &[f64], m2: &[f64]| {
+        conds
+            .iter()
+            .zip(m1.iter().zip(m2))
+            .all(|((_, tol), (a, b))| (a - b).abs() <= RIPPLE * tol(*a))
+    };
+    let mut cur: Option<((usize, usize), Vec<f64>)> = None;
+    for &(s, e) in &pieces[first..] {
+        let m = meds(s, e);
+        cur = match cur {
+            // (a gap shorter than the window is a noisy sample or two, not a condition)
+            Some(((cs, ce), cm)) if agree(&cm, &m) && (ce + w > s || agree(&cm, &meds(ce, s))) => {
+                let merged = (cs, e);
+                Some((merged, meds(merged.0, merged.1)))
+            }
+            Some((c, _)) => {
+                out.push(c);
+                Some(((s, e), m))
+            }
+            None => Some(((s, e), m)),
+        };
+    }
+    if let Some((c, _)) = cur {
+        out.push(c);
+    }
+    *pieces = out;
 }
 
 /// Step 3: stretches holding several sweeps at the same conditions split into single sweeps,

@@ -6,6 +6,10 @@
 //! either jumps in time (`gap_s` > 0, as the TTC files do) or ramps the conditions over
 //! `transition_s` (as a real machine does). Warm-up sweeps at the first setting come first
 //! (forces scaled by `warmup_grip`), an optional repeat of the first setting last.
+//! [`Protocol::rig_like`] turns a protocol into the one a real TTC rig runs: one cycle a
+//! condition with no settle, the conditions ramping while the slip passes zero, the load
+//! rippling as the rig holds it against the force, the heaviest load again at the end of each
+//! block, and for drive/brake a drive side shorter than the brake side.
 //! Everything is in SI and ISO-W; writers convert.
 
 use crate::run::{Channel, Format, Meta, Run, Signal};
@@ -114,6 +118,18 @@ pub struct Protocol {
     /// Uneven load levels: each setting's actual load is its nominal times (1 + this x N(0, 1))
     /// (a seeded normal per setting; 0: exact levels).
     pub level_error: f64,
+    /// Repeat the heaviest load at the end of each pressure x inclination (x fixed slip) block
+    /// (a real TTC protocol does: that sweep is a repeat of the block's first).
+    pub block_repeat_heaviest: bool,
+    /// Load ripple \[N\]: a sinusoid of this amplitude and `load_ripple_period_s` on Fz, as a
+    /// rig's load control leaves it (the real TTC run's 0.5-s means of Fz move by about 100 N
+    /// within a cycle at 2.7 kN; 0: none).
+    pub load_ripple_n: f64,
+    /// Period of the load ripple \[s\].
+    pub load_ripple_period_s: f64,
+    /// The positive half of each sweep as a fraction of `max` (1: symmetric; a real drive/brake
+    /// sweep drives to a smaller slip ratio than it brakes).
+    pub positive_side: f64,
     /// Noise.
     pub noise: Noise,
 }
@@ -138,8 +154,43 @@ impl Protocol {
             repeat_grip: Some(0.97),
             grip_drift_per_s: 0.0,
             level_error: 0.0,
+            block_repeat_heaviest: false,
+            load_ripple_n: 0.0,
+            load_ripple_period_s: 2.0,
+            positive_side: 1.0,
             noise: Noise::ttc_like(42),
         }
+    }
+
+    /// The protocol as a real TTC rig runs it (the real run `cornering.mat` of
+    /// magic-formula-tyre-library shows it): one cycle a condition to +-9.75 deg at 3.25 deg/s
+    /// (12 s) or, for drive/brake, to -0.15 (brake) and +0.075 (drive) at 0.05/s; no settle
+    /// time, the conditions ramping over 0.6 s as the slip passes zero, no time gaps; one
+    /// warm-up cycle; the heaviest load again at the end of each block; 100 Hz; a 70 N load
+    /// ripple of 2.5 s period; a grip drift of -2e-5/s (heat and wear).
+    pub fn rig_like(mut self) -> Self {
+        match &mut self.sweep {
+            Sweep::SlipAngle { max, rate } => {
+                *max = 9.75f64.to_radians();
+                *rate = 3.25f64.to_radians();
+            }
+            Sweep::SlipRatio { max, rate, .. } => {
+                *max = 0.15;
+                *rate = 0.05;
+                self.positive_side = 0.5;
+            }
+        }
+        self.sample_rate_hz = 100.0;
+        self.settle_s = 0.0;
+        self.gap_s = 0.0;
+        self.transition_s = 0.6;
+        self.warmup_grip.truncate(1);
+        self.repeat_grip = None;
+        self.block_repeat_heaviest = true;
+        self.load_ripple_n = 70.0;
+        self.load_ripple_period_s = 2.5;
+        self.grip_drift_per_s = -2e-5;
+        self
     }
 
     /// A TTC-like drive/brake protocol: 2 warm-ups, slip-ratio sweeps to +-0.2 at 0.1/s.
@@ -198,6 +249,10 @@ fn settings(p: &Protocol) -> Vec<Setting> {
                 for &fz in &p.loads_n {
                     settings.push((fz, pr, ia, sa, 1.0));
                 }
+                let heaviest = p.loads_n.iter().copied().fold(f64::NAN, f64::max);
+                if p.block_repeat_heaviest && p.loads_n.len() > 1 {
+                    settings.push((heaviest, pr, ia, sa, 1.0));
+                }
             }
         }
     }
@@ -231,14 +286,19 @@ pub fn generate(model: &dyn TireModel, p: &Protocol) -> Result<Run, kingpin_tire
     };
     let sweep_t = 4.0 * amp / rate;
     let shape = |tau: f64| -> f64 {
-        // 0 -> +amp -> -amp -> 0, triangle
+        // 0 -> +amp -> -amp -> 0, triangle; the positive half scaled by `positive_side`
         let q = tau * rate;
-        if q < amp {
+        let x = if q < amp {
             q
         } else if q < 3.0 * amp {
             2.0 * amp - q
         } else {
             q - 4.0 * amp
+        };
+        if x > 0.0 {
+            x * p.positive_side
+        } else {
+            x
         }
     };
     let mut rng = Rng(p.noise.seed.max(1), None);
@@ -328,7 +388,8 @@ pub fn generate(model: &dyn TireModel, p: &Protocol) -> Result<Run, kingpin_tire
                 Sweep::SlipRatio { .. } => (x, s.3),
             };
             wander = 0.98 * wander + rng.normal() * nz.load_wander_n * (1.0f64 - 0.98 * 0.98).sqrt();
-            push(&mut cols, t, s, kappa, alpha, s.0 + wander, &mut rng)?;
+            let ripple = p.load_ripple_n * (2.0 * std::f64::consts::PI * t / p.load_ripple_period_s).sin();
+            push(&mut cols, t, s, kappa, alpha, s.0 + wander + ripple, &mut rng)?;
             t += dt;
         }
         prev = Some(s);

@@ -270,3 +270,60 @@ fn a_non_finite_sample_skips_itself_not_the_rest_of_the_run() {
         );
     }
 }
+
+/// The protocol as a real rig runs it (`Protocol::rig_like`): one cycle a condition with no
+/// settle and no time gap, the load rippling by 70 N and changing as the slip passes zero, one
+/// warm-up, the heaviest load again at the end of each block. Each condition is one sweep
+/// spanning its whole cycle, each block's last heaviest load a repeat.
+#[test]
+fn rig_like_cornering_is_one_sweep_a_condition() {
+    let mf = tyre();
+    let loads = vec![6000.0, 4800.0, 3600.0, 1200.0];
+    let p = Protocol::cornering(loads.clone(), vec![220e3, 250e3], vec![0.0, 0.035]).rig_like();
+    let run = generate(&mf, &p).expect("run");
+    let seg = segment(&run, &SegmentOptions::default());
+    let kinds: Vec<Kind> = seg.segments.iter().map(|s| s.kind).collect();
+    let count = |k: Kind| kinds.iter().filter(|x| **x == k).count();
+    // 1 warm-up, 2 x 2 blocks of 4 loads, each block's heaviest again
+    assert_eq!(
+        (count(Kind::Warmup), count(Kind::Sweep), count(Kind::Repeat)),
+        (1, 16, 4),
+        "{kinds:?}"
+    );
+    assert_eq!(seg.levels.load_n.len(), 4, "{:?}", seg.levels.load_n);
+    let cycle = (4.0 * 9.75 / 3.25 * p.sample_rate_hz) as usize; // 1200 samples
+    let sa = run.signal(Signal::SlipAngle).expect("SA");
+    for s in &seg.segments {
+        // a whole cycle: both sides to 9 deg; at most the ends at zero slip lost (the 70 N ripple
+        // is more than the 60 N tolerance at 1.2 kN: there the ends are trimmed most)
+        let x = &sa[s.start..s.end];
+        let (lo, hi) = x.iter().fold((0.0f64, 0.0f64), |(l, h), v| (l.min(*v), h.max(*v)));
+        assert!(lo < -9f64.to_radians() && hi > 9f64.to_radians(), "{}..{}", s.start, s.end);
+        let least = if s.load_n > 2000.0 { cycle * 9 / 10 } else { cycle * 3 / 4 };
+        assert!(s.end - s.start >= least, "{}..{} of {cycle}", s.start, s.end);
+    }
+}
+
+/// A drive/brake sweep that drives to half the slip ratio it brakes to: the drive side is part
+/// of the sweeps (the old splitter took one amplitude for both sides and left most of it out).
+#[test]
+fn rig_like_drive_brake_keeps_the_drive_side() {
+    let mf = tyre();
+    let p = Protocol::drive_brake(vec![5000.0, 3000.0], vec![220e3], vec![0.0], vec![0.0, -0.05]).rig_like();
+    let run = generate(&mf, &p).expect("run");
+    let seg = segment(&run, &SegmentOptions::default());
+    let sl = run.signal(Signal::SlipRatio).expect("SL");
+    let sa = run.signal(Signal::SlipAngle).expect("SA");
+    let (mut inside, mut warm) = (vec![false; run.len()], vec![false; run.len()]);
+    for s in &seg.segments {
+        assert_eq!(s.swept, Swept::SlipRatio);
+        let mark = if s.kind == Kind::Warmup { &mut warm } else { &mut inside };
+        mark[s.start..s.end].iter_mut().for_each(|b| *b = true);
+    }
+    let share = |pick: &dyn Fn(f64) -> bool| {
+        let all: Vec<usize> = (0..run.len()).filter(|&i| pick(sl[i]) && sa[i].abs() < 1e-3 && !warm[i]).collect();
+        all.iter().filter(|&&i| inside[i]).count() as f64 / all.len().max(1) as f64
+    };
+    let (drive, brake) = (share(&|k| k > 0.05), share(&|k| k < -0.05));
+    assert!(drive > 0.85 && brake > 0.85, "drive {drive}, brake {brake}");
+}

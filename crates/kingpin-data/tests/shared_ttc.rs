@@ -126,3 +126,32 @@ fn cornering_run_survives_tydex_and_back() {
         assert_eq!(a.values, b.values, "{}", a.name);
     }
 }
+
+/// The real TTC cornering run in ../shared/data/ttc-real: each condition's one continuous cycle
+/// (0 -> +9.75 -> -9.75 -> 0 deg, about 12 s) is one sweep, the heaviest load run again later in
+/// its block a repeat: 48 cycles, 45 conditions. (The segmentation used to cut the rippling
+/// load's cycles into 115 sweeps and repeats of uneven length.)
+#[test]
+fn real_cornering_run_is_one_sweep_a_condition() {
+    use kingpin_data::segment::{segment, Kind, SegmentOptions};
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/ttc-real/cornering.mat");
+    let run = ttc::read_mat(path, Convention::Sae).expect("real run");
+    let seg = segment(&run, &SegmentOptions::default());
+    let count = |k: Kind| seg.segments.iter().filter(|s| s.kind == k).count();
+    assert_eq!((count(Kind::Sweep), count(Kind::Repeat), count(Kind::Warmup)), (45, 3, 0));
+    assert_eq!(seg.levels.load_n.len(), 5, "{:?}", seg.levels.load_n);
+    assert_eq!(seg.levels.pressure_pa.len(), 3);
+    assert_eq!(seg.levels.inclination_rad.len(), 3);
+    let sa = run.signal(Signal::SlipAngle).expect("SA");
+    for s in &seg.segments {
+        // a whole cycle: at least 90 % of the 12.5-s block, both sides swept to 9 deg
+        assert!(s.end - s.start >= 1125, "{}..{}", s.start, s.end);
+        let x = &sa[s.start..s.end];
+        let (lo, hi) = x.iter().fold((0.0f64, 0.0f64), |(l, h), v| (l.min(*v), h.max(*v)));
+        assert!(lo < -9f64.to_radians() && hi > 9f64.to_radians(), "{}..{}", s.start, s.end);
+    }
+    // the repeats are the heaviest load, each at conditions swept earlier
+    for r in seg.segments.iter().filter(|s| s.kind == Kind::Repeat) {
+        assert!((r.load_n - 2750.0).abs() < 60.0, "{}", r.load_n);
+    }
+}
