@@ -153,8 +153,18 @@ pub struct LoadSummary {
     pub alpha_fy_peak: f64,
     /// Peak lateral force magnitude on the negative-slip side \[N\].
     pub fy_peak_neg: f64,
-    /// False when the lateral force still rises at alpha_max (the peak is the sweep's end).
+    /// False when the lateral force still rises at the end of the sweep or of the model's slip
+    /// range, whichever comes first (the peak lies beyond: `alpha_range`).
     pub fy_peak_inside: bool,
+    /// The largest slip angle the peak was sought to \[rad\]: the sweep's alpha_max, or the
+    /// model's own slip-angle limit where that is smaller (a fitted file's ALPMAX is the data's
+    /// range; beyond it the model is held, and a peak found there would be the clamp's).
+    pub alpha_range: f64,
+    /// False when the driving force still rises at the end of the sweep or of the model's slip
+    /// ratio range (`kappa_range`).
+    pub fx_peak_inside: bool,
+    /// The largest slip ratio the driving peak was sought to [-] (kappa_max or the model's limit).
+    pub kappa_range: f64,
     /// Lateral friction coefficient fy_peak / Fz [-].
     pub mu_y: f64,
     /// Cornering stiffness at zero slip angle, -dFy/dalpha [N/rad].
@@ -296,6 +306,89 @@ pub struct Characteristics {
     /// Where the model's families come from, when it records it
     /// ([`kingpin_tire::TireModel::sources`]): reports leave out what has no data behind it.
     pub sources: Option<kingpin_tire::Sources>,
+    /// The slip angles the curves hold data for \[rad\]: the sweep's, or the model's own
+    /// slip-angle limits where they are narrower (a fitted file's ALPMIN..ALPMAX, the data's
+    /// range). The curves are NaN beyond: there the model is held at its limit, and a chart
+    /// drawing it would show the clamp as saturation.
+    pub slip_angle_range: (f64, f64),
+    /// The slip ratios the curves hold data for (the sweep's or KPUMIN..KPUMAX) [-].
+    pub slip_ratio_range: (f64, f64),
+}
+
+impl Characteristics {
+    /// What no tyre can be, said in words: a friction coefficient above 4 or of the wrong sign
+    /// (the force pointing with the slip), a cornering or slip stiffness of the wrong sign, a
+    /// peak beyond the model's range. The longitudinal numbers only where they have data behind
+    /// them (`longitudinal_measured`).
+    pub fn implausible(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut say = |what: String| out.push(format!("{}: {what}", self.name));
+        let loads = |pick: &dyn Fn(&LoadSummary) -> bool| {
+            self.loads
+                .iter()
+                .filter(|l| pick(l))
+                .map(|l| format!("{:.0}", l.load))
+                .collect::<Vec<_>>()
+        };
+        let bad_mu = |mu: f64| !(mu.is_nan() || (0.0..=4.0).contains(&mu));
+        let odd = loads(&|l| bad_mu(l.mu_y));
+        if !odd.is_empty() {
+            let worst = self.loads.iter().map(|l| l.mu_y).filter(|m| bad_mu(*m)).fold(f64::NAN, |a, b| {
+                if a.is_nan() || b.abs() > a.abs() {
+                    b
+                } else {
+                    a
+                }
+            });
+            say(format!(
+                "mu_y {worst:.3} (at {} N) is no tyre's: a friction coefficient lies between 0 and about 4, with the lateral force against the slip angle; check the file's sign convention (--convention), its pressure and its units",
+                odd.join(", ")
+            ));
+        }
+        let odd = loads(&|l| l.cornering_stiffness < 0.0);
+        if !odd.is_empty() {
+            say(format!(
+                "the cornering stiffness is negative at {} N: the lateral force acts with the slip angle (a mirrored sign convention, or a sweep of noise)",
+                odd.join(", ")
+            ));
+        }
+        if self.longitudinal_measured() {
+            let odd = loads(&|l| bad_mu(l.mu_x));
+            if !odd.is_empty() {
+                let worst = self.loads.iter().map(|l| l.mu_x).filter(|m| bad_mu(*m)).fold(f64::NAN, |a, b| {
+                    if a.is_nan() || b.abs() > a.abs() {
+                        b
+                    } else {
+                        a
+                    }
+                });
+                say(format!("mu_x {worst:.3} (at {} N) is no tyre's", odd.join(", ")));
+            }
+            let odd = loads(&|l| l.slip_stiffness < 0.0);
+            if !odd.is_empty() {
+                say(format!("the slip stiffness is negative at {} N", odd.join(", ")));
+            }
+        }
+        let edge = loads(&|l| !l.fy_peak_inside && l.alpha_range < self.spec.alpha_max);
+        if !edge.is_empty() {
+            say(format!(
+                "the lateral peak lies beyond the data at {} N: Fy still rises at {:.2} deg, the end of the slip-angle range the model holds data for (a fitted file's ALPMAX, a tyre of sweeps' own); the peak and mu_y given are at that slip angle, a lower bound",
+                edge.join(", "),
+                self.slip_angle_range.1.to_degrees()
+            ));
+        }
+        if self.longitudinal_measured() {
+            let edge = loads(&|l| !l.fx_peak_inside && l.kappa_range < self.spec.kappa_max);
+            if !edge.is_empty() {
+                say(format!(
+                    "the driving peak lies beyond the data at {} N: Fx still rises at slip ratio {:.3}, the end of the range the model holds data for (KPUMAX)",
+                    edge.join(", "),
+                    self.slip_ratio_range.1
+                ));
+            }
+        }
+        out
+    }
 }
 
 impl Characteristics {
@@ -317,6 +410,15 @@ pub fn characteristics(model: &dyn TireModel, spec: &Spec) -> Result<Characteris
     let alphas: Vec<f64> = (0..2 * n - 1).map(|i| spec.alpha_max * (i as f64 / (n - 1) as f64 - 1.0)).collect();
     let kappas: Vec<f64> = (0..2 * n - 1).map(|i| spec.kappa_max * (i as f64 / (n - 1) as f64 - 1.0)).collect();
     let g = spec.inclination;
+    // the peaks are sought within the model's own slip ranges where it limits them: beyond,
+    // a fitted model is held at its data's last slip, and a "peak" there is the clamp's
+    let validity = model.validity();
+    let within = |range: Option<(f64, f64)>, max: f64| match range {
+        Some((lo, hi)) => ((-lo).clamp(1e-6, max), hi.clamp(1e-6, max)),
+        None => (max, max),
+    };
+    let (a_lo, a_hi) = within(validity.and_then(|v| v.slip_angle), spec.alpha_max);
+    let (k_lo, k_hi) = within(validity.and_then(|v| v.slip_ratio), spec.kappa_max);
     let mut loads = Vec::new();
     let mut lateral = Vec::new();
     let mut longitudinal = Vec::new();
@@ -376,9 +478,9 @@ pub fn characteristics(model: &dyn TireModel, spec: &Spec) -> Result<Characteris
             .collect();
         let fy_at = |a: f64| model.evaluate(&spec.point(fz, 0.0, a, g)).map(|o| o.fy);
         let mz_at = |a: f64| model.evaluate(&spec.point(fz, 0.0, a, g)).map(|o| o.mz);
-        let (alpha_fy_peak, fy_peak, inside) = peak(&|a| fy_at(a).map(|v| -v), 0.0, spec.alpha_max, n)?;
-        let (_, fy_peak_neg, _) = peak(&|a| fy_at(-a), 0.0, spec.alpha_max, n)?;
-        let (alpha_mz_peak, mz_peak, _) = peak(&mz_at, 0.0, spec.alpha_max, n)?;
+        let (alpha_fy_peak, fy_peak, inside) = peak(&|a| fy_at(a).map(|v| -v), 0.0, a_hi, n)?;
+        let (_, fy_peak_neg, _) = peak(&|a| fy_at(-a), 0.0, a_lo, n)?;
+        let (alpha_mz_peak, mz_peak, _) = peak(&mz_at, 0.0, a_hi, n)?;
         let op0 = spec.point(fz, 0.0, 0.0, g);
         let d0 = model.derivative(&op0, Input::Alpha)?;
         let energy_to_peak = integrate(&|a| fy_at(a).map(f64::abs), 0.0, alpha_fy_peak)?;
@@ -395,8 +497,8 @@ pub fn characteristics(model: &dyn TireModel, spec: &Spec) -> Result<Characteris
             l.dfx_dkappa.push(model.derivative(&op, Input::Kappa)?.fx);
         }
         let fx_at = |k: f64| model.evaluate(&spec.point(fz, k, 0.0, g)).map(|o| o.fx);
-        let (kappa_fx_peak, fx_peak, _) = peak(&fx_at, 0.0, spec.kappa_max, n)?;
-        let (_, fx_peak_brake, _) = peak(&|k| fx_at(-k).map(|v| -v), 0.0, spec.kappa_max, n)?;
+        let (kappa_fx_peak, fx_peak, fx_inside) = peak(&fx_at, 0.0, k_hi, n)?;
+        let (_, fx_peak_brake, _) = peak(&|k| fx_at(-k).map(|v| -v), 0.0, k_lo, n)?;
         let slip_stiffness = model.derivative(&op0, Input::Kappa)?.fx;
         let camber_stiffness = model.derivative(&op0, Input::Gamma)?.fy;
         let cornering_stiffness = -d0.fy;
@@ -406,6 +508,9 @@ pub fn characteristics(model: &dyn TireModel, spec: &Spec) -> Result<Characteris
             alpha_fy_peak,
             fy_peak_neg,
             fy_peak_inside: inside,
+            alpha_range: a_hi,
+            fx_peak_inside: fx_inside,
+            kappa_range: k_hi,
             mu_y: fy_peak / fz,
             cornering_stiffness,
             cornering_coefficient: cornering_stiffness / fz,
@@ -441,6 +546,25 @@ pub fn characteristics(model: &dyn TireModel, spec: &Spec) -> Result<Characteris
             }
             ellipse.push(e);
         }
+        for (k, a) in alphas.iter().enumerate().filter(|(_, a)| held(**a, a_lo, a_hi)) {
+            let _ = a;
+            for v in [
+                &mut c.fy,
+                &mut c.mz,
+                &mut c.mx,
+                &mut c.trail,
+                &mut c.dmz_dalpha,
+                &mut c.mzr,
+                &mut c.dfy_dalpha,
+                &mut c.dfy_dgamma,
+            ] {
+                v[k] = f64::NAN;
+            }
+        }
+        for (k, _) in kappas.iter().enumerate().filter(|(_, x)| held(**x, k_lo, k_hi)) {
+            l.fx[k] = f64::NAN;
+            l.dfx_dkappa[k] = f64::NAN;
+        }
         lateral.push(c);
         longitudinal.push(l);
     }
@@ -454,12 +578,15 @@ pub fn characteristics(model: &dyn TireModel, spec: &Spec) -> Result<Characteris
         ..spec.point(fz, 0.0, a, gamma)
     };
     let peak_fy = |gamma: f64, p: f64, fz: f64| -> Result<f64, ModelError> {
-        Ok(peak(&|a| model.evaluate(&at(gamma, p, fz, a)).map(|o| -o.fy), 0.0, spec.alpha_max, n)?.1)
+        Ok(peak(&|a| model.evaluate(&at(gamma, p, fz, a)).map(|o| -o.fy), 0.0, a_hi, n)?.1)
     };
     let family = |value: f64, gamma: f64, p: f64| -> Result<FamilyCurve, ModelError> {
         let fy = alphas
             .iter()
-            .map(|a| model.evaluate(&at(gamma, p, family_load, *a)).map(|o| o.fy))
+            .map(|a| match held(*a, a_lo, a_hi) {
+                true => Ok(f64::NAN),
+                false => model.evaluate(&at(gamma, p, family_load, *a)).map(|o| o.fy),
+            })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(FamilyCurve {
             value,
@@ -504,7 +631,14 @@ pub fn characteristics(model: &dyn TireModel, spec: &Spec) -> Result<Characteris
         longitudinal,
         ellipse,
         sources: model.sources(),
+        slip_angle_range: (-a_lo, a_hi),
+        slip_ratio_range: (-k_lo, k_hi),
     })
+}
+
+/// Whether `x` lies beyond the range -lo..hi by more than rounding (the model holds it there).
+fn held(x: f64, lo: f64, hi: f64) -> bool {
+    x > hi * (1.0 + 1e-12) || x < -lo * (1.0 + 1e-12)
 }
 
 /// One set-up of a design of experiments: the tyre's operating condition and the steering

@@ -174,6 +174,18 @@ pub fn fit(a: FitArgs) -> Result<i32> {
     let mut progress = FitProgress::new();
     let fitted = kingpin::fit::fit_files(&a.files, &a.input, &a.job, &mut |p| progress.on(p))?;
     let usable = fitted.check.usable();
+    if !usable {
+        let why: Vec<String> = fitted
+            .check
+            .of(kingpin_mf::check::Severity::Error)
+            .map(|f| f.message.clone())
+            .collect();
+        anyhow::bail!(
+            "the fitted tyre fails `tir check` ({}); {} is not written",
+            why.join("; "),
+            a.output.display()
+        );
+    }
     kingpin::files::write_atomic(&a.output, fitted.model.to_tir().as_bytes())?;
     eprintln!(
         "written {} ({}; tir check: {})",

@@ -364,6 +364,10 @@ enum TirCommand {
         /// JSON output.
         #[arg(long)]
         json: bool,
+        /// Refuse a file the reader warns about (a blank value, a key given twice, a pressure
+        /// the file does not state) or whose key numbers no tyre has.
+        #[arg(long)]
+        strict: bool,
     },
     /// Sign and bound conditions on the coefficients over the file's ranges; defaulted keys.
     /// Exits with status 1 if the file is unusable.
@@ -374,6 +378,9 @@ enum TirCommand {
         /// JSON output.
         #[arg(long)]
         json: bool,
+        /// Count warnings as errors (the reader's and the checks'): exit 1 on any.
+        #[arg(long)]
+        strict: bool,
     },
     /// Write the file again as an MF 6.x property file in SI units and standard block order.
     #[command(after_help = "Example:\n  kingpin tir convert in.tir -o out.tir")]
@@ -531,10 +538,20 @@ fn run_eval<R: std::io::Read + Send>(
 
 fn tir(t: TirCommand) -> Result<i32> {
     match t {
-        TirCommand::Show { file, json } => {
+        TirCommand::Show { file, json, strict } => {
             let mf = load(&file)?;
+            let implausible = kingpin::tyre::plausibility(&mf)?;
+            if strict && !(mf.warnings.is_empty() && implausible.is_empty()) {
+                anyhow::bail!(
+                    "{}: {} (--strict refuses what the reader warns about)",
+                    file.display(),
+                    mf.warnings.iter().chain(&implausible).cloned().collect::<Vec<_>>().join("; ")
+                );
+            }
             warn_all(&mf.warnings.iter().map(|w| format!("{}: {w}", file.display())).collect::<Vec<_>>());
-            let info = show(&mf);
+            warn_all(&implausible);
+            let mut info = show(&mf);
+            info["implausible"] = serde_json::json!(implausible);
             if json {
                 sayln!("{}", serde_json::to_string_pretty(&info)?);
             } else {
@@ -544,9 +561,23 @@ fn tir(t: TirCommand) -> Result<i32> {
             }
             Ok(0)
         }
-        TirCommand::Check { file, json } => {
+        TirCommand::Check { file, json, strict } => {
             let mf = load(&file)?;
-            let r = check(&mf);
+            let mut r = check(&mf);
+            for message in kingpin::tyre::plausibility(&mf).unwrap_or_default() {
+                r.findings.push(kingpin_mf::check::Finding {
+                    severity: Severity::Warning,
+                    message,
+                });
+            }
+            if strict {
+                for f in &mut r.findings {
+                    if f.severity == Severity::Warning {
+                        f.severity = Severity::Error;
+                    }
+                }
+            }
+            r.findings.sort_by_key(|f| std::cmp::Reverse(f.severity));
             if json {
                 sayln!(
                     "{}",
@@ -600,6 +631,24 @@ fn show(mf: &MagicFormula) -> serde_json::Value {
         let k = m.KPUMAX.min(1.0) * i as f64 / 400.0;
         fx_peak = fx_peak.max(at(k, 0.0).fx.abs());
     }
+    let sources = kingpin_tire::TireModel::sources(mf);
+    let longitudinal = sources.is_none_or(|s| s.longitudinal.measured());
+    let defaults: Vec<&str> = sources
+        .map(|s| {
+            [
+                ("lateral", s.lateral),
+                ("aligning", s.aligning),
+                ("overturning", s.overturning),
+                ("longitudinal", s.longitudinal),
+                ("rolling", s.rolling),
+                ("combined", s.combined),
+            ]
+            .into_iter()
+            .filter(|(_, x)| !x.measured())
+            .map(|(n, _)| n)
+            .collect()
+        })
+        .unwrap_or_default();
     serde_json::json!({
         "file": mf.source.as_ref().map(|p| p.display().to_string()),
         "version": mf.version.to_string(),
@@ -619,8 +668,17 @@ fn show(mf: &MagicFormula) -> serde_json::Value {
         "slip_angle_range_rad": [m.ALPMIN, m.ALPMAX],
         "inclination_range_rad": [m.CAMMIN, m.CAMMAX],
         "pressure_range_Pa": [m.PRESMIN, m.PRESMAX],
+        "condition": format!(
+            "Fz {:.0} N, {:.1} kPa (INFLPRES), IA 0 deg, {:.1} km/h, zero slip (mu_x, mu_y, stiffnesses); peaks on sweeps to ALPMAX / KPUMAX",
+            m.FNOMIN,
+            m.INFLPRES / 1e3,
+            m.LONGVL * 3.6
+        ),
+        "families_from_defaults": defaults,
         "mux_at_nominal": free.mux,
+        "mux_is_default": !longitudinal,
         "muy_at_nominal": free.muy,
+        "peak_Fy_beyond_data": a_peak >= m.ALPMAX.min(0.5) * (1.0 - 1e-9),
         "peak_Fy_at_nominal_N": fy_peak,
         "slip_angle_at_peak_Fy_rad": a_peak,
         "peak_Fx_at_nominal_N": fx_peak,

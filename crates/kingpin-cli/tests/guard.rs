@@ -109,6 +109,12 @@ const CASES: &[Case] = &[
     Case { name: "analyze refuses a tir without PCY1", files: &[("t.tir", Src::Without(TIR61, &["PCY1 "]))], args: &["analyze", "t.tir"], code: 2, stderr: "lacks PCY1" },
     Case { name: "eval warns of a key given twice", files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0")), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "t.tir", "-i", "in.csv", "-o", "out.csv"], code: 0, stderr: "warning: t.tir: line" },
     Case { name: "analyze warns of a key given twice", files: &[("t.tir", Src::Plus(TIR61, "PDY1 ", "PDY1 = 1.0"))], args: &["analyze", "t.tir"], code: 0, stderr: "is given again" },
+    // ---- real data and other tools' files (issue: no misleading number)
+    Case { name: "fit refuses loads of the wrong sign and writes nothing", files: &[("d.dat", Src::Copy(RUN))], args: &["fit", "d.dat", "--convention", "iso-w", "-o", "o.tir"], code: 2, stderr: "Fz is zero or negative in 638 of 638 samples" },
+    Case { name: "tir show takes the nominal pressure for a blank INFLPRES, prominently", files: &[("t.tir", Src::Replace(TIR61, &[("INFLPRES                  \t = 260000", "INFLPRES = ")]))], args: &["tir", "show", "t.tir"], code: 0, stderr: "operating conditions the file does not state: the tyre's own pressure stands in: INFLPRES = NOMPRES" },
+    Case { name: "tir show --strict refuses a blank INFLPRES", files: &[("t.tir", Src::Replace(TIR61, &[("INFLPRES                  \t = 260000", "INFLPRES = ")]))], args: &["tir", "show", "t.tir", "--strict"], code: 2, stderr: "--strict refuses" },
+    Case { name: "tir show flags a mu no tyre has", files: &[("t.tir", Src::Replace(TIR61, &[("PDY1                      \t = 1.0184", "PDY1 = 6.5")]))], args: &["tir", "show", "t.tir"], code: 0, stderr: "is no tyre's" },
+    Case { name: "tir show --strict refuses a mu no tyre has", files: &[("t.tir", Src::Replace(TIR61, &[("PDY1                      \t = 1.0184", "PDY1 = 6.5")]))], args: &["tir", "show", "t.tir", "--strict"], code: 2, stderr: "is no tyre's" },
     // ---- property files written by other tools
     Case {
         name: "a blank value is absent, with a warning naming the line",

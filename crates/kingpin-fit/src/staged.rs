@@ -191,6 +191,16 @@ pub enum StagedError {
     /// No family could be fitted.
     #[error("nothing to fit: the data has no slip-angle or slip-ratio sweeps")]
     Nothing,
+    /// The loads of a run's sweeps are no loads (zero or negative in most samples).
+    #[error("{run}: Fz is zero or negative in {bad} of {samples} samples on its sweeps, and nothing can be fitted on them: loads are positive in ISO-W, so the sign convention is likely wrong (--convention sae for TTC and SAE data)")]
+    NoLoads {
+        /// The run.
+        run: String,
+        /// Samples with Fz <= 0.
+        bad: usize,
+        /// Samples on the sweeps.
+        samples: usize,
+    },
 }
 
 /// Why a run gives a family too few samples: the channel it lacks, or loads of the wrong sign
@@ -376,6 +386,21 @@ pub fn fit_runs(
     o: &FitOptions,
     on: &mut dyn FnMut(Event),
 ) -> Result<StagedFit, StagedError> {
+    // loads that are no loads (SAE data read as ISO-W, or a unit off) fit every stage on
+    // nothing: refuse them first, naming the cause
+    for (name, run, seg) in runs {
+        if let Some(fz) = run.signal(Signal::Fz) {
+            let swept: Vec<f64> = seg.segments.iter().flat_map(|s| fz[s.start..s.end].iter().copied()).collect();
+            let bad = swept.iter().filter(|v| !(**v > 0.0)).count();
+            if !swept.is_empty() && 2 * bad > swept.len() {
+                return Err(StagedError::NoLoads {
+                    run: name.clone(),
+                    bad,
+                    samples: swept.len(),
+                });
+            }
+        }
+    }
     let mut model = with_unloaded_radius(template, runs, o, on);
     let asked = !o.stages.is_empty();
     let want = |s: Stage| !asked || o.stages.contains(&s);

@@ -269,6 +269,28 @@ impl kingpin_tire::TireModel for SweepTire {
             Input::Gamma | Input::P | Input::Vx | Input::Phit => Ok(kingpin_tire::TireOutput::from_array(&[f64::NAN; 30])),
         }
     }
+    /// The measured loads and the slip ranges every load's sweep covers (beyond them each curve
+    /// is held at its end value, which is no measurement).
+    fn validity(&self) -> Option<kingpin_tire::Validity> {
+        let common = |curves: &[LoadCurve]| {
+            (!curves.is_empty()).then(|| {
+                curves
+                    .iter()
+                    .fold((f64::NEG_INFINITY, f64::INFINITY), |(lo, hi), c| (lo.max(c.2 .0), hi.min(c.2 .1)))
+            })
+        };
+        let loads = self.loads();
+        Some(kingpin_tire::Validity {
+            load: (
+                loads.iter().copied().fold(f64::INFINITY, f64::min),
+                loads.iter().copied().fold(0.0, f64::max),
+            ),
+            inclination: (self.inclination_rad, self.inclination_rad),
+            pressure: None,
+            slip_angle: common(&self.lateral),
+            slip_ratio: common(&self.longitudinal),
+        })
+    }
     fn nominal_load(&self) -> f64 {
         let l = self.loads();
         l.get(l.len() / 2).copied().unwrap_or(f64::NAN)

@@ -148,7 +148,11 @@ fn synthetic_combined_fx_and_fy_fits_are_within_one_percent_of_the_truth() {
     let shape: Vec<_> = check
         .findings
         .iter()
-        .filter(|f| f.severity != kingpin_mf::check::Severity::Info && !f.message.contains("is absent"))
+        .filter(|f| {
+            f.severity != kingpin_mf::check::Severity::Info
+                && !f.message.contains("is absent")
+                && !f.message.starts_with("operating conditions the file does not state")
+        })
         .collect();
     assert!(shape.is_empty(), "{shape:?}");
 }
@@ -207,4 +211,43 @@ fn synthetic_cornering_mx_fit_is_within_three_percent_of_the_truth() {
     );
     assert!(rms <= 0.03 * peak);
     assert!(fit.stages.last().expect("stages").quality.r2 >= 0.98);
+}
+
+/// The real TTC cornering run read as a tyre of its own sweeps (what `kingpin analyze
+/// cornering.mat` reads): mu_y used to come out -0.210, -0.351, -0.005, -0.415 and the cornering
+/// stiffness 0 at four of five loads (sweeps cut into uneven pieces). Now every load has a
+/// positive mu_y between 1 and 1.5 falling with load, a positive cornering stiffness rising with
+/// it, and the peaks at the data's end are said to lie beyond the data.
+#[test]
+fn real_run_as_a_tyre_of_sweeps_reads_plausibly() {
+    use kingpin_analysis::characteristics::{characteristics, Spec};
+    use kingpin_data::segment::{segment, SegmentOptions};
+    use kingpin_fit::sweep::{fit_sweeps, CurveChoice, SweepTire};
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/ttc-real/cornering.mat");
+    let run = ttc::read_mat(path, Convention::Sae).expect("real run");
+    let seg = segment(&run, &SegmentOptions::default());
+    let sweeps = fit_sweeps(&run, &seg, None, false);
+    let tyre = SweepTire::from_sweeps("cornering.mat", &sweeps, &seg, CurveChoice::Magic, None, None, 0.2).expect("tyre");
+    assert_eq!(tyre.loads().len(), 5, "{:?}", tyre.loads());
+    let mut spec = Spec::for_model(&tyre);
+    spec.loads = tyre.loads();
+    spec.points = 61;
+    let c = characteristics(&tyre, &spec).expect("characteristics");
+    for w in c.loads.windows(2) {
+        assert!(
+            w[1].mu_y < w[0].mu_y + 0.02,
+            "mu_y falls with load: {} then {}",
+            w[0].mu_y,
+            w[1].mu_y
+        );
+        assert!(w[1].cornering_stiffness > w[0].cornering_stiffness);
+    }
+    for l in &c.loads {
+        assert!((1.0..1.5).contains(&l.mu_y), "{} N: mu_y {}", l.load, l.mu_y);
+        assert!(l.cornering_stiffness > 0.0);
+        assert!(l.alpha_fy_peak <= 9.8f64.to_radians(), "the peak within the data");
+    }
+    let said = c.implausible().join("\n");
+    assert!(said.contains("beyond the data"), "{said}");
+    assert!(!said.contains("no tyre's") && !said.contains("negative"), "{said}");
 }

@@ -255,6 +255,84 @@ pub struct MagicFormula {
 
 const META_BLOCKS: &[&str] = &["MDI_HEADER", "UNITS"];
 
+/// The operating conditions and ranges of a property file: a default in one of them changes
+/// results (the pressure every pressure term starts from, the loads and radius the coefficients
+/// are scaled by, the ranges the inputs are limited to), so a file that leaves one out is told
+/// in a warning of its own.
+pub const CONDITION_KEYS: &[&str] = &[
+    "FNOMIN",
+    "UNLOADED_RADIUS",
+    "LONGVL",
+    "NOMPRES",
+    "INFLPRES",
+    "WIDTH",
+    "RIM_RADIUS",
+    "FZMIN",
+    "FZMAX",
+    "ALPMIN",
+    "ALPMAX",
+    "KPUMIN",
+    "KPUMAX",
+    "CAMMIN",
+    "CAMMAX",
+    "PRESMIN",
+    "PRESMAX",
+];
+
+/// One warning for the blank values (other tools leave what they did not fit blank): a line of
+/// its own for one, one line listing the keys for several.
+fn blank_warning(blanks: &[(usize, String, Option<f64>)]) -> Option<String> {
+    match blanks {
+        [] => None,
+        [(line, key, default)] => Some(match default {
+            Some(d) => format!("line {line}: {key} has no value; treated as absent (the default {d} is used)"),
+            None => format!("line {line}: {key} has no value; treated as absent (taken from the file's other pressure)"),
+        }),
+        _ => Some(format!(
+            "{} keys have no value; treated as absent (their defaults are used): {}",
+            blanks.len(),
+            blanks
+                .iter()
+                .map(|(l, k, _)| format!("{k} (line {l})"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )),
+    }
+}
+
+/// The warning for operating conditions the file does not state (first among its warnings).
+fn conditions_warning(version: MfVersion, defaulted: &[&'static str], stated_from: &[String]) -> Option<String> {
+    let pressure_key = |k: &str| matches!(k, "NOMPRES" | "INFLPRES" | "PRESMIN" | "PRESMAX");
+    let missing: Vec<String> = CONDITION_KEYS
+        .iter()
+        .filter(|k| defaulted.contains(k))
+        .filter(|k| !(version == MfVersion::Mf52 && pressure_key(k)))
+        .filter(|k| !stated_from.iter().any(|s| s.starts_with(**k)))
+        .map(|k| match params::info(k) {
+            Some(info) => format!("{k} = {}", info.default),
+            None => k.to_string(),
+        })
+        .collect();
+    if missing.is_empty() && stated_from.is_empty() {
+        return None;
+    }
+    let mut w = String::from("operating conditions the file does not state:");
+    if !missing.is_empty() {
+        w += &format!(
+            " the Magic Formula defaults stand in, and they change results: {}",
+            missing.join(", ")
+        );
+    }
+    if !stated_from.is_empty() {
+        w += &format!(
+            "{} the tyre's own pressure stands in: {}",
+            if missing.is_empty() { "" } else { ";" },
+            stated_from.join(", ")
+        );
+    }
+    Some(w)
+}
+
 /// Whether the steady-state evaluation reads the key: not the mass and inertia, the transient
 /// and ADAMS switches of [MODEL], the structural frequencies and dampings, nor the enveloping
 /// ellipsoids.
@@ -335,6 +413,7 @@ impl MagicFormula {
         let mut extra_entries = Vec::new();
         let mut extra_blocks = Vec::new();
         let mut seen_blocks: Vec<&str> = Vec::new();
+        let mut blanks: Vec<(usize, String, f64)> = Vec::new(); // (line, key, default)
         for b in &doc.blocks {
             if b.name == "UNITS" {
                 continue;
@@ -360,10 +439,7 @@ impl MagicFormula {
                                     Value::Number(v) => *v,
                                     // other tools leave what they did not fit blank: absent
                                     Value::Blank => {
-                                        warnings.push(format!(
-                                            "line {}: {} has no value; treated as absent (the default {} is used)",
-                                            e.line, e.key, info.default
-                                        ));
+                                        blanks.push((e.line, e.key.clone(), info.default));
                                         continue;
                                     }
                                     // text where the steady-state model does not look: noted
@@ -446,6 +522,31 @@ impl MagicFormula {
                 }
             }
         };
+        // a tyre's own pressure, where it states none, is its nominal one (and the other way
+        // round): the Magic Formula's 220 kPa default would move every pressure term
+        let has = |k: &str| present.contains(&k);
+        let mut stated_from = Vec::new();
+        if version != MfVersion::Mf52 {
+            if !has("INFLPRES") && has("NOMPRES") {
+                params.INFLPRES = params.NOMPRES;
+                stated_from.push(format!("INFLPRES = NOMPRES = {} Pa", params.NOMPRES));
+            } else if !has("NOMPRES") && has("INFLPRES") {
+                params.NOMPRES = params.INFLPRES;
+                stated_from.push(format!("NOMPRES = INFLPRES = {} Pa", params.INFLPRES));
+            }
+        }
+        // a blank pressure taken from the other one says so, not "the default is used"
+        let blanks: Vec<(usize, String, Option<f64>)> = blanks
+            .into_iter()
+            .map(|(l, k, d)| {
+                let taken = stated_from.iter().any(|s| s.starts_with(&k));
+                (l, k, (!taken).then_some(d))
+            })
+            .collect();
+        warnings.extend(blank_warning(&blanks));
+        if let Some(w) = conditions_warning(version, &defaulted, &stated_from) {
+            warnings.insert(0, w);
+        }
         Ok(MagicFormula {
             params,
             version,
@@ -992,6 +1093,8 @@ impl TireModel for MagicFormula {
             load: (m.FZMIN, m.FZMAX),
             inclination: (m.CAMMIN, m.CAMMAX),
             pressure: (self.version != MfVersion::Mf52 && stated("PRESMIN", "PRESMAX")).then_some((m.PRESMIN, m.PRESMAX)),
+            slip_angle: stated("ALPMIN", "ALPMAX").then_some((m.ALPMIN, m.ALPMAX)),
+            slip_ratio: stated("KPUMIN", "KPUMAX").then_some((m.KPUMIN, m.KPUMAX)),
         })
     }
 

@@ -139,3 +139,49 @@ fn the_trail_curve_is_the_models_trail_without_a_spike() {
         assert!(ratio_step > 10.0 * step, "{ratio_step} vs {step}");
     }
 }
+
+/// Key numbers no tyre has are said: mu above 4 (PDY1 = 5), a cornering stiffness of the wrong
+/// sign (PKY1 mirrored), a friction coefficient pointing with the slip (PDX1 < 0 with a positive
+/// slip stiffness ...). A peak at the end of the model's slip range (ALPMAX, a fit's data range)
+/// is "beyond the data": the peak is sought within the range, the curves are NaN past it.
+#[test]
+fn implausible_numbers_and_peaks_beyond_the_data_are_said() {
+    let base = MagicFormula::from_file(fixtures().join("tir/simscape__MagicFormula61_Paramerters.tir")).expect("tir");
+    let spec = |mf: &MagicFormula| {
+        let mut s = Spec::for_model(mf);
+        s.points = 41;
+        s
+    };
+    let ok = characteristics(&base, &spec(&base)).expect("characteristics");
+    assert!(ok.implausible().is_empty(), "{:?}", ok.implausible());
+    let mut grip = base.clone();
+    assert!(grip.params.set("PDY1", 5.0));
+    let c = characteristics(&grip, &spec(&grip)).expect("characteristics");
+    let said = c.implausible().join("\n");
+    assert!(said.contains("mu_y") && said.contains("is no tyre's"), "{said}");
+    let mut mirrored = base.clone();
+    let pky1 = mirrored.params.get("PKY1").expect("PKY1");
+    assert!(mirrored.params.set("PKY1", -pky1));
+    let c = characteristics(&mirrored, &spec(&mirrored)).expect("characteristics");
+    let said = c.implausible().join("\n");
+    assert!(said.contains("cornering stiffness is negative"), "{said}");
+    // a slip range ending before the peak (as a fit of a sweep to 4 deg sets ALPMAX)
+    let mut short = base.clone();
+    assert!(short.params.set("ALPMAX", 4f64.to_radians()));
+    let c = characteristics(&short, &spec(&short)).expect("characteristics");
+    assert!(c
+        .loads
+        .iter()
+        .all(|l| !l.fy_peak_inside && (l.alpha_fy_peak - 4f64.to_radians()).abs() < 1e-6));
+    assert!((c.slip_angle_range.1 - 4f64.to_radians()).abs() < 1e-12);
+    let said = c.implausible().join("\n");
+    assert!(said.contains("beyond the data") && said.contains("4.00 deg"), "{said}");
+    // the curves hold no clamped points past the range
+    let l = &c.lateral[0];
+    for (a, fy) in l.alpha.iter().zip(&l.fy) {
+        assert_eq!(fy.is_nan(), *a > 4f64.to_radians() * (1.0 + 1e-12), "alpha {a}");
+    }
+    // within the range nothing changes
+    let (k0, k1) = (&ok.loads[2], &c.loads[2]);
+    assert_eq!(k0.cornering_stiffness, k1.cornering_stiffness);
+}

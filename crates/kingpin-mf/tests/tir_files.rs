@@ -230,3 +230,60 @@ fn outputs_are_finite_over_random_points_with_limits_on() {
     }
     assert!(n_files >= 13);
 }
+
+/// A blank INFLPRES (magic-formula-tyre-library writes it so, with NOMPRES = 97000) was the
+/// Magic Formula's 220 kPa: every pressure term then moved the tyre 127 % off its own pressure.
+/// The tyre's own pressure stands in, said in a warning of its own, first; several blank keys are
+/// one line listing them; an unstated range or nominal value is named among those that change
+/// results.
+#[test]
+fn a_blank_inflation_pressure_is_the_nominal_one() {
+    let text = std::fs::read_to_string(dir().join("simscape__FSAE_Defaults.tir")).expect("fixture");
+    let edited: String = text
+        .lines()
+        .map(|l| {
+            if l.starts_with("INFLPRES") {
+                "INFLPRES = ".to_string()
+            } else if l.starts_with("NOMPRES") {
+                "NOMPRES = 97000".to_string()
+            } else if l.starts_with("PDX3 ") || l.starts_with("PKY6 ") || l.starts_with("ALPMAX ") {
+                format!("{} = ", l.split_whitespace().next().unwrap_or_default())
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let mf = MagicFormula::from_tir_str(&edited).expect("reads");
+    assert_eq!(mf.params.INFLPRES, 97000.0);
+    assert_eq!(mf.params.NOMPRES, 97000.0);
+    let first = &mf.warnings[0];
+    assert!(
+        first.starts_with("operating conditions the file does not state:"),
+        "{:?}",
+        mf.warnings
+    );
+    assert!(first.contains("INFLPRES = NOMPRES = 97000 Pa"), "{first}");
+    assert!(first.contains("ALPMAX = "), "ALPMAX, defaulted, changes results: {first}");
+    let blanks: Vec<&String> = mf.warnings.iter().filter(|w| w.contains("no value")).collect();
+    assert_eq!(blanks.len(), 1, "one line for the blank keys: {:?}", mf.warnings);
+    assert!(blanks[0].starts_with("4 keys have no value"), "{}", blanks[0]);
+    for k in ["INFLPRES (line", "PDX3 (line", "PKY6 (line", "ALPMAX (line"] {
+        assert!(blanks[0].contains(k), "{k}: {}", blanks[0]);
+    }
+    // at its own pressure the tyre is the one the file describes at NOMPRES: the same forces as
+    // with both pressures given
+    let both = MagicFormula::from_tir_str(&edited.replace("INFLPRES = \n", "INFLPRES = 97000\n")).expect("reads");
+    let op = OperatingPoint {
+        alpha: 0.1,
+        kappa: 0.05,
+        ..OperatingPoint::new(1000.0, 11.0)
+    };
+    let (a, b) = (
+        mf.evaluate(&op, &MfOptions::default()).expect("eval"),
+        both.evaluate(&op, &MfOptions::default()).expect("eval"),
+    );
+    assert_eq!((a.fx, a.fy, a.mz), (b.fx, b.fy, b.mz));
+    // a file that states both says nothing of pressures; MF 5.2 has no pressure to state
+    assert!(!both.warnings.iter().any(|w| w.contains("INFLPRES")), "{:?}", both.warnings);
+}

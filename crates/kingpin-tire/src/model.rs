@@ -123,6 +123,11 @@ pub struct Validity {
     pub inclination: (f64, f64),
     /// Inflation pressure \[Pa\], where the model has pressure terms.
     pub pressure: Option<(f64, f64)>,
+    /// Slip angle \[rad\], where the model limits it (a property file's ALPMIN..ALPMAX, which a
+    /// fit sets to the data's range): beyond it the model's outputs are held, not measured.
+    pub slip_angle: Option<(f64, f64)>,
+    /// Slip ratio [-], where the model limits it (KPUMIN..KPUMAX).
+    pub slip_ratio: Option<(f64, f64)>,
 }
 
 /// An input of a steady-state tyre model, as a variable to differentiate with respect to.

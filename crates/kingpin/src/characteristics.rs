@@ -170,6 +170,9 @@ pub fn compute(
     for m in &models {
         warnings.extend(outside_loads(m, &s.loads));
     }
+    for c in &chars {
+        warnings.extend(c.implausible());
+    }
     Ok((s, chars, models[0].model.nominal_load(), warnings))
 }
 
@@ -209,7 +212,14 @@ pub fn table_text(c: &Characteristics) -> String {
             l.trail_zero * 1e3,
             l.fx_peak,
             l.mu_x,
-            if l.fy_peak_inside { "" } else { "  (Fy still rising at alpha max)" }
+            match (l.fy_peak_inside, l.alpha_range < c.spec.alpha_max) {
+                (true, _) => String::new(),
+                (false, true) => format!(
+                    "  (peak beyond the data: Fy still rising at {:.2}°, the model's ALPMAX)",
+                    l.alpha_range.to_degrees()
+                ),
+                (false, false) => "  (Fy still rising at alpha max)".to_string(),
+            }
         );
     }
     outln!(

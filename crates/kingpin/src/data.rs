@@ -244,6 +244,12 @@ pub struct SynthOptions {
     /// Ramp between settings instead of jumping in time.
     #[cfg_attr(feature = "clap", arg(long))]
     pub continuous: bool,
+    /// The protocol as a real TTC rig runs it: one cycle a condition (to 9.75 deg at 3.25 deg/s,
+    /// or a drive/brake sweep to -0.15 and +0.075), no settle time, the conditions changing as
+    /// the slip passes zero, one warm-up cycle, the heaviest load again at the end of each
+    /// block, a 70 N load ripple, 100 Hz.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub rig_like: bool,
 }
 
 impl Default for SynthOptions {
@@ -257,6 +263,7 @@ impl Default for SynthOptions {
             seed: 42,
             no_noise: false,
             continuous: false,
+            rig_like: false,
         }
     }
 }
@@ -322,6 +329,9 @@ pub fn synth(mf: &kingpin_mf::MagicFormula, a: &SynthOptions) -> Result<Run> {
     p.noise = if a.no_noise { Noise::none() } else { Noise::ttc_like(a.seed) };
     if a.continuous {
         p.gap_s = 0.0;
+    }
+    if a.rig_like {
+        p = p.rig_like();
     }
     Ok(generate(mf, &p)?)
 }

@@ -109,7 +109,15 @@ pub struct FitJob {
     /// the best is kept).
     #[cfg_attr(feature = "clap", arg(long, default_value_t = FitJob::default().starts))]
     pub starts: usize,
+    /// Refuse a fit a family of which stays below the quality floor (R^2 0.5 on its widest
+    /// stage) instead of writing it with a warning.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub strict: bool,
 }
+
+/// The R^2 below which a fitted family is said to describe its data poorly (on the stage with
+/// the most samples): a warning in the fit text and report, an error with `strict`.
+pub const QUALITY_FLOOR: f64 = 0.5;
 
 impl Default for FitJob {
     /// The defaults of `kingpin fit DATA... -o OUT` (MF 6.1, every stage the data supports).
@@ -126,6 +134,7 @@ impl Default for FitJob {
             holdout: None,
             seed: 0,
             starts: kingpin_fit::mf::DEFAULT_STARTS,
+            strict: false,
         }
     }
 }
@@ -375,11 +384,24 @@ pub fn fit_runs(
         on(Progress::Fit(e));
     })?;
     warnings.extend(fit_warnings);
+    let poor = poor_families(&staged.families);
+    if job.strict && !poor.is_empty() {
+        bail!("{} (--strict refuses a fit below the quality floor)", poor.join("; "));
+    }
+    for w in poor {
+        on(Progress::Warning(w.clone()));
+        warnings.push(w);
+    }
     let mut staged = staged;
     let template_name = match (&job.template, template_given) {
         (Some(t), true) => t.display().to_string(),
         _ => String::new(),
     };
+    if !template_given {
+        if let Some(n) = size_from_tyre_id(&mut staged.model, &runs) {
+            on(Progress::Note(n));
+        }
+    }
     staged.model.set_provenance(&provenance(&runs, &staged.families, template_name));
     let check = kingpin_mf::check::check(&staged.model);
     let notes = unused_sweeps(&runs, &staged.families);
@@ -394,6 +416,103 @@ pub fn fit_runs(
         warnings,
         notes,
     })
+}
+
+/// A tyre size in a test's tyre id, in metres: "16x7.5-10" (outer diameter x section width -
+/// rim diameter, inches, as Formula Student tyres are named) or "205/55R16" (width mm / aspect
+/// ratio R rim diameter in), and a rim width "7 inch rim". (outer diameter, width, rim
+/// diameter, rim width), each where given.
+fn tyre_size(id: &str) -> Option<(Option<f64>, f64, f64, Option<f64>)> {
+    const IN: f64 = 0.0254;
+    let num = |t: &str| t.trim().parse::<f64>().ok().filter(|v| v.is_finite() && *v > 0.0);
+    let rim_width = {
+        let low = id.to_ascii_lowercase();
+        low.find("inch rim")
+            .and_then(|i| low[..i].split_whitespace().last().and_then(num))
+            .map(|v| v * IN)
+    };
+    for word in id.split(|c: char| c.is_whitespace() || c == ',') {
+        // 16x7.5-10
+        if let Some((d, rest)) = word.split_once(['x', 'X']) {
+            if let (Some(d), Some((w, r))) = (num(d), rest.split_once('-')) {
+                let r: String = r.chars().take_while(|c| c.is_ascii_digit() || *c == '.').collect();
+                if let (Some(w), Some(r)) = (num(w), num(&r)) {
+                    if (8.0..=40.0).contains(&d) && w < d && r < d {
+                        return Some((Some(d * IN), w * IN, r * IN, rim_width));
+                    }
+                }
+            }
+        }
+        // 205/55R16
+        if let Some((w, rest)) = word.split_once('/') {
+            if let (Some(w), Some((ar, r))) = (
+                num(w),
+                rest.to_ascii_uppercase()
+                    .split_once('R')
+                    .map(|(a, b)| (a.to_string(), b.to_string())),
+            ) {
+                let r: String = r.chars().take_while(|c| c.is_ascii_digit() || *c == '.').collect();
+                if let (Some(ar), Some(r)) = (num(&ar), num(&r)) {
+                    if (100.0..=500.0).contains(&w) && (20.0..=100.0).contains(&ar) {
+                        let wm = w * 1e-3;
+                        return Some((Some(r * IN + 2.0 * wm * ar / 100.0), wm, r * IN, rim_width));
+                    }
+                }
+            }
+        }
+    }
+    None
+}
+
+/// WIDTH, RIM_RADIUS (and RIM_WIDTH) from the data's tyre id where it gives a size (the TTC
+/// files' `tireid`), else a note that they are the template's; the message says which.
+fn size_from_tyre_id(model: &mut MagicFormula, runs: &[DataRun]) -> Option<String> {
+    let id = runs.iter().find_map(|r| {
+        r.run
+            .meta
+            .info
+            .iter()
+            .find(|(k, _)| k.eq_ignore_ascii_case("tireid"))
+            .map(|(_, v)| v.clone())
+    });
+    match id.as_deref().and_then(|id| tyre_size(id).map(|s| (id, s))) {
+        Some((id, (_, width, rim, rim_width))) => {
+            let m = &mut model.params;
+            m.WIDTH = width;
+            m.RIM_RADIUS = 0.5 * rim;
+            if let Some(rw) = rim_width {
+                m.RIM_WIDTH = rw;
+            }
+            Some(format!(
+                "WIDTH {:.4} m, RIM_RADIUS {:.4} m{} from the tyre id '{id}'",
+                m.WIDTH,
+                m.RIM_RADIUS,
+                rim_width.map(|rw| format!(", RIM_WIDTH {rw:.4} m")).unwrap_or_default()
+            ))
+        }
+        None => Some(format!(
+            "WIDTH {} m and RIM_RADIUS {} m are the template's: the data names no tyre size (give a --template with this tyre's dimensions)",
+            model.params.WIDTH, model.params.RIM_RADIUS
+        )),
+    }
+}
+
+/// The families whose widest stage (most samples) stays below [`QUALITY_FLOOR`], each said.
+fn poor_families(families: &[FamilyFit]) -> Vec<String> {
+    families
+        .iter()
+        .filter_map(|f| {
+            let widest = f.fit.stages.iter().max_by_key(|s| s.samples)?;
+            (widest.quality.r2 < QUALITY_FLOOR).then(|| {
+                format!(
+                    "{}: R^2 {:.3} on {} samples, below the quality floor {QUALITY_FLOOR}: its coefficients describe the data poorly (fitted, not to be trusted)",
+                    f.stage.name(),
+                    widest.quality.r2,
+                    widest.samples
+                )
+            })
+        })
+        .collect()
 }
 
 /// What the written file records of this fit: the families fitted, the template, each data
@@ -606,4 +725,22 @@ pub fn family_text(fam: &FamilyFit) -> String {
         );
     }
     out
+}
+
+#[cfg(test)]
+mod size_tests {
+    use super::tyre_size;
+
+    #[test]
+    fn tyre_sizes_from_test_ids() {
+        let (d, w, r, rw) = tyre_size("Hoosier 43075 16x7.5-10 LCO, 7 inch rim").expect("fsae size");
+        assert!((d.expect("d") - 16.0 * 0.0254).abs() < 1e-12);
+        assert!((w - 7.5 * 0.0254).abs() < 1e-12 && (r - 10.0 * 0.0254).abs() < 1e-12);
+        assert!((rw.expect("rim") - 7.0 * 0.0254).abs() < 1e-12);
+        let (d, w, r, rw) = tyre_size("Brand 205/55R16 91V").expect("metric size");
+        assert!((w - 0.205).abs() < 1e-12 && (r - 0.4064).abs() < 1e-12 && rw.is_none());
+        assert!((d.expect("d") - (0.4064 + 2.0 * 0.205 * 0.55)).abs() < 1e-12);
+        assert!(tyre_size("Tyre A, run 4").is_none());
+        assert!(tyre_size("").is_none());
+    }
 }

@@ -109,6 +109,20 @@ pub fn vet(mf: &kingpin_mf::MagicFormula, checks: Checks) -> Result<Vec<String>>
     Ok(mf.warnings.iter().map(|w| format!("{file}: {w}")).collect())
 }
 
+/// What no tyre can be, read off `model` at 0.25 to 1.5 times its nominal load (its own pressure,
+/// zero inclination): friction coefficients above 4 or of the wrong sign, stiffnesses of the
+/// wrong sign, peaks beyond the model's slip range
+/// ([`kingpin_analysis::characteristics::Characteristics::implausible`]), each naming the tyre.
+pub fn plausibility(model: &dyn TireModel) -> Result<Vec<String>> {
+    let mut spec = kingpin_analysis::characteristics::Spec::for_model(model);
+    spec.points = 61;
+    spec.ellipse_alphas.clear();
+    spec.family_inclinations.clear();
+    spec.family_pressures.clear();
+    let c = kingpin_analysis::characteristics::characteristics(model, &spec)?;
+    Ok(c.implausible())
+}
+
 /// A tyre model for evaluation: a `.toml` is a physical (brush) tyre, anything else a property
 /// file, [`vet`]ted; with the reader's warnings.
 pub fn load_model(path: &Path, checks: Checks) -> Result<(Box<dyn TireModel>, Vec<String>)> {

@@ -13,6 +13,22 @@ use std::path::PathBuf;
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// Radians to degrees, with the sign of a value that prints as zero dropped.
+/// A test level as a label: two decimals at most, trailing zeros dropped, no "-0" (1.59 deg is
+/// "1.59", not "2"; 83.37 kPa "83.37"; 0.0 and -0.004 "0").
+fn level(x: f64) -> String {
+    let t = format!("{x:.2}");
+    let t = if t.contains('.') {
+        t.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        t
+    };
+    if t == "-0" {
+        "0".into()
+    } else {
+        t
+    }
+}
+
 fn deg0(r: f64) -> f64 {
     let d = r * DEG;
     if d.abs() < 0.005 {
@@ -145,11 +161,11 @@ fn family_section(
     for g in &groups {
         let sg0 = &seg.segments[g[0]];
         let cond = format!(
-            "IA {:.0}°, {:.0} kPa{}",
-            deg0(sg0.inclination_rad),
-            sg0.pressure_pa / 1e3,
+            "IA {}°, {} kPa{}",
+            level(deg0(sg0.inclination_rad)),
+            level(sg0.pressure_pa / 1e3),
             if fam.stage.swept() == Swept::SlipRatio {
-                format!(", slip angle {:.0}°", deg0(sg0.fixed_slip))
+                format!(", slip angle {}°", level(deg0(sg0.fixed_slip)))
             } else {
                 String::new()
             }
@@ -343,5 +359,21 @@ fn coefficient_table(st: &StageReport) -> Table {
         .map(|s| s.to_string())
         .collect(),
         rows,
+    }
+}
+
+#[cfg(test)]
+mod label_tests {
+    /// Chart labels of test levels: "IA -0°" and 1.59 / 3.19 deg labelled "2°" / "3°" were what
+    /// the fit report of a real run showed.
+    #[test]
+    fn levels_read_as_tested() {
+        assert_eq!(super::level(1.59), "1.59");
+        assert_eq!(super::level(3.19), "3.19");
+        assert_eq!(super::level(-0.004), "0");
+        assert_eq!(super::level(0.0), "0");
+        assert_eq!(super::level(2.0), "2");
+        assert_eq!(super::level(83.37), "83.37");
+        assert_eq!(super::level(69.7), "69.7");
     }
 }
