@@ -219,9 +219,16 @@ const CASES: &[Case] = &[
         name: "fit warns of FZ in kN by the header but N by the values",
         files: &[("r.dat", Src::Replace(RUN, &[("N\tN\tN\tN-m", "N\tN\tkN\tN-m")]))],
         args: &["fit", "r.dat", "-o", "out.tir", "--stages", "fy0"],
-        // and the tyre it makes has FNOMIN 1e6 N, which tir check calls unusable: exit 1
-        code: 1,
+        // and the tyre it makes has FNOMIN 1e6 N, which tir check calls unusable: not written
+        code: 2,
         stderr: "newtons read as kN?",
+    },
+    Case {
+        name: "fit of FZ in kN by the header but N by the values writes no unusable tyre",
+        files: &[("r.dat", Src::Replace(RUN, &[("N\tN\tN\tN-m", "N\tN\tkN\tN-m")]))],
+        args: &["fit", "r.dat", "-o", "out.tir", "--stages", "fy0"],
+        code: 2,
+        stderr: "out.tir is not written",
     },
     Case {
         name: "steer refuses hardpoints in mm under hardpoint_unit m",
