@@ -550,6 +550,7 @@ fn tir(t: TirCommand) -> Result<i32> {
             }
             warn_all(&mf.warnings.iter().map(|w| format!("{}: {w}", file.display())).collect::<Vec<_>>());
             warn_all(&implausible);
+            warn_all(&kingpin::tyre::below_floor_warning(&mf).into_iter().collect::<Vec<_>>());
             let mut info = show(&mf);
             info["implausible"] = serde_json::json!(implausible);
             if json {
@@ -564,7 +565,11 @@ fn tir(t: TirCommand) -> Result<i32> {
         TirCommand::Check { file, json, strict } => {
             let mf = load(&file)?;
             let mut r = check(&mf);
-            for message in kingpin::tyre::plausibility(&mf).unwrap_or_default() {
+            for message in kingpin::tyre::plausibility(&mf)
+                .unwrap_or_default()
+                .into_iter()
+                .chain(kingpin::tyre::below_floor_warning(&mf))
+            {
                 r.findings.push(kingpin_mf::check::Finding {
                     severity: Severity::Warning,
                     message,
@@ -675,6 +680,7 @@ fn show(mf: &MagicFormula) -> serde_json::Value {
             m.LONGVL * 3.6
         ),
         "families_from_defaults": defaults,
+        "families_below_quality_floor": mf.provenance().map(|p| p.below_floor.iter().map(|(f, r2)| serde_json::json!({"family": f, "r2": r2})).collect::<Vec<_>>()).unwrap_or_default(),
         "mux_at_nominal": free.mux,
         "mux_is_default": !longitudinal,
         "muy_at_nominal": free.muy,

@@ -424,6 +424,84 @@ fn analyze_reads_test_data_through_per_sweep_curves() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A property file made in SAE signs (what a tool that fitted TTC data turning only the load
+/// round writes) against the same tyre in ISO-W: `compare` used to turn it into "+200 % camber
+/// stiffness"; now it says the pair is mirrored and how to read it, and `--read-as` reads it
+/// back so that the pair agrees. The data against its own truth is no mirrored pair; the data's
+/// pieces of sweeps cut by the file's ends are no curves of the tyre (they gave a slip range of
+/// 0 deg and mu_y 0.03); a peak beyond the other tyre's slip range is said.
+#[test]
+fn compare_says_a_mirrored_pair_and_reads_it_back() {
+    let truth = root().join("tests/fixtures/ttc/truth_fsae_10in.tir").display().to_string();
+    let dir = tmp("mirror");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let other = dir.join("other.tir").display().to_string();
+    std::fs::copy(&truth, &other).expect("copy");
+    let warned = |v: &serde_json::Value, what: &str| {
+        v["warnings"]
+            .as_array()
+            .expect("warnings")
+            .iter()
+            .filter_map(|w| w.as_str())
+            .filter(|w| w.contains(what))
+            .map(str::to_string)
+            .collect::<Vec<_>>()
+    };
+    // the same tyre, one read in SAE signs: a mirrored pair
+    let v = json_of(&["compare", &truth, &other, "--read-as", &format!("{other}=sae"), "--json"]);
+    let m = warned(&v, "looks mirrored");
+    assert_eq!(m.len(), 1, "{v}");
+    assert!(m[0].contains("camber stiffness -21.6 against +21.6 N/deg"), "{}", m[0]);
+    assert!(m[0].contains("Fy at zero slip") && m[0].contains("Mz at zero slip"), "{}", m[0]);
+    assert!(m[0].contains(&format!("--read-as {truth}=sae")), "{}", m[0]);
+    let (a, b) = (&v["tyres"][0]["loads"][3], &v["tyres"][1]["loads"][3]);
+    assert!((a["camber_stiffness"].as_f64().expect("a") + b["camber_stiffness"].as_f64().expect("b")).abs() < 1e-6);
+    // both read alike: no warning, the same numbers
+    let v = json_of(&["compare", &truth, &other, "--json"]);
+    assert!(warned(&v, "mirrored").is_empty(), "{v}");
+    // bad --read-as
+    for (arg, msg) in [
+        ("nothing", "takes FILE=CONVENTION"),
+        ("x.tir=sae", "is none of the tyres given"),
+        (&*format!("{other}=upside-down"), "unknown axis convention"),
+    ] {
+        let o = kingpin().args(["compare", &truth, &other, "--read-as", arg]).assert().code(2);
+        assert!(String::from_utf8_lossy(&o.get_output().stderr).contains(msg), "{arg}");
+    }
+    // the shipped data against its truth: not mirrored, the peak within 3 %
+    let dat = root()
+        .join("tests/fixtures/ttc/synthetic_cornering_subset.dat")
+        .display()
+        .to_string();
+    let v = json_of(&["compare", &truth, &dat, "--json"]);
+    assert!(warned(&v, "mirrored").is_empty(), "{v}");
+    let at = |i: usize| v["tyres"][i]["loads"][3]["fy_peak"].as_f64().expect("peak");
+    assert!((at(1) / at(0) - 1.0).abs() < 0.03, "{} vs {}", at(1), at(0));
+    // a tyre modelled to 8 deg only: the truth's peak at 10.2 deg lies beyond its range
+    let narrow = dir.join("narrow.tir").display().to_string();
+    let text = std::fs::read_to_string(&truth).expect("truth");
+    let text: String = text
+        .lines()
+        .map(|l| match l.split_whitespace().next() {
+            Some("ALPMAX") => "ALPMAX = 0.13963".to_string(),
+            Some("ALPMIN") => "ALPMIN = -0.13963".to_string(),
+            _ => l.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    std::fs::write(&narrow, text).expect("narrow");
+    let v = json_of(&["compare", &truth, &narrow, "--json"]);
+    let beyond = warned(&v, "beyond narrow.tir");
+    assert_eq!(beyond.len(), 1, "{v}");
+    assert!(
+        beyond[0].contains("lies at 10.22 deg, beyond") && beyond[0].contains("(8.00 deg)"),
+        "{}",
+        beyond[0]
+    );
+    assert!(beyond[0].contains("a peak with a lower bound"), "{}", beyond[0]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn steer_reports_geometry_ackermann_transfer_and_toe_need() {
     let pass = root().join("examples/vehicles/passenger.toml").display().to_string();

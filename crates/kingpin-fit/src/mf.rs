@@ -1087,4 +1087,75 @@ pub fn set_ranges_from_data(mf: &mut MagicFormula, runs: &[&Run]) {
         m.PRESMIN = lo;
         m.PRESMAX = hi;
     }
+    // the ranges are now the file's own (not defaults), as the written file will say
+    for (key, given) in [
+        ("FZMIN", span(Signal::Fz).is_some()),
+        ("FZMAX", span(Signal::Fz).is_some()),
+        ("CAMMIN", span(Signal::Inclination).is_some()),
+        ("CAMMAX", span(Signal::Inclination).is_some()),
+        ("PRESMIN", span(Signal::Pressure).is_some()),
+        ("PRESMAX", span(Signal::Pressure).is_some()),
+    ] {
+        if given && !mf.present.contains(&key) {
+            mf.present.push(key);
+            mf.defaulted.retain(|k| *k != key);
+        }
+    }
+}
+
+/// Hold the fitted curvature factors to E <= 1 on the points `tir check` tests
+/// ([`kingpin_mf::check::range_points`]: the file's whole load, inclination and pressure
+/// ranges, which reach beyond the sweeps the fit's soft hinge constraint sees): where a factor
+/// of a `fitted` family exceeds 1, its leading coefficient (PEY1, PEX1, QEZ1, REX1, REY1) is
+/// lowered by Newton steps until the largest E is 1 - 1e-4. Returns one line per coefficient
+/// moved (old and new value, the E it had), for the fit to say.
+pub fn hold_curvature(mf: &mut MagicFormula, fitted: &[PureForce]) -> Vec<String> {
+    use kingpin_mf::params::ParamId;
+    let mut said = Vec::new();
+    let points: Vec<OperatingPoint> = kingpin_mf::check::range_points(mf).into_iter().map(|(op, _)| op).collect();
+    for (which, key, name) in [
+        (PureForce::Fy0, "PEY1", "Ey"),
+        (PureForce::Fx0, "PEX1", "Ex"),
+        (PureForce::Mz0, "QEZ1", "Et"),
+        (PureForce::Fx, "REX1", "Exa"),
+        (PureForce::Fy, "REY1", "Eyk"),
+    ] {
+        if !fitted.contains(&which) {
+            continue;
+        }
+        let Some(id) = ParamId::from_key(key) else { continue };
+        let worst = |m: &MagicFormula| {
+            points
+                .iter()
+                .map(|op| m.pure_curvature(which, op, Some(id)))
+                .filter(|(e, _)| e.is_finite())
+                .fold((f64::NEG_INFINITY, 0.0), |a, b| if b.0 > a.0 { b } else { a })
+        };
+        let before = mf.params.get(key).unwrap_or(f64::NAN);
+        let (e0, _) = worst(mf);
+        if !(e0 > 1.0) {
+            continue;
+        }
+        for _ in 0..30 {
+            let (e, de) = worst(mf);
+            if e <= 1.0 - 1e-5 {
+                break;
+            }
+            if !(de.abs() > 1e-12) {
+                break;
+            }
+            let v = mf.params.get(key).unwrap_or(0.0);
+            mf.params.set_by_id(id, v - (e - (1.0 - 1e-4)) / de);
+        }
+        let (e1, _) = worst(mf);
+        let after = mf.params.get(key).unwrap_or(f64::NAN);
+        said.push(if e1 <= 1.0 {
+            format!(
+                "{name} reached {e0:.4} within the file's ranges (beyond the sweeps): {key} {before:.5} -> {after:.5} holds {name} <= 1 as `tir check` asks (the curve changes only past its peak)"
+            )
+        } else {
+            format!("{name} reaches {e1:.4} within the file's ranges and {key} cannot bring it to 1: `tir check` will warn")
+        });
+    }
+    said
 }

@@ -8,7 +8,7 @@
 //! What each family fits is [`crate::mf`]'s; this module only decides which families the data
 //! supports, in which order, on which run, and reports progress through [`Event`]s.
 
-use crate::mf::{fit_pure_observed, set_ranges_from_data, unloaded_radius_from_data, FitOptions, PureFit};
+use crate::mf::{fit_pure_observed, hold_curvature, set_ranges_from_data, unloaded_radius_from_data, FitOptions, PureFit};
 use crate::sweep::{fit_sweeps, SweepFit};
 use kingpin_data::segment::{Segmentation, Swept};
 use kingpin_data::{Run, Signal};
@@ -459,5 +459,9 @@ pub fn fit_runs(
     }
     let all: Vec<&Run> = runs.iter().map(|(_, r, _)| *r).collect();
     set_ranges_from_data(&mut model, &all);
+    let fitted: Vec<PureForce> = families.iter().map(|f| f.stage.quantity()).collect();
+    for w in hold_curvature(&mut model, &fitted) {
+        on(Event::Warning(w));
+    }
     Ok(StagedFit { model, families })
 }

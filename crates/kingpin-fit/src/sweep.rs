@@ -162,9 +162,16 @@ impl SweepTire {
                 .unwrap_or(0.0)
         });
         let at = |f: &&SweepFit| (f.pressure_pa - p).abs() < 3000.0 && (f.inclination_rad - g).abs() < 0.3f64.to_radians();
+        // One curve a load: of the sweeps at a load, the widest; a piece of a sweep (cut by the
+        // file's start or end) spanning less than half the widest sweep is no curve of the tyre.
         let pick = |fits: Vec<&SweepFit>| -> Option<Vec<LoadCurve>> {
+            let span = |f: &SweepFit| f.range.1 - f.range.0;
+            let mut fits: Vec<&SweepFit> = fits.into_iter().filter(at).collect();
+            let widest = fits.iter().map(|f| span(f)).fold(0.0f64, f64::max);
+            fits.retain(|f| span(f) >= 0.5 * widest);
+            fits.sort_by(|a, b| span(b).total_cmp(&span(a)));
             let mut out: Vec<LoadCurve> = Vec::new();
-            for f in fits.into_iter().filter(at) {
+            for f in fits {
                 if out.iter().any(|(l, _, _)| (l - f.load_n).abs() < 0.05 * f.load_n.abs().max(1.0)) {
                     continue;
                 }

@@ -8,7 +8,7 @@ use kingpin_data::segment::{segment, SegmentOptions};
 use kingpin_data::synth::{generate, Protocol};
 use kingpin_fit::mf::{fit_pure, pure_samples};
 use kingpin_fit::sweep::fit_sweeps;
-use kingpin_mf::{MfOptions, PureForce};
+use kingpin_mf::{MagicFormula, MfOptions, PureForce};
 
 /// Virtual runs of the truth: cornering at three loads and two cambers, drive/brake at the same
 /// and three slip angles.
@@ -127,4 +127,48 @@ fn combined_mz_stage_recovers_the_arm_of_fx() {
         mz.model.params.SSZ1,
         truth.params.SSZ1
     );
+}
+
+/// A fitted curvature factor past 1 somewhere in the file's ranges (the real cornering fit
+/// wrote Ey 1.0008, which its own `tir check` then warned of) is brought back to E <= 1 on the
+/// check's own points, and the move is said; a factor already within bounds is left alone.
+#[test]
+fn curvature_factors_are_held_to_the_check() {
+    use kingpin_fit::mf::hold_curvature;
+    let path =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/tir/simscape__MagicFormula61_Paramerters.tir");
+    let mut mf = MagicFormula::from_file(path).expect("fixture");
+    let ey_fails = |m: &MagicFormula| {
+        kingpin_mf::check::check(m)
+            .findings
+            .iter()
+            .any(|f| f.message.starts_with("Ey <= 1"))
+    };
+    let ex_fails = |m: &MagicFormula| {
+        kingpin_mf::check::check(m)
+            .findings
+            .iter()
+            .any(|f| f.message.starts_with("Ex <= 1"))
+    };
+    assert!(!ey_fails(&mf) && !ex_fails(&mf), "the fixture holds");
+    let untouched = mf.clone();
+    assert!(hold_curvature(&mut mf, &[PureForce::Fy0, PureForce::Fx0]).is_empty());
+    assert_eq!(mf.params.PEY1, untouched.params.PEY1);
+    // Ey past 1 in part of the range
+    mf.params.PEY1 = 0.9;
+    mf.params.PEX1 = 1.02;
+    assert!(ey_fails(&mf) && ex_fails(&mf));
+    // only the fitted families are moved
+    let said = hold_curvature(&mut mf, &[PureForce::Fy0]);
+    assert_eq!(said.len(), 1, "{said:?}");
+    assert!(
+        said[0].starts_with("Ey reached ") && said[0].contains("PEY1 0.90000 -> "),
+        "{}",
+        said[0]
+    );
+    assert!(mf.params.PEY1 < 0.9 && !ey_fails(&mf));
+    assert!(ex_fails(&mf) && mf.params.PEX1 == 1.02);
+    let said = hold_curvature(&mut mf, &[PureForce::Fx0]);
+    assert!(said[0].contains("PEX1 1.02000 -> "), "{said:?}");
+    assert!(!ex_fails(&mf));
 }

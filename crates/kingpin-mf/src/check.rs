@@ -238,14 +238,6 @@ fn shape_factors(mf: &MagicFormula, add: &mut dyn FnMut(Severity, String)) {
             limits: false,
             ..MfOptions::default()
         };
-        let fz_lo = if m.FZMIN > 0.0 { m.FZMIN } else { 0.05 * m.FNOMIN };
-        let fz_hi = if m.FZMAX > fz_lo { m.FZMAX } else { 2.0 * m.FNOMIN };
-        let has_p_range = mf.present.contains(&"PRESMIN") && mf.present.contains(&"PRESMAX");
-        let (p_lo, p_hi) = if has_p_range && m.PRESMIN > 0.0 && m.PRESMAX >= m.PRESMIN {
-            (m.PRESMIN, m.PRESMAX)
-        } else {
-            (m.NOMPRES, m.NOMPRES)
-        };
         // (condition, kind, worst value, where): kind 0 = error if it fails at the nominal point,
         // else warning; kind 1 = always a warning (E <= 1 is clipped when limits are on; degenerate
         // combined-slip weights); kind 2 = information.
@@ -259,32 +251,11 @@ fn shape_factors(mf: &MagicFormula, add: &mut dyn FnMut(Severity, String)) {
                 None => bad.push((what, kind, value, at.to_string(), nominal)),
             }
         };
-        let n_fz = 9;
-        let mut points: Vec<(f64, f64, f64, bool)> = vec![(m.FNOMIN, 0.0, m.NOMPRES, true)];
-        for i in 0..n_fz {
-            let fz = fz_lo + (fz_hi - fz_lo) * i as f64 / (n_fz - 1) as f64;
-            for gamma in grid(m.CAMMIN.min(m.CAMMAX), m.CAMMAX.max(m.CAMMIN), 5) {
-                for p in grid(p_lo, p_hi, 3) {
-                    points.push((fz, gamma, p, false));
-                }
-            }
-        }
-        for (fz, gamma, p, nominal) in points {
-            let at = format!("Fz = {fz:.0} N, gamma = {gamma:.3} rad, p = {p:.0} Pa");
-            for sgn in [-1.0, 1.0] {
-                let op = OperatingPoint {
-                    fz,
-                    kappa: 0.05 * sgn,
-                    alpha: 0.05 * sgn,
-                    gamma,
-                    phit: 0.0,
-                    vx: m.LONGVL,
-                    p,
-                };
-                point_conditions(m, &o, mf.version, &op, &mut |cond, what, kind, value| {
-                    note(cond, what, kind, value, &at, nominal)
-                });
-            }
+        for (op, nominal) in range_points(mf) {
+            let at = format!("Fz = {:.0} N, gamma = {:.3} rad, p = {:.0} Pa", op.fz, op.gamma, op.p);
+            point_conditions(m, &o, mf.version, &op, &mut |cond, what, kind, value| {
+                note(cond, what, kind, value, &at, nominal)
+            });
         }
         for (what, kind, value, at, nominal) in bad {
             let msg = format!("{what} fails: {value:.6e} at {at}");
@@ -306,6 +277,52 @@ fn shape_factors(mf: &MagicFormula, add: &mut dyn FnMut(Severity, String)) {
             }
         }
     }
+}
+
+/// The points where the shape factors are checked: the nominal point, and 9 loads over
+/// FZMIN..FZMAX (0.05 to 2 FNOMIN where the range is not set) by 5 inclinations over
+/// CAMMIN..CAMMAX by 3 pressures over PRESMIN..PRESMAX (when the file states them, else NOMPRES),
+/// each at slip angle and slip ratio +0.05 and -0.05 at LONGVL; `true` marks the nominal point.
+/// The fitter holds the curvature factors to these same points.
+pub fn range_points(mf: &MagicFormula) -> Vec<(OperatingPoint, bool)> {
+    let m = &mf.params;
+    let fz_lo = if m.FZMIN > 0.0 { m.FZMIN } else { 0.05 * m.FNOMIN };
+    let fz_hi = if m.FZMAX > fz_lo { m.FZMAX } else { 2.0 * m.FNOMIN };
+    let has_p_range = mf.present.contains(&"PRESMIN") && mf.present.contains(&"PRESMAX");
+    let (p_lo, p_hi) = if has_p_range && m.PRESMIN > 0.0 && m.PRESMAX >= m.PRESMIN {
+        (m.PRESMIN, m.PRESMAX)
+    } else {
+        (m.NOMPRES, m.NOMPRES)
+    };
+    let n_fz = 9;
+    let mut points: Vec<(f64, f64, f64, bool)> = vec![(m.FNOMIN, 0.0, m.NOMPRES, true)];
+    for i in 0..n_fz {
+        let fz = fz_lo + (fz_hi - fz_lo) * i as f64 / (n_fz - 1) as f64;
+        for gamma in grid(m.CAMMIN.min(m.CAMMAX), m.CAMMAX.max(m.CAMMIN), 5) {
+            for p in grid(p_lo, p_hi, 3) {
+                points.push((fz, gamma, p, false));
+            }
+        }
+    }
+    points
+        .into_iter()
+        .flat_map(|(fz, gamma, p, nominal)| {
+            [-1.0, 1.0].map(|sgn| {
+                (
+                    OperatingPoint {
+                        fz,
+                        kappa: 0.05 * sgn,
+                        alpha: 0.05 * sgn,
+                        gamma,
+                        phit: 0.0,
+                        vx: m.LONGVL,
+                        p,
+                    },
+                    nominal,
+                )
+            })
+        })
+        .collect()
 }
 
 /// Every shape condition at one operating point, told to `note(holds, what, kind, value)`.

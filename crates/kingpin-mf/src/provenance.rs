@@ -27,11 +27,18 @@ pub struct DataFile {
     pub fnv1a64: String,
 }
 
+/// The R^2 below which a fitted family is said to describe its data poorly (on its stage with
+/// the most samples).
+pub const QUALITY_FLOOR: f64 = 0.5;
+
 /// What a fitted file records.
-#[derive(Debug, Clone, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Provenance {
     /// The families fitted (of [`FAMILIES`]).
     pub fitted: Vec<String>,
+    /// The fitted families below [`QUALITY_FLOOR`], with the R^2 of their widest stage: fitted,
+    /// but not to be trusted.
+    pub below_floor: Vec<(String, f64)>,
     /// The template the fit started from (empty: the Magic Formula defaults).
     pub template: String,
     /// The data files.
@@ -91,6 +98,12 @@ impl Provenance {
     pub fn header(&self) -> Vec<String> {
         let rest = self.not_fitted();
         let mut out = vec![format!("fitted families: {}", self.fitted.join(" "))];
+        if !self.below_floor.is_empty() {
+            out.push(format!(
+                "BELOW THE QUALITY FLOOR (R^2 < {QUALITY_FLOOR} on the widest stage), fitted but not to be trusted: {}",
+                self.below_floor_text()
+            ));
+        }
         if !rest.is_empty() {
             out.push(if self.template.is_empty() {
                 format!(
@@ -107,6 +120,15 @@ impl Provenance {
         out
     }
 
+    /// The families below the floor as text: "mz (R^2 0.020), fy (R^2 0.410)".
+    pub fn below_floor_text(&self) -> String {
+        self.below_floor
+            .iter()
+            .map(|(f, r2)| format!("{f} (R^2 {r2:.3})"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
     fn entries(&self) -> Vec<Entry> {
         let e = |key: &str, value: Value, comment: &str| Entry {
             key: key.into(),
@@ -118,6 +140,16 @@ impl Provenance {
         let q = |s: &str| Value::Quoted(s.to_string());
         let mut out = vec![
             e("FITTED", q(&self.fitted.join(" ")), "families fitted to the data"),
+            e(
+                "BELOW_FLOOR",
+                q(&self
+                    .below_floor
+                    .iter()
+                    .map(|(f, r2)| format!("{f}:{r2:.4}"))
+                    .collect::<Vec<_>>()
+                    .join(" ")),
+                "fitted families below the quality floor R^2 0.5 (family:R^2)",
+            ),
             e(
                 "NOT_FITTED",
                 q(&self.not_fitted().join(" ")),
@@ -160,6 +192,15 @@ impl MagicFormula {
             match e.key.as_str() {
                 "FITTED" => p.fitted = text(&e.value).split_whitespace().map(str::to_string).collect(),
                 "TEMPLATE" => p.template = text(&e.value),
+                "BELOW_FLOOR" => {
+                    p.below_floor = text(&e.value)
+                        .split_whitespace()
+                        .filter_map(|t| {
+                            let (f, r2) = t.split_once(':')?;
+                            Some((f.to_string(), r2.parse().ok()?))
+                        })
+                        .collect();
+                }
                 k if k.starts_with("DATA_") && k != "DATA_FILES" => {
                     let rest = &k[5..];
                     let (num, field) = rest.split_once('_').unwrap_or((rest, ""));
@@ -214,6 +255,7 @@ mod tests {
         assert!(m.provenance().is_none() && kingpin_tire::TireModel::sources(&m).is_none());
         let p = Provenance {
             fitted: vec!["fy0".into(), "mz0".into()],
+            below_floor: vec![("mz0".into(), 0.25)],
             template: String::new(),
             data: vec![DataFile {
                 name: "run 8.dat".into(),
@@ -228,6 +270,10 @@ mod tests {
             "{text}"
         );
         assert!(text.contains("[KINGPIN_PROVENANCE]"));
+        assert!(
+            text.contains("$ BELOW THE QUALITY FLOOR (R^2 < 0.5 on the widest stage), fitted but not to be trusted: mz0 (R^2 0.250)"),
+            "{text}"
+        );
         let back = MagicFormula::from_tir_str(&text).expect("back");
         assert_eq!(back.provenance(), Some(p.clone()));
         let s = kingpin_tire::TireModel::sources(&back).expect("sources");
@@ -242,11 +288,13 @@ mod tests {
         let mut again = back.clone();
         again.set_provenance(&Provenance {
             fitted: vec!["fx0".into()],
+            below_floor: Vec::new(),
             template: "t.tir".into(),
             data: Vec::new(),
         });
         let p2 = again.provenance().expect("p2");
         assert_eq!(p2.fitted, vec!["fx0".to_string()]);
+        assert!(p2.below_floor.is_empty());
         assert_eq!(p2.sources().lateral, Source::Template);
     }
 }

@@ -11,6 +11,7 @@
 //!   ISO-W. Conversions happen only at file and CLI boundaries.
 //! * [`units`]: unit names and their SI factors, the one place where units are converted.
 //! * [`TireModel`]: the trait that analysis and steering code use for any tyre model.
+//! * [`ReadAs`]: a model whose file was made in another convention's signs, read in ISO-W.
 //!
 //! ## What it is for, and not for
 //! It is for passing tyre states between crates without ambiguity of sign or unit. It holds no
@@ -21,7 +22,9 @@
 pub mod axes;
 mod model;
 mod point;
+pub mod signs;
 pub mod units;
 
 pub use model::{richardson, Input, ModelError, Source, Sources, TireModel, Validity};
 pub use point::{OperatingPoint, TireOutput, OUTPUT_NAMES};
+pub use signs::ReadAs;

@@ -231,6 +231,42 @@ impl<T: TireModel + ?Sized> TireModel for &T {
     fn nominal_speed(&self) -> Option<f64> {
         (**self).nominal_speed()
     }
+    fn validity(&self) -> Option<Validity> {
+        (**self).validity()
+    }
+    fn sources(&self) -> Option<Sources> {
+        (**self).sources()
+    }
+    fn derivative(&self, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
+        (**self).derivative(op, wrt)
+    }
+}
+
+impl<T: TireModel + ?Sized> TireModel for Box<T> {
+    fn evaluate(&self, op: &OperatingPoint) -> Result<TireOutput, ModelError> {
+        (**self).evaluate(op)
+    }
+    fn nominal_load(&self) -> f64 {
+        (**self).nominal_load()
+    }
+    fn nominal_pressure(&self) -> Option<f64> {
+        (**self).nominal_pressure()
+    }
+    fn unloaded_radius(&self) -> f64 {
+        (**self).unloaded_radius()
+    }
+    fn name(&self) -> String {
+        (**self).name()
+    }
+    fn nominal_speed(&self) -> Option<f64> {
+        (**self).nominal_speed()
+    }
+    fn validity(&self) -> Option<Validity> {
+        (**self).validity()
+    }
+    fn sources(&self) -> Option<Sources> {
+        (**self).sources()
+    }
     fn derivative(&self, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
         (**self).derivative(op, wrt)
     }

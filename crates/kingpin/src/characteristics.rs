@@ -48,6 +48,16 @@ pub struct SweepOptions {
     /// Polynomial order with --curve poly [-].
     #[cfg_attr(feature = "clap", arg(long, default_value_t = SweepOptions::default().order))]
     pub order: usize,
+    /// Sign convention of test-data inputs (default: SAE for .dat/.mat, ISO-W otherwise;
+    /// property files are ISO-W). The fix when a tyre of the data and a property file fitted
+    /// by another tool are mirrored against each other.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub convention: Option<kingpin_tire::axes::Convention>,
+    /// A property file made in another convention's signs, as FILE=CONVENTION (sae: a file
+    /// fitted to TTC data by a tool that turned only the load round), read back into ISO-W;
+    /// repeatable.
+    #[cfg_attr(feature = "clap", arg(long, value_name = "FILE=CONVENTION"))]
+    pub read_as: Vec<String>,
 }
 
 impl Default for SweepOptions {
@@ -61,6 +71,8 @@ impl Default for SweepOptions {
             kappa_max: 0.3,
             curve: Curve::Magic,
             order: 7,
+            convention: None,
+            read_as: Vec::new(),
         }
     }
 }
@@ -146,8 +158,26 @@ pub fn compute(
         order: a.order,
         pressure: a.pressure_kpa.map(|p| p * 1e3),
         inclination: a.inclination_deg / DEG,
+        convention: a.convention,
     };
-    let models: Vec<crate::tyre::Loaded> = files.iter().map(|f| crate::tyre::load(f, &from, checks)).collect::<Result<_>>()?;
+    let read_as = read_as(&a.read_as, files)?;
+    let models: Vec<crate::tyre::Loaded> = files
+        .iter()
+        .zip(&read_as)
+        .map(|(f, c)| {
+            let mut m = crate::tyre::load(f, &from, checks)?;
+            if let Some(c) = c {
+                if !crate::tyre::is_model_file(f) {
+                    bail!("--read-as {}: a property file's signs; test data takes --convention", f.display());
+                }
+                m.model = Box::new(kingpin_tire::ReadAs {
+                    inner: m.model,
+                    convention: *c,
+                });
+            }
+            Ok(m)
+        })
+        .collect::<Result<_>>()?;
     let mut s = spec(a, models[0].model.as_ref())?;
     if a.loads.is_empty() {
         // a tyre of test data first: its measured loads
@@ -173,7 +203,168 @@ pub fn compute(
     for c in &chars {
         warnings.extend(c.implausible());
     }
+    if models.len() > 1 {
+        let load = reference.unwrap_or_else(|| models[0].model.nominal_load());
+        let p = a.pressure_kpa.map_or(0.0, |p| p * 1e3);
+        let zero: Vec<Option<ZeroSlip>> = models
+            .iter()
+            .map(|m| zero_slip(m.model.as_ref(), load, s.inclination, s.speed, p))
+            .collect();
+        for (i, m) in models.iter().enumerate().skip(1) {
+            if let (Some(a0), Some(ai)) = (zero[0], zero[i]) {
+                let tir = [&files[i], &files[0]]
+                    .into_iter()
+                    .find(|f| crate::tyre::is_model_file(f) && read_as[files.iter().position(|g| g == *f).unwrap_or(0)].is_none());
+                let fix = match tir {
+                    Some(f) => format!(
+                        "if {} was fitted that way, read it with --read-as {}=sae; test data is read with the --convention it was written in",
+                        f.display(),
+                        f.display()
+                    ),
+                    None => "read each test-data file with the --convention it was written in".to_string(),
+                };
+                warnings.extend(mirrored(&models[0].model.name(), &a0, &m.model.name(), &ai, load, &fix));
+            }
+        }
+        warnings.extend(beyond_each_other(&chars, load));
+    }
     Ok((s, chars, models[0].model.nominal_load(), warnings))
+}
+
+/// The convention `--read-as FILE=CONVENTION` gives each of `files` (None: ISO-W as read).
+fn read_as(specs: &[String], files: &[PathBuf]) -> Result<Vec<Option<kingpin_tire::axes::Convention>>> {
+    let mut out = vec![None; files.len()];
+    for s in specs {
+        let Some((f, c)) = s.rsplit_once('=') else {
+            bail!("--read-as takes FILE=CONVENTION (e.g. other.tir=sae), got '{s}'");
+        };
+        let c: kingpin_tire::axes::Convention = match c.parse() {
+            Ok(c) => c,
+            Err(e) => bail!("--read-as {s}: {e}"),
+        };
+        let Some(i) = files.iter().position(|p| p.as_os_str() == f) else {
+            bail!("--read-as {s}: {f} is none of the tyres given");
+        };
+        out[i] = Some(c);
+    }
+    Ok(out)
+}
+
+/// A tyre at zero slip: what tells a mirrored pair apart.
+#[derive(Clone, Copy, Debug)]
+pub struct ZeroSlip {
+    /// Lateral force at zero slip angle \[N\].
+    pub fy: f64,
+    /// Aligning moment at zero slip angle \[N m\].
+    pub mz: f64,
+    /// Camber stiffness dFy/dgamma \[N/rad\].
+    pub camber_stiffness: f64,
+    /// Cornering stiffness -dFy/dalpha \[N/rad\].
+    pub cornering_stiffness: f64,
+}
+
+/// `model` at zero slip, load `fz`, inclination `gamma`, speed `vx`, pressure `p` (0: its own);
+/// None where it gives no numbers there.
+pub fn zero_slip(model: &dyn TireModel, fz: f64, gamma: f64, vx: f64, p: f64) -> Option<ZeroSlip> {
+    let d = 0.5f64.to_radians();
+    let at = |alpha: f64, g: f64| {
+        model
+            .evaluate(&kingpin_tire::OperatingPoint {
+                fz,
+                alpha,
+                gamma: g,
+                vx,
+                p,
+                ..Default::default()
+            })
+            .ok()
+    };
+    let z = at(0.0, gamma)?;
+    let (gp, gm) = (at(0.0, gamma + d)?, at(0.0, gamma - d)?);
+    let (ap, am) = (at(d, gamma)?, at(-d, gamma)?);
+    let out = ZeroSlip {
+        fy: z.fy,
+        mz: z.mz,
+        camber_stiffness: (gp.fy - gm.fy) / (2.0 * d),
+        cornering_stiffness: -(ap.fy - am.fy) / (2.0 * d),
+    };
+    [out.fy, out.mz, out.camber_stiffness, out.cornering_stiffness]
+        .iter()
+        .all(|v| v.is_finite())
+        .then_some(out)
+}
+
+/// The warning when `b` looks mirrored against `a` (the y axis of one read the other way: a
+/// file fitted by a tool that took SAE data as ISO-W, or the other side's tyre): the cornering
+/// stiffness of the same sign, but at least two of the camber stiffness, Fy and Mz at zero slip
+/// of opposite sign, each beyond what noise or a small offset gives (1 % of the cornering
+/// stiffness, 0.5 % of the load as force, 0.01 % of the load times 1 m as moment).
+/// `fix` names the cure (the `--read-as` or `--convention` to give).
+pub fn mirrored(a_name: &str, a: &ZeroSlip, b_name: &str, b: &ZeroSlip, load: f64, fix: &str) -> Option<String> {
+    if a.cornering_stiffness.signum() != b.cornering_stiffness.signum() {
+        return None;
+    }
+    let c = a.cornering_stiffness.abs().min(b.cornering_stiffness.abs());
+    let opposite = |x: f64, y: f64, floor: f64| x.abs() > floor && y.abs() > floor && x.signum() != y.signum();
+    let mut said = Vec::new();
+    if opposite(a.camber_stiffness, b.camber_stiffness, 0.01 * c) {
+        said.push(format!(
+            "camber stiffness {:+.1} against {:+.1} N/deg",
+            a.camber_stiffness / DEG,
+            b.camber_stiffness / DEG
+        ));
+    }
+    if opposite(a.fy, b.fy, 0.005 * load) {
+        said.push(format!("Fy at zero slip {:+.1} against {:+.1} N", a.fy, b.fy));
+    }
+    if opposite(a.mz, b.mz, 1e-4 * load) {
+        said.push(format!("Mz at zero slip {:+.2} against {:+.2} N m", a.mz, b.mz));
+    }
+    (said.len() >= 2).then(|| {
+        format!(
+            "{b_name} looks mirrored against {a_name} at Fz = {load:.0} N ({}): one of them reads the lateral axis the other way (a property file a tool fitted to SAE test data turning only the load round), so its camber and offset differences are sign errors, not tyre differences; {fix}",
+            said.join("; ")
+        )
+    })
+}
+
+/// Where a tyre's peak lateral or driving force at `load` lies beyond another tyre's slip range:
+/// the other's grip there is unknown, so a difference in peak grip credits the first with what
+/// the second was not tested (or modelled) to.
+fn beyond_each_other(chars: &[Characteristics], load: f64) -> Vec<String> {
+    let at: Vec<_> = chars.iter().map(|c| crate::report::tyre::at_load(c, load)).collect();
+    let mut out = Vec::new();
+    for (i, ci) in chars.iter().enumerate() {
+        for (j, cj) in chars.iter().enumerate() {
+            let (Some(li), Some(lj)) = (at[i], at[j]) else { continue };
+            if i == j {
+                continue;
+            }
+            if li.fy_peak_inside && li.alpha_fy_peak > lj.alpha_range * (1.0 + 1e-6) {
+                out.push(format!(
+                    "{}: its peak Fy at {:.0} N lies at {:.2} deg, beyond {}'s slip range ({:.2} deg): {}'s grip there is not known, so a peak-grip difference between them compares a peak with a lower bound",
+                    ci.name,
+                    li.load,
+                    li.alpha_fy_peak * DEG,
+                    cj.name,
+                    lj.alpha_range * DEG,
+                    cj.name
+                ));
+            }
+            if li.fx_peak_inside && li.kappa_fx_peak > lj.kappa_range * (1.0 + 1e-6) {
+                out.push(format!(
+                    "{}: its peak Fx at {:.0} N lies at slip ratio {:.3}, beyond {}'s range ({:.3}): {}'s grip there is not known, so a peak-grip difference between them compares a peak with a lower bound",
+                    ci.name,
+                    li.load,
+                    li.kappa_fx_peak,
+                    cj.name,
+                    lj.kappa_range,
+                    cj.name
+                ));
+            }
+        }
+    }
+    out
 }
 
 /// The table `kingpin analyze` prints for one tyre.

@@ -116,8 +116,9 @@ pub struct FitJob {
 }
 
 /// The R^2 below which a fitted family is said to describe its data poorly (on the stage with
-/// the most samples): a warning in the fit text and report, an error with `strict`.
-pub const QUALITY_FLOOR: f64 = 0.5;
+/// the most samples): a warning in the fit text, report and the file's provenance block, an
+/// error with `strict`.
+pub use kingpin_mf::provenance::QUALITY_FLOOR;
 
 impl Default for FitJob {
     /// The defaults of `kingpin fit DATA... -o OUT` (MF 6.1, every stage the data supports).
@@ -227,7 +228,7 @@ impl Fitted {
     /// The HTML report (data against model per segment, residuals, stage and condition tables).
     pub fn report(&self, output: &Path) -> kingpin_report::Report {
         let runs: Vec<(PathBuf, &Run, &Segmentation)> = self.runs.iter().map(|r| (r.path.clone(), &r.run, &r.segments)).collect();
-        fit_report(&self.model, &runs, &self.families, &self.stage_reports(), output)
+        fit_report(&self.model, &runs, &self.families, &self.stage_reports(), &self.warnings, output)
     }
 }
 
@@ -384,11 +385,13 @@ pub fn fit_runs(
         on(Progress::Fit(e));
     })?;
     warnings.extend(fit_warnings);
-    let poor = poor_families(&staged.families);
+    let poor = below_floor(&staged.families);
     if job.strict && !poor.is_empty() {
-        bail!("{} (--strict refuses a fit below the quality floor)", poor.join("; "));
+        let said: Vec<String> = poor.iter().map(ToString::to_string).collect();
+        bail!("{} (--strict refuses a fit below the quality floor)", said.join("; "));
     }
-    for w in poor {
+    for p in &poor {
+        let w = p.to_string();
         on(Progress::Warning(w.clone()));
         warnings.push(w);
     }
@@ -402,7 +405,9 @@ pub fn fit_runs(
             on(Progress::Note(n));
         }
     }
-    staged.model.set_provenance(&provenance(&runs, &staged.families, template_name));
+    staged
+        .model
+        .set_provenance(&provenance(&runs, &staged.families, &poor, template_name));
     let check = kingpin_mf::check::check(&staged.model);
     let notes = unused_sweeps(&runs, &staged.families);
     for n in &notes {
@@ -497,19 +502,37 @@ fn size_from_tyre_id(model: &mut MagicFormula, runs: &[DataRun]) -> Option<Strin
     }
 }
 
-/// The families whose widest stage (most samples) stays below [`QUALITY_FLOOR`], each said.
-fn poor_families(families: &[FamilyFit]) -> Vec<String> {
+/// A fitted family whose widest stage (most samples) stays below [`QUALITY_FLOOR`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct BelowFloor {
+    /// The family ("mz").
+    pub family: String,
+    /// R^2 of its widest stage.
+    pub r2: f64,
+    /// That stage's samples.
+    pub samples: usize,
+}
+
+impl std::fmt::Display for BelowFloor {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}: R^2 {:.3} on {} samples, below the quality floor {QUALITY_FLOOR}: its coefficients describe the data poorly (fitted, not to be trusted)",
+            self.family, self.r2, self.samples
+        )
+    }
+}
+
+/// The families whose widest stage (most samples) stays below [`QUALITY_FLOOR`].
+pub fn below_floor(families: &[FamilyFit]) -> Vec<BelowFloor> {
     families
         .iter()
         .filter_map(|f| {
             let widest = f.fit.stages.iter().max_by_key(|s| s.samples)?;
-            (widest.quality.r2 < QUALITY_FLOOR).then(|| {
-                format!(
-                    "{}: R^2 {:.3} on {} samples, below the quality floor {QUALITY_FLOOR}: its coefficients describe the data poorly (fitted, not to be trusted)",
-                    f.stage.name(),
-                    widest.quality.r2,
-                    widest.samples
-                )
+            (widest.quality.r2 < QUALITY_FLOOR).then(|| BelowFloor {
+                family: f.stage.name().to_string(),
+                r2: widest.quality.r2,
+                samples: widest.samples,
             })
         })
         .collect()
@@ -517,12 +540,13 @@ fn poor_families(families: &[FamilyFit]) -> Vec<String> {
 
 /// What the written file records of this fit: the families fitted, the template, each data
 /// file's name, size and FNV-1a 64 hash (a run held only in memory has size 0 and no hash).
-fn provenance(runs: &[DataRun], families: &[FamilyFit], template: String) -> kingpin_mf::provenance::Provenance {
+fn provenance(runs: &[DataRun], families: &[FamilyFit], poor: &[BelowFloor], template: String) -> kingpin_mf::provenance::Provenance {
     use kingpin_mf::provenance::{fnv1a64, DataFile, Provenance};
     let mut fitted: Vec<String> = families.iter().map(|f| f.stage.name().to_string()).collect();
     fitted.dedup();
     Provenance {
         fitted,
+        below_floor: poor.iter().map(|p| (p.family.clone(), p.r2)).collect(),
         template,
         data: runs
             .iter()

@@ -31,6 +31,8 @@ pub struct FromData {
     pub pressure: Option<f64>,
     /// The inclination \[rad\] of the sweeps used (nearest level).
     pub inclination: f64,
+    /// The data's sign convention (None: SAE for .dat/.mat, ISO-W otherwise).
+    pub convention: Option<kingpin_tire::axes::Convention>,
 }
 
 impl Default for FromData {
@@ -40,6 +42,7 @@ impl Default for FromData {
             order: 7,
             pressure: None,
             inclination: 0.0,
+            convention: None,
         }
     }
 }
@@ -106,7 +109,27 @@ pub fn vet(mf: &kingpin_mf::MagicFormula, checks: Checks) -> Result<Vec<String>>
     if checks.strict && !mf.warnings.is_empty() {
         bail!("{file}: {} (--strict refuses what the reader warns about)", mf.warnings.join("; "));
     }
-    Ok(mf.warnings.iter().map(|w| format!("{file}: {w}")).collect())
+    let mut out: Vec<String> = mf.warnings.iter().map(|w| format!("{file}: {w}")).collect();
+    out.extend(below_floor_warning(mf));
+    Ok(out)
+}
+
+/// The warning a fitted file's provenance block gives when families were fitted below the
+/// quality floor (none for a file without the block or without such families).
+pub fn below_floor_warning(mf: &kingpin_mf::MagicFormula) -> Option<String> {
+    let p = mf.provenance()?;
+    if p.below_floor.is_empty() {
+        return None;
+    }
+    let file = mf
+        .source
+        .as_ref()
+        .map_or_else(|| "the property file".to_string(), |p| p.display().to_string());
+    Some(format!(
+        "{file}: fitted below the quality floor (R^2 < {}), not to be trusted: {}",
+        kingpin_mf::provenance::QUALITY_FLOOR,
+        p.below_floor_text()
+    ))
 }
 
 /// What no tyre can be, read off `model` at 0.25 to 1.5 times its nominal load (its own pressure,
@@ -148,7 +171,13 @@ pub fn load(path: &Path, data: &FromData, checks: Checks) -> Result<Loaded> {
             warnings,
         });
     }
-    let run = crate::data::read(path, &crate::data::DataOptions::default())?;
+    let run = crate::data::read(
+        path,
+        &crate::data::DataOptions {
+            convention: data.convention,
+            ..crate::data::DataOptions::default()
+        },
+    )?;
     let warnings = crate::data::warnings(path, &run);
     let seg = kingpin_data::segment::segment(&run, &kingpin_data::segment::SegmentOptions::default());
     crate::data::require_sweeps(path, &run, &seg)?;

@@ -57,6 +57,7 @@ pub fn fit_report(
     runs: &[(PathBuf, &Run, &Segmentation)],
     families: &[FamilyFit],
     stages: &[(String, StageReport)],
+    warnings: &[String],
     output: &std::path::Path,
 ) -> Report {
     let opts = MfOptions {
@@ -64,7 +65,16 @@ pub fn fit_report(
         limits: true,
         ..MfOptions::default()
     };
-    let mut sections = vec![stage_section(stages, model, output)];
+    let mut sections = Vec::new();
+    if !warnings.is_empty() {
+        sections.push(Section {
+            title: "Warnings".into(),
+            text: warnings.iter().map(|w| format!("warning: {w}")).collect(),
+            tables: Vec::new(),
+            charts: Vec::new(),
+        });
+    }
+    sections.push(stage_section(stages, model, output));
     for fam in families {
         sections.push(family_section(model, runs, fam, stages, &opts));
     }
