@@ -633,6 +633,57 @@ fn steer_reports_geometry_ackermann_transfer_and_toe_need() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// The rack force straight ahead with the tyre model (24.6 N on the example, 35.5 N on a real
+/// fit) is the tyre's own Fy and Mz at zero slip (ply steer, conicity) and is said so; the same
+/// tyre with those offsets set to zero carries nothing straight ahead (no sign error).
+#[test]
+fn eps_straight_ahead_is_the_tyres_own_offsets() {
+    let fsae = root().join("examples/vehicles/fsae.toml").display().to_string();
+    let v = json_of(&["eps", &fsae, "--model", "tyre", "--json"]);
+    let s = &v["straight_ahead"][0];
+    let rack = s["rack_force"].as_f64().expect("rack");
+    assert!(rack.abs() > 5.0, "{s}");
+    assert!(
+        s["fy"].as_f64().expect("fy").abs() > 1.0 && s["mz"].as_f64().expect("mz").abs() > 0.1,
+        "{s}"
+    );
+    let o = kingpin().args(["eps", &fsae, "--model", "tyre"]).assert().success();
+    let text = String::from_utf8_lossy(&o.get_output().stdout).to_string();
+    assert!(
+        text.contains(&format!("straight ahead at 10 km/h the rack carries {rack:.1} N")) && text.contains("not a sign error"),
+        "{text}"
+    );
+    // the linear tyre has no offsets and says nothing
+    let v = json_of(&["eps", &fsae, "--json"]);
+    assert!(v["straight_ahead"][0]["rack_force"].as_f64().expect("rack").abs() < 1e-9);
+    // the same tyre without its zero-slip offsets: nothing straight ahead
+    let dir = tmp("eps-offsets");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let truth = std::fs::read_to_string(root().join("tests/fixtures/ttc/truth_fsae_10in.tir")).expect("tir");
+    let zeroed = [
+        "PHX1", "PHX2", "PVX1", "PVX2", "PHY1", "PHY2", "PVY1", "PVY2", "QDZ6", "QDZ7", "QHZ1", "QHZ2",
+    ];
+    let text: String = truth
+        .lines()
+        .map(|l| match l.split_whitespace().next() {
+            Some(k) if zeroed.contains(&k) => format!("{k} = 0"),
+            _ => l.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    std::fs::write(dir.join("t.tir"), text).expect("tir");
+    let vehicle = std::fs::read_to_string(&fsae)
+        .expect("vehicle")
+        .replace("../../tests/fixtures/ttc/truth_fsae_10in.tir", "t.tir");
+    std::fs::write(dir.join("v.toml"), vehicle).expect("vehicle");
+    let v = json_of(&["eps", &dir.join("v.toml").display().to_string(), "--model", "tyre", "--json"]);
+    for s in v["straight_ahead"].as_array().expect("speeds") {
+        // (what is left, 0.09 N, is the overturning and rolling moments through the axis)
+        assert!(s["rack_force"].as_f64().expect("rack").abs() < 0.5, "{s}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn eps_maps_the_resistant_torque_by_source() {
     let pass = root().join("examples/vehicles/passenger.toml").display().to_string();

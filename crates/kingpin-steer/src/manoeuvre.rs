@@ -222,7 +222,7 @@ impl Corners {
 
 /// The tyre's output at a solved corner position: load `fz`, ISO-W slip angle `alpha`, speed
 /// `u`, no slip ratio, the inclination from the position's camber.
-pub(crate) fn tyre_at(tyre: &dyn TireModel, st: &State, fz: f64, alpha: f64, u: f64) -> Result<TireOutput, KinematicsError> {
+pub fn tyre_at(tyre: &dyn TireModel, st: &State, fz: f64, alpha: f64, u: f64) -> Result<TireOutput, KinematicsError> {
     tyre.evaluate(&OperatingPoint {
         fz,
         kappa: 0.0,

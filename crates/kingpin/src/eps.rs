@@ -188,6 +188,72 @@ pub struct EpsRun {
     pub parking_json: Value,
     /// The assist motor's sizing (with `lock_to_lock_s`): the rack force it supplies and its duty.
     pub motor: Option<(f64, kingpin_steer::gear::MotorSizing)>,
+    /// Straight ahead at each speed: what the rack carries with no steer, and why.
+    pub straight: Vec<StraightAhead>,
+}
+
+/// The rack force straight ahead (0 deg steering-wheel angle) and the tyre's own forces there:
+/// a tyre model with a lateral force and aligning moment at zero slip (ply steer and conicity,
+/// the same on both wheels as one model serves both sides) loads the rack with no steer; a
+/// linear tyre has none.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct StraightAhead {
+    /// Speed [m/s].
+    pub speed: f64,
+    /// Rack force \[N\].
+    pub rack_force: f64,
+    /// The parts (Fx, Fy and Mz, Fz) \[N\].
+    pub rack_parts: (f64, f64, f64),
+    /// The left wheel's load \[N\].
+    pub fz: f64,
+    /// Inclination \[rad\] (ISO-W, left wheel).
+    pub gamma: f64,
+    /// The tyre's lateral force at zero slip there \[N\].
+    pub fy: f64,
+    /// The tyre's aligning moment at zero slip there [N m].
+    pub mz: f64,
+}
+
+impl StraightAhead {
+    /// The line the text and report give (None when the rack carries less than 0.5 N).
+    pub fn text(&self) -> Option<String> {
+        (self.rack_force.abs() >= 0.5).then(|| {
+            format!(
+                "straight ahead at {:.0} km/h the rack carries {:.1} N (from Fy+Mz {:.1} N, from Fz {:.1} N): the tyre's own Fy {:+.1} N and Mz {:+.2} N m at zero slip (Fz {:.0} N, IA {:.2} deg), its ply steer and conicity, which one tyre model puts on both wheels alike; not a sign error (the linear tyre, --model linear, has none)",
+                self.speed * 3.6,
+                self.rack_force,
+                self.rack_parts.1,
+                self.rack_parts.2,
+                self.fy,
+                self.mz,
+                self.fz,
+                self.gamma * DEG
+            )
+        })
+    }
+}
+
+/// The straight-ahead point of each speed of `map`, with the tyre's zero-slip forces at the left
+/// wheel's static position.
+fn straight_ahead(v: &Vehicle, tyre: &dyn TireModel, map: &[EpsPoint]) -> Result<Vec<StraightAhead>> {
+    let mut solver = kingpin_steer::kinematics::Solver::new(v.left).context("the left corner")?;
+    let st = solver.solve(0.0, 0.0).context("the left corner straight ahead")?;
+    // the map's own load at Ay = 0
+    let fz = kingpin_steer::transfer::milliken(&v.chassis, 0.0).0.inner;
+    let mut out = Vec::new();
+    for p in map.iter().filter(|p| p.steering_wheel.abs() < 1e-12) {
+        let o = kingpin_steer::manoeuvre::tyre_at(tyre, &st, fz, 0.0, p.speed).context("the tyre straight ahead")?;
+        out.push(StraightAhead {
+            speed: p.speed,
+            rack_force: p.rack_force,
+            rack_parts: p.rack_parts,
+            fz,
+            gamma: if st.wheel_centre[1] > 0.0 { -st.camber } else { st.camber },
+            fy: o.fy,
+            mz: o.mz,
+        });
+    }
+    Ok(out)
 }
 
 impl EpsRun {
@@ -212,6 +278,7 @@ impl EpsRun {
         let map = kingpin_steer::eps::eps_map_with(&v, forces, &a.speeds(), &a.angles(), (a.fx_left_n, a.fx_right_n))
             .with_context(|| format!("{}: EPS map", path.display()))?;
         warnings.extend(held_at_limit(&map));
+        let straight = straight_ahead(&v, forces, &map)?;
         let boost = a.boost()?;
         let assist = assist(&boost, &map, a.wheel_rate_deg_s / DEG, v.rack_gain);
         let (parking, parking_json) = parking(&v, mf.as_ref(), &boost, a.parking_friction)?;
@@ -229,6 +296,7 @@ impl EpsRun {
             parking,
             parking_json,
             motor,
+            straight,
         })
     }
 
@@ -243,6 +311,7 @@ impl EpsRun {
             "parking": self.parking_json,
             "front_fx_n": [self.options.fx_left_n, self.options.fx_right_n],
             "motor_sizing": self.motor.map(|(f, m)| json!({"assist_rack_force_n": f, "duty": m})),
+            "straight_ahead": self.straight,
             "column": self.vehicle.column,
         })
     }
@@ -316,6 +385,9 @@ impl EpsRun {
                 p.rack_parts.2,
                 p.wheel_torque
             );
+        }
+        if let Some(t) = self.straight.first().and_then(StraightAhead::text) {
+            outln!(out, "  {t}");
         }
         match &parking {
         Ok(_) => outln!(out,
