@@ -227,9 +227,13 @@ impl Line {
     }
 }
 
-/// The camber family's inclinations: 0, 2 and 4 deg (Swamy et al.'s DOE levels) where the
+/// The camber family's inclinations: the tested levels where the model records them (a fitted
+/// file), else 0, 2 and 4 deg (Swamy et al.'s DOE levels) where the
 /// model's inclination range holds them, else its range's ends and middle.
 fn family_inclinations(m: &dyn TireModel) -> Vec<f64> {
+    if let Some(t) = m.tested().filter(|t| t.inclinations.len() >= 2) {
+        return t.inclinations;
+    }
     let want: Vec<f64> = [0.0f64, 2.0, 4.0].iter().map(|d| d.to_radians()).collect();
     match m.validity() {
         Some(v) if v.inclination.1 > v.inclination.0 => {
@@ -245,10 +249,14 @@ fn family_inclinations(m: &dyn TireModel) -> Vec<f64> {
     }
 }
 
-/// The pressure family: the model's PRESMIN, nominal and PRESMAX when it states them (within
+/// The pressure family: the tested levels where the model records them (a fitted file), else
+/// the model's PRESMIN, nominal and PRESMAX when it states them (within
 /// a factor of two of the nominal), else 85 %, 100 % and 115 % of the nominal; none without a
 /// nominal pressure or pressure range (a model without pressure terms).
 fn family_pressures(m: &dyn TireModel) -> Vec<f64> {
+    if let Some(t) = m.tested().filter(|t| t.pressures.len() >= 2) {
+        return t.pressures;
+    }
     let (Some(p0), Some(v)) = (m.nominal_pressure(), m.validity()) else {
         return Vec::new();
     };

@@ -1102,6 +1102,14 @@ impl TireModel for MagicFormula {
         self.provenance().map(|p| p.sources())
     }
 
+    fn tested(&self) -> Option<kingpin_tire::Tested> {
+        let p = self.provenance()?;
+        (!(p.pressures.is_empty() && p.inclinations.is_empty())).then_some(kingpin_tire::Tested {
+            pressures: p.pressures,
+            inclinations: p.inclinations,
+        })
+    }
+
     fn nominal_load(&self) -> f64 {
         self.params.FNOMIN
     }

@@ -43,6 +43,10 @@ pub struct Provenance {
     pub template: String,
     /// The data files.
     pub data: Vec<DataFile>,
+    /// The pressure levels of the data fitted \[Pa\] (empty: not recorded).
+    pub pressures: Vec<f64>,
+    /// The inclination levels of the data fitted \[rad\] (empty: not recorded).
+    pub inclinations: Vec<f64>,
 }
 
 /// FNV-1a 64 of `bytes` (a check that the file is the one fitted, not a cryptographic hash).
@@ -166,6 +170,17 @@ impl Provenance {
             ),
             e("DATA_FILES", Value::Number(self.data.len() as f64), "data files read"),
         ];
+        let list = |v: &[f64], k: f64| v.iter().map(|x| format!("{}", (x * k * 1e6).round() / 1e6)).collect::<Vec<_>>().join(" ");
+        if !self.pressures.is_empty() {
+            out.push(e("TESTED_PRESSURES", q(&list(&self.pressures, 1.0)), "pressure levels of the data [Pa]"));
+        }
+        if !self.inclinations.is_empty() {
+            out.push(e(
+                "TESTED_INCLINATIONS",
+                q(&list(&self.inclinations, 1.0)),
+                "inclination levels of the data [rad]",
+            ));
+        }
         for (i, d) in self.data.iter().enumerate() {
             let k = i + 1;
             out.push(e(&format!("DATA_{k}"), q(&d.name), "file"));
@@ -192,6 +207,14 @@ impl MagicFormula {
             match e.key.as_str() {
                 "FITTED" => p.fitted = text(&e.value).split_whitespace().map(str::to_string).collect(),
                 "TEMPLATE" => p.template = text(&e.value),
+                "TESTED_PRESSURES" | "TESTED_INCLINATIONS" => {
+                    let v: Vec<f64> = text(&e.value).split_whitespace().filter_map(|t| t.parse().ok()).collect();
+                    if e.key == "TESTED_PRESSURES" {
+                        p.pressures = v;
+                    } else {
+                        p.inclinations = v;
+                    }
+                }
                 "BELOW_FLOOR" => {
                     p.below_floor = text(&e.value)
                         .split_whitespace()
@@ -257,6 +280,8 @@ mod tests {
             fitted: vec!["fy0".into(), "mz0".into()],
             below_floor: vec![("mz0".into(), 0.25)],
             template: String::new(),
+            pressures: vec![69_700.0, 83_400.0],
+            inclinations: vec![0.0, 0.034_906_6],
             data: vec![DataFile {
                 name: "run 8.dat".into(),
                 bytes: 1234,
@@ -290,6 +315,8 @@ mod tests {
             fitted: vec!["fx0".into()],
             below_floor: Vec::new(),
             template: "t.tir".into(),
+            pressures: Vec::new(),
+            inclinations: Vec::new(),
             data: Vec::new(),
         });
         let p2 = again.provenance().expect("p2");

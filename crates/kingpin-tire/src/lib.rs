@@ -25,6 +25,6 @@ mod point;
 pub mod signs;
 pub mod units;
 
-pub use model::{richardson, Input, ModelError, Source, Sources, TireModel, Validity};
+pub use model::{richardson, Input, ModelError, Source, Sources, Tested, TireModel, Validity};
 pub use point::{OperatingPoint, TireOutput, OUTPUT_NAMES};
 pub use signs::ReadAs;

@@ -102,6 +102,12 @@ pub trait TireModel: Send + Sync {
         None
     }
 
+    /// The condition levels the model's data was tested at, when it records them (a Magic
+    /// Formula file Kingpin fitted does): charts of a family draw these, not the range's ends.
+    fn tested(&self) -> Option<Tested> {
+        None
+    }
+
     /// The derivative of every output with respect to one input at `op` (each field of the
     /// result is d(field)/d(`wrt`), in SI per SI).
     ///
@@ -112,6 +118,15 @@ pub trait TireModel: Send + Sync {
     fn derivative(&self, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
         richardson(self, op, wrt)
     }
+}
+
+/// The condition levels of the test data a model was made from, each in SI, ascending.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Tested {
+    /// Inflation pressures \[Pa\].
+    pub pressures: Vec<f64>,
+    /// Inclinations \[rad\].
+    pub inclinations: Vec<f64>,
 }
 
 /// The ranges a model was made for, each (low, high) in SI.
@@ -237,6 +252,9 @@ impl<T: TireModel + ?Sized> TireModel for &T {
     fn sources(&self) -> Option<Sources> {
         (**self).sources()
     }
+    fn tested(&self) -> Option<Tested> {
+        (**self).tested()
+    }
     fn derivative(&self, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
         (**self).derivative(op, wrt)
     }
@@ -266,6 +284,9 @@ impl<T: TireModel + ?Sized> TireModel for Box<T> {
     }
     fn sources(&self) -> Option<Sources> {
         (**self).sources()
+    }
+    fn tested(&self) -> Option<Tested> {
+        (**self).tested()
     }
     fn derivative(&self, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
         (**self).derivative(op, wrt)

@@ -10,7 +10,7 @@
 //! file holds positive in compression.
 
 use crate::axes::{Convention, Quantity};
-use crate::{Input, ModelError, OperatingPoint, Sources, TireModel, TireOutput, Validity};
+use crate::{Input, ModelError, OperatingPoint, Sources, Tested, TireModel, TireOutput, Validity};
 
 /// `inner`, whose signed quantities are in `convention` (the load excepted), read in ISO-W.
 pub struct ReadAs<M> {
@@ -119,6 +119,14 @@ impl<M: TireModel> TireModel for ReadAs<M> {
     }
     fn sources(&self) -> Option<Sources> {
         self.inner.sources()
+    }
+    fn tested(&self) -> Option<Tested> {
+        self.inner.tested().map(|t| {
+            let s = self.s(Quantity::Gamma);
+            let mut inclinations: Vec<f64> = t.inclinations.iter().map(|g| s * g).collect();
+            inclinations.sort_by(f64::total_cmp);
+            Tested { inclinations, ..t }
+        })
     }
     fn derivative(&self, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
         Ok(self.output(self.inner.derivative(&self.point(op), wrt)?, Some(wrt)))

@@ -547,6 +547,8 @@ fn provenance(runs: &[DataRun], families: &[FamilyFit], poor: &[BelowFloor], tem
     Provenance {
         fitted,
         below_floor: poor.iter().map(|p| (p.family.clone(), p.r2)).collect(),
+        pressures: levels(runs, |l| &l.pressure_pa),
+        inclinations: levels(runs, |l| &l.inclination_rad),
         template,
         data: runs
             .iter()
@@ -564,6 +566,20 @@ fn provenance(runs: &[DataRun], families: &[FamilyFit], poor: &[BelowFloor], tem
             })
             .collect(),
     }
+}
+
+/// The condition levels of all `runs` (one list, ascending, levels within 0.5 % or 0.05 deg of
+/// one another merged).
+fn levels(runs: &[DataRun], of: fn(&kingpin_data::segment::Levels) -> &Vec<f64>) -> Vec<f64> {
+    let mut all: Vec<f64> = runs.iter().flat_map(|r| of(&r.segments.levels).iter().copied()).filter(|x| x.is_finite()).collect();
+    all.sort_by(f64::total_cmp);
+    let mut out: Vec<f64> = Vec::new();
+    for x in all {
+        if out.last().is_none_or(|l: &f64| (x - l).abs() > (0.005 * l.abs()).max(0.05f64.to_radians())) {
+            out.push(x);
+        }
+    }
+    out
 }
 
 /// The sweeps the fit did not use, and why: warm-ups (unless included), and the sweeps of a

@@ -74,3 +74,38 @@ fn a_family_below_the_floor_is_said_everywhere_and_refused_when_strict() {
     let e = fit_runs(runs, template, false, &strict, &mut |_| {}).err().expect("refused");
     assert!(e.to_string().contains("--strict refuses a fit below the quality floor"), "{e}");
 }
+
+/// A fitted file records the data's tested pressure and inclination levels, and the families of
+/// the characteristics (the pressure and camber charts) are drawn at them, not at the file's
+/// range ends (the real run's charts were at 67.8 / 99.2 kPa, its limits, for tests at 69.7,
+/// 83.4 and 97.1 kPa).
+#[test]
+fn charts_of_a_fitted_file_are_at_the_tested_levels() {
+    let (mut mf, runs) = noisy_mz_run();
+    // without a record: the file's range ends around the nominal
+    let spec = kingpin_analysis::characteristics::Spec::for_model(&mf);
+    assert_eq!(spec.family_pressures.first(), Some(&mf.params.PRESMIN));
+    let p = kingpin_mf::provenance::Provenance {
+        fitted: vec!["fy0".into()],
+        pressures: vec![69_700.0, 83_400.0, 97_100.0],
+        inclinations: vec![0.0, 2f64.to_radians(), 4f64.to_radians()],
+        ..Default::default()
+    };
+    mf.set_provenance(&p);
+    let back = kingpin_mf::MagicFormula::from_tir_str(&mf.to_tir()).expect("reads back");
+    let spec = kingpin_analysis::characteristics::Spec::for_model(&back);
+    assert_eq!(spec.family_pressures, vec![69_700.0, 83_400.0, 97_100.0]);
+    for (a, b) in spec.family_inclinations.iter().zip([0.0, 2.0, 4.0]) {
+        assert!((a.to_degrees() - b).abs() < 1e-4, "{a}");
+    }
+    // the fit records what it fitted
+    let job = FitJob {
+        stages: vec![Stage::Fy0],
+        starts: 1,
+        ..FitJob::default()
+    };
+    let fitted = fit_runs(runs, mf, false, &job, &mut |_| {}).expect("fits");
+    let p = fitted.model.provenance().expect("provenance");
+    assert_eq!((p.pressures.len(), p.inclinations.len()), (1, 1));
+    assert!((p.pressures[0] - 220e3).abs() < 2e3 && p.inclinations[0].abs() < 1e-3, "{p:?}");
+}

@@ -249,11 +249,12 @@ fn series_name(c: &Characteristics, several: bool, load: f64) -> String {
     }
 }
 
-/// A tyre's label in legends: its name without the "(MF 6.1)" or path part and without
-/// ".tir" (a study names its tyres; a file is its stem), cut at 40 characters.
+/// A tyre's label in legends: its name without the "(MF 6.1)" part and without ".tir" (a study
+/// names its tyres; a file's model is named by its file name, never its path, so a '/' in a
+/// name is the name's: "tyre B (drive/brake)"), cut at 40 characters.
 fn short(name: &str) -> String {
     let n = name.split(" (MF").next().unwrap_or(name);
-    let n = n.rsplit('/').next().unwrap_or(n).trim_end_matches(".tir");
+    let n = n.trim_end_matches(".tir");
     if n.chars().count() > 40 {
         let s: String = n.chars().take(39).collect();
         format!("{s}…")
@@ -779,6 +780,15 @@ mod tests {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
         let m = kingpin_mf::MagicFormula::from_file(root.join(file)).expect("tir");
         characteristics(&m, &Spec::for_model(&m)).expect("characteristics")
+    }
+
+    /// A legend label is the name, not a path: a study's "tyre B (drive/brake)" was cut to
+    /// "brake)".
+    #[test]
+    fn legend_labels_are_names_not_paths() {
+        assert_eq!(short("tyre B (drive/brake)"), "tyre B (drive/brake)");
+        assert_eq!(short("truth_fsae_10in.tir (MF 6.1)"), "truth_fsae_10in");
+        assert_eq!(short(&"x".repeat(50)).chars().count(), 40);
     }
 
     #[test]
