@@ -72,7 +72,11 @@ pub fn synth(a: SynthArgs) -> Result<i32> {
 
 /// `kingpin fit --model poly`: per-sweep polynomial and basic Magic Formula curve, as a table.
 fn fit_poly(a: &FitArgs) -> Result<i32> {
-    let (out, n) = kingpin::fit::poly_table(&a.files, &a.input, a.job.order, a.job.include_warmup)?;
+    let (out, n) = kingpin::fit::poly_table(&a.files, &a.input, &a.job, &mut |p| {
+        if let kingpin::fit::Progress::Note(n) = p {
+            eprintln!("note: {n}");
+        }
+    })?;
     kingpin::files::write_atomic(&a.output, out.as_bytes())?;
     eprintln!(
         "written {} ({n} sweeps; SI, ISO-W; polynomial in t = (x - shift) / scale, coefficients t0..t{})",

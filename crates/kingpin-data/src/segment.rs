@@ -93,6 +93,187 @@ pub enum Kind {
     Warmup,
     /// A later sweep at conditions already swept.
     Repeat,
+    /// Left out by the user's selection ([`Segmentation::select`]).
+    Excluded,
+}
+
+impl Kind {
+    /// Whether a fit uses a segment of this kind (sweeps and repeats; warm-ups only when
+    /// included, never an excluded one).
+    pub fn fitted(self) -> bool {
+        matches!(self, Kind::Sweep | Kind::Repeat)
+    }
+}
+
+/// Conditions and sweep numbers that pick sweeps, SI: a sweep matches a list when its
+/// condition is within the level tolerance of one value (load 5 % or 50 N, pressure 3 kPa,
+/// inclination 0.3 deg, speed 2 km/h), or its number (1-based, as `kingpin inspect` numbers
+/// them) is in `sweeps`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Criteria {
+    /// Loads \[N\].
+    pub loads: Vec<f64>,
+    /// Pressures \[Pa\].
+    pub pressures: Vec<f64>,
+    /// Inclinations \[rad\].
+    pub inclinations: Vec<f64>,
+    /// Speeds [m/s].
+    pub speeds: Vec<f64>,
+    /// Sweep numbers, 1-based.
+    pub sweeps: Vec<usize>,
+}
+
+impl Criteria {
+    /// No criterion given.
+    pub fn is_empty(&self) -> bool {
+        self.loads.is_empty()
+            && self.pressures.is_empty()
+            && self.inclinations.is_empty()
+            && self.speeds.is_empty()
+            && self.sweeps.is_empty()
+    }
+
+    /// Each given list with its values and a test of one segment (number `k`, 0-based).
+    #[allow(clippy::type_complexity)]
+    fn lists(&self) -> Vec<(&'static str, Vec<String>, Box<dyn Fn(usize, &Segment) -> bool + '_>)> {
+        let mut out: Vec<(&'static str, Vec<String>, Box<dyn Fn(usize, &Segment) -> bool + '_>)> = Vec::new();
+        if !self.loads.is_empty() {
+            out.push((
+                "load",
+                self.loads.iter().map(|x| format!("{x:.0} N")).collect(),
+                Box::new(|_, s: &Segment| self.loads.iter().any(|x| (s.load_n - x).abs() <= (0.05 * x.abs()).max(50.0))),
+            ));
+        }
+        if !self.pressures.is_empty() {
+            out.push((
+                "pressure",
+                self.pressures.iter().map(|x| format!("{:.1} kPa", x / 1e3)).collect(),
+                Box::new(|_, s: &Segment| self.pressures.iter().any(|x| (s.pressure_pa - x).abs() <= 3e3)),
+            ));
+        }
+        if !self.inclinations.is_empty() {
+            out.push((
+                "inclination",
+                self.inclinations.iter().map(|x| format!("{:.2} deg", x.to_degrees())).collect(),
+                Box::new(|_, s: &Segment| {
+                    self.inclinations
+                        .iter()
+                        .any(|x| (s.inclination_rad - x).abs() <= 0.3f64.to_radians())
+                }),
+            ));
+        }
+        if !self.speeds.is_empty() {
+            out.push((
+                "speed",
+                self.speeds.iter().map(|x| format!("{:.1} km/h", x * 3.6)).collect(),
+                Box::new(|_, s: &Segment| self.speeds.iter().any(|x| (s.speed_mps - x).abs() <= 2.0 / 3.6)),
+            ));
+        }
+        if !self.sweeps.is_empty() {
+            out.push((
+                "sweep",
+                self.sweeps.iter().map(|x| x.to_string()).collect(),
+                Box::new(|k, _: &Segment| self.sweeps.contains(&(k + 1))),
+            ));
+        }
+        out
+    }
+}
+
+/// Which sweeps a fit uses: those matching every list of `only` (all sweeps when it is empty),
+/// less those matching any list of `exclude`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Selection {
+    /// Keep only the sweeps matching each given list.
+    pub only: Criteria,
+    /// Leave out the sweeps matching any given list.
+    pub exclude: Criteria,
+}
+
+/// A selection that picks nothing it names, or leaves no sweep.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SelectionError {
+    /// A value no segment has.
+    #[error("{which} {value}: no sweep of the data is at it (the data's {which} levels: {levels})")]
+    NoMatch {
+        /// "--only load" etc.
+        which: String,
+        /// The value as given.
+        value: String,
+        /// The levels or sweep numbers the data has.
+        levels: String,
+    },
+    /// Nothing left to fit.
+    #[error("the selection leaves no sweep to fit ({total} sweeps in the data)")]
+    Empty {
+        /// Segments in the data.
+        total: usize,
+    },
+}
+
+impl Segmentation {
+    /// Mark the segments `sel` does not pick [`Kind::Excluded`]. Returns how many it left out;
+    /// a value that matches no segment, or a selection that leaves none to fit, is an error
+    /// (nothing changed then).
+    pub fn select(&mut self, sel: &Selection) -> Result<usize, SelectionError> {
+        let levels = |which: &str| -> String {
+            let l = &self.levels;
+            let f = |v: &[f64], k: f64, d: usize| v.iter().map(|x| format!("{:.*}", d, x * k)).collect::<Vec<_>>().join(", ");
+            match which {
+                "load" => format!("{} N", f(&l.load_n, 1.0, 0)),
+                "pressure" => format!("{} kPa", f(&l.pressure_pa, 1e-3, 1)),
+                "inclination" => format!("{} deg", f(&l.inclination_rad, 180.0 / std::f64::consts::PI, 2)),
+                "speed" => format!("{} km/h", f(&l.speed_mps, 3.6, 1)),
+                _ => format!("1 to {}", self.segments.len()),
+            }
+        };
+        let mut keep = vec![true; self.segments.len()];
+        for (flag, crit) in [("--only", &sel.only), ("--exclude", &sel.exclude)] {
+            for (which, values, test) in crit.lists() {
+                // each value must pick something: test it alone
+                for (i, v) in values.iter().enumerate() {
+                    let one = Criteria {
+                        loads: if which == "load" { vec![crit.loads[i]] } else { Vec::new() },
+                        pressures: if which == "pressure" { vec![crit.pressures[i]] } else { Vec::new() },
+                        inclinations: if which == "inclination" {
+                            vec![crit.inclinations[i]]
+                        } else {
+                            Vec::new()
+                        },
+                        speeds: if which == "speed" { vec![crit.speeds[i]] } else { Vec::new() },
+                        sweeps: if which == "sweep" { vec![crit.sweeps[i]] } else { Vec::new() },
+                    };
+                    let lists = one.lists();
+                    let t = &lists[0].2;
+                    if !self.segments.iter().enumerate().any(|(k, s)| t(k, s)) {
+                        return Err(SelectionError::NoMatch {
+                            which: format!("{flag} {which}"),
+                            value: v.clone(),
+                            levels: levels(which),
+                        });
+                    }
+                }
+                for (k, s) in self.segments.iter().enumerate() {
+                    let hit = test(k, s);
+                    if (flag == "--only" && !hit) || (flag == "--exclude" && hit) {
+                        keep[k] = false;
+                    }
+                }
+            }
+        }
+        let total = self.segments.len();
+        if !self.segments.iter().zip(&keep).any(|(s, k)| *k && s.kind != Kind::Excluded) {
+            return Err(SelectionError::Empty { total });
+        }
+        let mut n = 0;
+        for (s, k) in self.segments.iter_mut().zip(keep) {
+            if !k && s.kind != Kind::Excluded {
+                s.kind = Kind::Excluded;
+                n += 1;
+            }
+        }
+        Ok(n)
+    }
 }
 
 /// The swept variable.

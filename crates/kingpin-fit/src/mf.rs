@@ -334,7 +334,7 @@ pub fn pure_samples(run: &Run, seg: &Segmentation, which: PureForce, step: usize
     };
     let mut out = Vec::new();
     for (k, s) in seg.segments.iter().enumerate() {
-        if s.kind == Kind::Warmup || s.swept != swept {
+        if !s.kind.fitted() || s.swept != swept {
             continue;
         }
         if matches!(which, PureForce::Fx0 | PureForce::My) && s.fixed_slip.abs() > 0.5f64.to_radians() {
@@ -1049,16 +1049,44 @@ pub fn unloaded_radius_from_data(runs: &[&Run]) -> Option<f64> {
 }
 
 /// Set the file's validity ranges (FZMIN/FZMAX, ALPMIN/ALPMAX, KPUMIN/KPUMAX, CAMMIN/CAMMAX,
-/// PRESMIN/PRESMAX) from the span of the runs' data.
+/// PRESMIN/PRESMAX) from the span of the runs' data (every sample).
 pub fn set_ranges_from_data(mf: &mut MagicFormula, runs: &[&Run]) {
+    let whole: Vec<(&Run, Vec<std::ops::Range<usize>>)> = runs.iter().map(|r| (*r, vec![0..r.len()])).collect();
+    set_ranges(mf, &whole);
+}
+
+/// Set the file's validity ranges from the samples of the sweeps a fit uses (sweeps and
+/// repeats, not warm-ups, not those a selection left out): the model holds data for these, not
+/// for the ramps between sweeps or the sweeps it was not fitted to.
+pub fn set_ranges_from_sweeps(mf: &mut MagicFormula, runs: &[(&Run, &Segmentation)]) {
+    let parts: Vec<(&Run, Vec<std::ops::Range<usize>>)> = runs
+        .iter()
+        .map(|(r, seg)| {
+            (
+                *r,
+                seg.segments.iter().filter(|s| s.kind.fitted()).map(|s| s.start..s.end).collect(),
+            )
+        })
+        .collect();
+    if parts.iter().all(|(_, p)| p.is_empty()) {
+        let all: Vec<&Run> = runs.iter().map(|(r, _)| *r).collect();
+        return set_ranges_from_data(mf, &all);
+    }
+    set_ranges(mf, &parts);
+}
+
+fn set_ranges(mf: &mut MagicFormula, runs: &[(&Run, Vec<std::ops::Range<usize>>)]) {
     let span = |s: Signal| -> Option<(f64, f64)> {
         let mut lo = f64::INFINITY;
         let mut hi = f64::NEG_INFINITY;
-        for r in runs {
-            for v in r.signal(s).into_iter().flatten() {
-                if v.is_finite() {
-                    lo = lo.min(*v);
-                    hi = hi.max(*v);
+        for (r, parts) in runs {
+            let Some(v) = r.signal(s) else { continue };
+            for p in parts {
+                for x in &v[p.start.min(v.len())..p.end.min(v.len())] {
+                    if x.is_finite() {
+                        lo = lo.min(*x);
+                        hi = hi.max(*x);
+                    }
                 }
             }
         }
@@ -1108,8 +1136,9 @@ pub fn set_ranges_from_data(mf: &mut MagicFormula, runs: &[&Run]) {
 /// ranges, which reach beyond the sweeps the fit's soft hinge constraint sees): where a factor
 /// of a `fitted` family exceeds 1, its leading coefficient (PEY1, PEX1, QEZ1, REX1, REY1) is
 /// lowered by Newton steps until the largest E is 1 - 1e-4. Returns one line per coefficient
-/// moved (old and new value, the E it had), for the fit to say.
-pub fn hold_curvature(mf: &mut MagicFormula, fitted: &[PureForce]) -> Vec<String> {
+/// moved (old and new value, the E it had) with its family, for the fit to say (with the
+/// family's R^2 before and after).
+pub fn hold_curvature(mf: &mut MagicFormula, fitted: &[PureForce]) -> Vec<(PureForce, String)> {
     use kingpin_mf::params::ParamId;
     let mut said = Vec::new();
     let points: Vec<OperatingPoint> = kingpin_mf::check::range_points(mf).into_iter().map(|(op, _)| op).collect();
@@ -1149,13 +1178,14 @@ pub fn hold_curvature(mf: &mut MagicFormula, fitted: &[PureForce]) -> Vec<String
         }
         let (e1, _) = worst(mf);
         let after = mf.params.get(key).unwrap_or(f64::NAN);
-        said.push(if e1 <= 1.0 {
-            format!(
-                "{name} reached {e0:.4} within the file's ranges (beyond the sweeps): {key} {before:.5} -> {after:.5} holds {name} <= 1 as `tir check` asks (the curve changes only past its peak)"
-            )
-        } else {
-            format!("{name} reaches {e1:.4} within the file's ranges and {key} cannot bring it to 1: `tir check` will warn")
-        });
+        said.push((
+            which,
+            if e1 <= 1.0 {
+                format!("{name} reached {e0:.4} within the file's ranges: {key} {before:.5} -> {after:.5} holds {name} <= 1 as `tir check` asks")
+            } else {
+                format!("{name} reaches {e1:.4} within the file's ranges and {key} cannot bring it to 1: `tir check` will warn")
+            },
+        ));
     }
     said
 }

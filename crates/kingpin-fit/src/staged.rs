@@ -8,7 +8,7 @@
 //! What each family fits is [`crate::mf`]'s; this module only decides which families the data
 //! supports, in which order, on which run, and reports progress through [`Event`]s.
 
-use crate::mf::{fit_pure_observed, hold_curvature, set_ranges_from_data, unloaded_radius_from_data, FitOptions, PureFit};
+use crate::mf::{fit_pure_observed, hold_curvature, set_ranges_from_sweeps, unloaded_radius_from_data, FitOptions, PureFit};
 use crate::sweep::{fit_sweeps, SweepFit};
 use kingpin_data::segment::{Segmentation, Swept};
 use kingpin_data::{Run, Signal};
@@ -457,11 +457,28 @@ pub fn fit_runs(
     if families.is_empty() {
         return Err(StagedError::Nothing);
     }
-    let all: Vec<&Run> = runs.iter().map(|(_, r, _)| *r).collect();
-    set_ranges_from_data(&mut model, &all);
+    let all: Vec<(&Run, &Segmentation)> = runs.iter().map(|(_, r, s)| (*r, *s)).collect();
+    set_ranges_from_sweeps(&mut model, &all);
     let fitted: Vec<PureForce> = families.iter().map(|f| f.stage.quantity()).collect();
-    for w in hold_curvature(&mut model, &fitted) {
-        on(Event::Warning(w));
+    let before = model.clone();
+    for (which, w) in hold_curvature(&mut model, &fitted) {
+        // the family's R^2 on its run's samples, before and after
+        let r2 = families.iter().find(|f| f.stage.quantity() == which).map(|f| {
+            let (_, run, seg) = &runs[f.run];
+            let samples: Vec<crate::mf::Sample> = crate::mf::pure_samples(run, seg, which, 1).into_iter().map(|(_, s)| s).collect();
+            let o = kingpin_mf::MfOptions {
+                combined: false,
+                limits: true,
+                ..kingpin_mf::MfOptions::default()
+            };
+            let ys: Vec<f64> = samples.iter().map(|s| s.y).collect();
+            let q = |m: &MagicFormula| crate::curve::quality(&ys, |i| m.pure_force(which, &samples[i].op, &o, None).0).r2;
+            (q(&before), q(&model), samples.len())
+        });
+        on(Event::Warning(match r2 {
+            Some((a, b, n)) => format!("{w} (R^2 {a:.5} -> {b:.5} on its {n} samples)"),
+            None => w,
+        }));
     }
     Ok(StagedFit { model, families })
 }

@@ -44,7 +44,7 @@ pub fn fit_sweeps(run: &Run, seg: &Segmentation, poly_order: Option<usize>, incl
         .par_iter()
         .enumerate()
         .filter_map(|(k, s)| {
-            if s.kind == Kind::Warmup && !include_warmup {
+            if (s.kind == Kind::Warmup && !include_warmup) || s.kind == Kind::Excluded {
                 return None;
             }
             let (xs, ys, kind) = match s.swept {

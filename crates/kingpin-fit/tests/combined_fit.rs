@@ -169,6 +169,6 @@ fn curvature_factors_are_held_to_the_check() {
     assert!(mf.params.PEY1 < 0.9 && !ey_fails(&mf));
     assert!(ex_fails(&mf) && mf.params.PEX1 == 1.02);
     let said = hold_curvature(&mut mf, &[PureForce::Fx0]);
-    assert!(said[0].contains("PEX1 1.02000 -> "), "{said:?}");
+    assert!(said[0].1.contains("PEX1 1.02000 -> "), "{said:?}");
     assert!(!ex_fails(&mf));
 }

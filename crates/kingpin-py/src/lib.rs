@@ -251,13 +251,46 @@ fn read_run<'py>(
     ))
 }
 
+/// The data options of a convention name (None: the file's default).
+fn data_options(convention: Option<&str>) -> PyResult<kingpin::data::DataOptions> {
+    Ok(kingpin::data::DataOptions {
+        convention: match convention {
+            Some(c) => Some(c.parse::<kingpin_tire::axes::Convention>().map_err(err)?),
+            None => None,
+        },
+        ..kingpin::data::DataOptions::default()
+    })
+}
+
+/// The segmentation of one test-data file after a selection (the `only` / `exclude` /
+/// `select` fields of `job`, as `kingpin fit` applies them), as JSON text with the note it gives.
+#[pyfunction]
+#[pyo3(signature = (path, convention=None, job="{}"))]
+fn select_run(py: Python<'_>, path: PathBuf, convention: Option<&str>, job: &str) -> PyResult<(String, Vec<String>)> {
+    let job: kingpin::fit::FitJob = serde_json::from_str(job).map_err(|e| err(format!("selection: {e}")))?;
+    let data = data_options(convention)?;
+    py.allow_threads(|| -> kingpin::Result<(String, Vec<String>)> {
+        let mut runs = kingpin::fit::read_runs(std::slice::from_ref(&path), &data, job.include_warmup, &mut |_| {})?;
+        let mut notes = Vec::new();
+        kingpin::fit::apply_selection(&mut runs, &job, &mut |p| {
+            if let kingpin::fit::Progress::Note(n) = p {
+                notes.push(n);
+            }
+        })?;
+        Ok((serde_json::to_string(&runs[0].segments)?, notes))
+    })
+    .map_err(err)
+}
+
 /// The staged Magic Formula fit of test-data files (as `kingpin fit`, through the same front
 /// end, `kingpin::fit`): (tyre, report JSON). `job` is a JSON object of `kingpin::fit::FitJob`'s
-/// fields (model, stages, unloaded_radius, nominal_load, ...; absent ones take their defaults).
+/// fields (model, stages, unloaded_radius, nominal_load, only, exclude, ...; absent ones take
+/// their defaults); `convention` the data's sign convention (None: the files' default).
 #[pyfunction]
-#[pyo3(signature = (paths, job="{}", template=None))]
-fn fit_files(py: Python<'_>, paths: Vec<PathBuf>, job: &str, template: Option<Tire>) -> PyResult<(Tire, String)> {
+#[pyo3(signature = (paths, job="{}", template=None, convention=None))]
+fn fit_files(py: Python<'_>, paths: Vec<PathBuf>, job: &str, template: Option<Tire>, convention: Option<&str>) -> PyResult<(Tire, String)> {
     let job: kingpin::fit::FitJob = serde_json::from_str(job).map_err(|e| err(format!("fit options: {e}")))?;
+    let data = data_options(convention)?;
     let (tire, report) = py
         .allow_threads(|| -> kingpin::Result<(Tire, String)> {
             kingpin::fit::validate(&job)?;
@@ -266,7 +299,6 @@ fn fit_files(py: Python<'_>, paths: Vec<PathBuf>, job: &str, template: Option<Ti
                 Some(t) => t.mf,
                 None => kingpin::fit::template(&job)?,
             };
-            let data = kingpin::data::DataOptions::default();
             let runs = kingpin::fit::read_runs(&paths, &data, job.include_warmup, &mut |_| {})?;
             let fit = kingpin::fit::fit_runs(runs, template, given, &job, &mut |_| {})?;
             let report = fit.to_json(None).to_string();
@@ -407,6 +439,7 @@ fn _kingpin(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Tire>()?;
     m.add_function(wrap_pyfunction!(read_run, m)?)?;
     m.add_function(wrap_pyfunction!(fit_files, m)?)?;
+    m.add_function(wrap_pyfunction!(select_run, m)?)?;
     m.add_function(wrap_pyfunction!(steer, m)?)?;
     m.add_function(wrap_pyfunction!(eps, m)?)?;
     m.add_function(wrap_pyfunction!(doe, m)?)?;

@@ -184,6 +184,31 @@ def test_fit_gives_the_cli_tyre(run, tmp_path):
         kingpin.fit(run, model="mf99")
 
 
+def test_select_fits_the_selection_as_the_cli(run, tmp_path):
+    d = kingpin.read(run)
+    n = len(d.segments)
+    sel = d.select(loads_n=[700, 1100], inclinations_deg=[0])
+    kinds = [s["kind"] for s in sel.segments]
+    assert kinds.count("excluded") == n - 2, kinds
+    assert all(s["kind"] == "excluded" or (abs(s["inclination_rad"]) < 1e-3 and s["load_n"] > 600) for s in sel.segments)
+    assert sel.notes and "leaves out" in sel.notes[0]
+    # chained, and excluding by number
+    first_kept = next(i for i, k in enumerate(kinds) if k != "excluded") + 1
+    one = sel.select(exclude={"sweeps": [first_kept]})
+    assert [s["kind"] for s in one.segments].count("excluded") == n - 1
+    # the fit of the selection is the CLI's with the same --only
+    tire, report = kingpin.fit(sel, stages=["fy0"], seed=1, starts=1)
+    out = tmp_path / "sel.tir"
+    cli("fit", run, "-o", out, "--stages", "fy0", "--seed", "1", "--starts", "1", "--only", "load-n=700,1100", "--only", "ia-deg=0")
+    assert tire.to_tir() == out.read_text()
+    whole, _ = kingpin.fit(d, stages=["fy0"], seed=1, starts=1)
+    assert whole.to_tir() != tire.to_tir(), "the selection, not the whole file again"
+    with pytest.raises(kingpin.KingpinError, match="no sweep of the data is at it"):
+        d.select(pressures_kpa=[150])
+    with pytest.raises(kingpin.KingpinError, match="unknown key"):
+        d.select(exclude={"tread": [1]})
+
+
 def test_characteristics_match_analyze():
     t = kingpin.Tire.from_tir(TRUTH)
     c = kingpin.characteristics(t, loads=[300.0, 700.0, 1100.0])
@@ -202,6 +227,7 @@ def test_characteristics_match_analyze():
 def same(a, b, path="$"):
     """The Python result equals the CLI's JSON (arrays where the JSON has lists of numbers)."""
     if isinstance(a, np.ndarray):
+        b = [np.nan if v is None else v for v in b] if isinstance(b, list) and any(v is None for v in b) else b
         np.testing.assert_allclose(a, np.asarray(b, dtype=np.float64), rtol=1e-12, atol=0, err_msg=path)
     elif isinstance(a, dict):
         assert a.keys() == b.keys(), path
@@ -225,6 +251,17 @@ def test_steer_matches_the_cli():
     theirs = json.loads(cli("steer", VEHICLE, "--loads", "--speed-kph", "40", "--json").stdout)
     same(mine, theirs)
     assert isinstance(mine["bump"], np.ndarray) and mine["bump"].ndim == 2
+    # named columns in the text's units: toe-in per heave in deg and mm, as the CLI prints
+    t = mine["tables"]
+    np.testing.assert_allclose(t["bump"]["heave_mm"], mine["bump"][:, 0] * 1e3)
+    np.testing.assert_allclose(t["bump"]["toe_in_deg"], np.degrees(mine["bump"][:, 1]))
+    assert t["ackermann"]["inner_deg"].shape == (len(mine["ackermann"]),)
+    need = t["toe"]["need_deg"]
+    assert isinstance(need, np.ndarray) and need.dtype == np.float64
+    text = cli("steer", VEHICLE).stdout
+    assert f"{need[0]:.3f}" in text
+    # a NaN of the table (the linkage cannot reach the tightest radius) is NaN, not None
+    assert isinstance(t["toe"]["linkage_deg"], np.ndarray)
     with pytest.raises(kingpin.KingpinError, match="ay_g|unknown field"):
         kingpin.steer(VEHICLE, ay=1.0)
 

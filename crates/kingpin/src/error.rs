@@ -29,6 +29,9 @@ pub enum Error {
     /// Test data.
     #[error(transparent)]
     Data(#[from] kingpin_data::DataError),
+    /// A selection of sweeps.
+    #[error(transparent)]
+    Selection(#[from] kingpin_data::segment::SelectionError),
     /// The staged fit.
     #[error(transparent)]
     Fit(#[from] kingpin_fit::staged::StagedError),

@@ -3,8 +3,8 @@
 //! for progress, and the report. `kingpin fit`, the study and the Python package all run this.
 
 use crate::data::DataOptions;
-use crate::error::{bail, Result};
-use kingpin_data::segment::{segment, SegmentOptions, Segmentation, Swept};
+use crate::error::{bail, Context, Result};
+use kingpin_data::segment::{segment, Criteria, Kind, SegmentOptions, Segmentation, Selection, Swept};
 use kingpin_data::{Run, Signal};
 use kingpin_fit::mf::{FitOptions, StageReport};
 use kingpin_fit::staged::{Event, FamilyFit, Stage};
@@ -113,6 +113,22 @@ pub struct FitJob {
     /// stage) instead of writing it with a warning.
     #[cfg_attr(feature = "clap", arg(long))]
     pub strict: bool,
+    /// Fit only the sweeps at these conditions, as KEY=VALUES: load-n, pressure-kpa, ia-deg,
+    /// speed-kph (each value matches its level within 5 % or 50 N, 3 kPa, 0.3 deg, 2 km/h) or
+    /// sweep (numbers as `kingpin inspect` gives them, ranges 3-7; with several files FILE:3-7,
+    /// FILE the file's position from 1). Repeatable; a sweep must match every KEY given, e.g.
+    /// --only pressure-kpa=83,97 --only ia-deg=0.
+    #[cfg_attr(feature = "clap", arg(long, value_name = "KEY=VALUES"))]
+    pub only: Vec<String>,
+    /// Leave out the sweeps at these conditions or numbers (KEY=VALUES as for --only; a sweep
+    /// matching any is left out), e.g. --exclude sweep=1,17-19 --exclude load-n=223.
+    #[cfg_attr(feature = "clap", arg(long, value_name = "KEY=VALUES"))]
+    pub exclude: Vec<String>,
+    /// A selection file (TOML): tables [only] and [exclude] with the keys load_n, pressure_kpa,
+    /// ia_deg, speed_kph (lists of numbers) and sweeps (numbers or "3-7" / "2:3-7" strings),
+    /// applied with --only and --exclude.
+    #[cfg_attr(feature = "clap", arg(long, value_name = "FILE"))]
+    pub select: Option<PathBuf>,
 }
 
 /// The R^2 below which a fitted family is said to describe its data poorly (on the stage with
@@ -136,6 +152,9 @@ impl Default for FitJob {
             seed: 0,
             starts: kingpin_fit::mf::DEFAULT_STARTS,
             strict: false,
+            only: Vec::new(),
+            exclude: Vec::new(),
+            select: None,
         }
     }
 }
@@ -258,6 +277,142 @@ pub fn validate(job: &FitJob) -> Result<()> {
     Ok(())
 }
 
+/// One selection key's values, SI, into `c` (`file` is the run's position, `files` how many).
+fn add_values(c: &mut Criteria, key: &str, values: &[String], file: usize, files: usize, what: &str) -> Result<()> {
+    let nums = || -> Result<Vec<f64>> {
+        values
+            .iter()
+            .map(|v| {
+                v.trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|x| x.is_finite())
+                    .with_context(|| format!("{what}: '{v}' is not a number"))
+            })
+            .collect()
+    };
+    match key.trim().replace('_', "-").to_ascii_lowercase().as_str() {
+        "load-n" | "load" => c.loads.extend(nums()?),
+        "pressure-kpa" | "pressure" => c.pressures.extend(nums()?.iter().map(|p| p * 1e3)),
+        "ia-deg" | "inclination-deg" | "ia" => c.inclinations.extend(nums()?.iter().map(|g| g.to_radians())),
+        "speed-kph" | "speed" => c.speeds.extend(nums()?.iter().map(|v| v / 3.6)),
+        "sweep" | "sweeps" => {
+            for v in values {
+                let v = v.trim();
+                let (f, range) = match v.split_once(':') {
+                    Some((f, r)) => (
+                        Some(
+                            f.trim()
+                                .parse::<usize>()
+                                .ok()
+                                .filter(|f| (1..=files).contains(f))
+                                .with_context(|| format!("{what}: '{v}': the file before ':' is its position, 1 to {files}"))?,
+                        ),
+                        r,
+                    ),
+                    None if files > 1 => {
+                        bail!("{what}: '{v}': with {files} data files a sweep number names its file, e.g. 2:{v} for the second")
+                    }
+                    None => (None, v),
+                };
+                if f.is_some_and(|f| f != file + 1) {
+                    continue;
+                }
+                let num = |t: &str| {
+                    t.trim()
+                        .parse::<usize>()
+                        .ok()
+                        .filter(|n| *n >= 1)
+                        .with_context(|| format!("{what}: '{v}': sweep numbers start at 1"))
+                };
+                match range.split_once('-') {
+                    Some((a, b)) => {
+                        let (a, b) = (num(a)?, num(b)?);
+                        if b < a {
+                            bail!("{what}: '{v}': a range runs upwards");
+                        }
+                        c.sweeps.extend(a..=b);
+                    }
+                    None => c.sweeps.push(num(range)?),
+                }
+            }
+        }
+        k => bail!("{what}: unknown key '{k}' (load-n, pressure-kpa, ia-deg, speed-kph, sweep)"),
+    }
+    Ok(())
+}
+
+/// The selection of the job for run `file` of `files` (`--only`, `--exclude`, `--select`).
+pub fn selection(job: &FitJob, file: usize, files: usize) -> Result<Selection> {
+    let mut sel = Selection::default();
+    for (flag, specs, c) in [("--only", &job.only, &mut sel.only), ("--exclude", &job.exclude, &mut sel.exclude)] {
+        for spec in specs {
+            let Some((k, v)) = spec.split_once('=') else {
+                bail!("{flag} takes KEY=VALUES (e.g. pressure-kpa=83,97), got '{spec}'");
+            };
+            let values: Vec<String> = v.split(',').filter(|x| !x.trim().is_empty()).map(str::to_string).collect();
+            if values.is_empty() {
+                bail!("{flag} {spec}: no values");
+            }
+            add_values(c, k, &values, file, files, &format!("{flag} {spec}"))?;
+        }
+    }
+    if let Some(path) = &job.select {
+        let text = crate::files::read_text(path)?;
+        let doc: toml::Table = toml::from_str(&text).map_err(|e| crate::error::Error::invalid(format!("{}: {e}", path.display())))?;
+        for (name, table) in &doc {
+            let c = match name.as_str() {
+                "only" => &mut sel.only,
+                "exclude" => &mut sel.exclude,
+                other => bail!("{}: unknown table [{other}] (only, exclude)", path.display()),
+            };
+            let Some(table) = table.as_table() else {
+                bail!("{}: [{name}] must be a table", path.display());
+            };
+            for (k, v) in table {
+                let items: Vec<String> = match v {
+                    toml::Value::Array(a) => a.iter().map(toml_item).collect(),
+                    one => vec![toml_item(one)],
+                };
+                add_values(c, k, &items, file, files, &format!("{}: [{name}] {k}", path.display()))?;
+            }
+        }
+    }
+    Ok(sel)
+}
+
+fn toml_item(v: &toml::Value) -> String {
+    match v {
+        toml::Value::String(s) => s.clone(),
+        toml::Value::Integer(i) => i.to_string(),
+        toml::Value::Float(x) => x.to_string(),
+        other => format!("{other:?}"),
+    }
+}
+
+/// Apply the job's selection to each run (segments not picked become [`Kind::Excluded`]),
+/// saying how many sweeps each leaves out.
+pub fn apply_selection(runs: &mut [DataRun], job: &FitJob, on: &mut dyn FnMut(Progress)) -> Result<()> {
+    if job.only.is_empty() && job.exclude.is_empty() && job.select.is_none() {
+        return Ok(());
+    }
+    let n = runs.len();
+    for (i, r) in runs.iter_mut().enumerate() {
+        let sel = selection(job, i, n)?;
+        if sel.only.is_empty() && sel.exclude.is_empty() {
+            continue;
+        }
+        let total = r.segments.segments.len();
+        let left = r.segments.select(&sel).with_context(|| r.path.display().to_string())?;
+        on(Progress::Note(format!(
+            "{}: the selection leaves out {left} of {total} sweeps (fitted: {})",
+            r.path.display(),
+            total - r.segments.segments.iter().filter(|s| s.kind == Kind::Excluded).count()
+        )));
+    }
+    Ok(())
+}
+
 /// Read and segment the data files.
 pub fn read_runs(files: &[PathBuf], data: &DataOptions, include_warmup: bool, on: &mut dyn FnMut(Progress)) -> Result<Vec<DataRun>> {
     let mut runs = Vec::new();
@@ -348,6 +503,8 @@ pub fn fit_runs(
     validate(job)?;
     let want_version = fitted_version(job)?;
     same_version(&template, want_version)?;
+    let mut runs = runs;
+    apply_selection(&mut runs, job, on)?;
     for r in &runs {
         crate::data::require_sweeps(&r.path, &r.run, &r.segments)?;
     }
@@ -547,8 +704,8 @@ fn provenance(runs: &[DataRun], families: &[FamilyFit], poor: &[BelowFloor], tem
     Provenance {
         fitted,
         below_floor: poor.iter().map(|p| (p.family.clone(), p.r2)).collect(),
-        pressures: levels(runs, |l| &l.pressure_pa),
-        inclinations: levels(runs, |l| &l.inclination_rad),
+        pressures: levels(runs, |l| &l.pressure_pa, |s| s.pressure_pa, 3e3),
+        inclinations: levels(runs, |l| &l.inclination_rad, |s| s.inclination_rad, 0.3f64.to_radians()),
         template,
         data: runs
             .iter()
@@ -568,14 +725,31 @@ fn provenance(runs: &[DataRun], families: &[FamilyFit], poor: &[BelowFloor], tem
     }
 }
 
-/// The condition levels of all `runs` (one list, ascending, levels within 0.5 % or 0.05 deg of
-/// one another merged).
-fn levels(runs: &[DataRun], of: fn(&kingpin_data::segment::Levels) -> &Vec<f64>) -> Vec<f64> {
-    let mut all: Vec<f64> = runs.iter().flat_map(|r| of(&r.segments.levels).iter().copied()).filter(|x| x.is_finite()).collect();
+/// The condition levels of the sweeps fitted in all `runs` (one list, ascending; a level of
+/// the data no fitted sweep lies at, within `tol`, is left out; levels within 0.5 % or 0.05 deg
+/// of one another merged).
+fn levels(
+    runs: &[DataRun],
+    of: fn(&kingpin_data::segment::Levels) -> &Vec<f64>,
+    at: fn(&kingpin_data::segment::Segment) -> f64,
+    tol: f64,
+) -> Vec<f64> {
+    let mut all: Vec<f64> = runs
+        .iter()
+        .flat_map(|r| {
+            of(&r.segments.levels)
+                .iter()
+                .copied()
+                .filter(|x| x.is_finite() && r.segments.segments.iter().any(|s| s.kind.fitted() && (at(s) - x).abs() <= tol))
+        })
+        .collect();
     all.sort_by(f64::total_cmp);
     let mut out: Vec<f64> = Vec::new();
     for x in all {
-        if out.last().is_none_or(|l: &f64| (x - l).abs() > (0.005 * l.abs()).max(0.05f64.to_radians())) {
+        if out
+            .last()
+            .is_none_or(|l: &f64| (x - l).abs() > (0.005 * l.abs()).max(0.05f64.to_radians()))
+        {
             out.push(x);
         }
     }
@@ -600,12 +774,7 @@ pub fn unused_sweeps(runs: &[DataRun], families: &[FamilyFit]) -> Vec<String> {
     for fam in families {
         let swept = fam.stage.swept();
         for (k, r) in runs.iter().enumerate().filter(|(k, _)| *k != fam.run) {
-            let n = r
-                .segments
-                .segments
-                .iter()
-                .filter(|s| s.swept == swept && s.kind != Kind::Warmup)
-                .count();
+            let n = r.segments.segments.iter().filter(|s| s.swept == swept && s.kind.fitted()).count();
             if n > 0 {
                 notes.push(format!(
                     "{}: {n} {swept:?} sweeps not used by {} (fitted on {}, the run with the most; run {k})",
@@ -621,8 +790,9 @@ pub fn unused_sweeps(runs: &[DataRun], families: &[FamilyFit]) -> Vec<String> {
 
 /// The per-sweep polynomials of `--model poly` (and each sweep's basic Magic Formula curve) as
 /// a CSV table, with the number of sweeps in it.
-pub fn poly_table(files: &[PathBuf], data: &DataOptions, order: usize, include_warmup: bool) -> Result<(String, usize)> {
+pub fn poly_table(files: &[PathBuf], data: &DataOptions, job: &FitJob, on: &mut dyn FnMut(Progress)) -> Result<(String, usize)> {
     use std::fmt::Write as _;
+    let (order, include_warmup) = (job.order, job.include_warmup);
     if order == 0 || order > 15 {
         bail!("--order must be 1 to 15, got {order}");
     }
@@ -636,10 +806,20 @@ pub fn poly_table(files: &[PathBuf], data: &DataOptions, order: usize, include_w
     }
     out.push('\n');
     let mut n = 0usize;
+    let mut runs = Vec::new();
     for f in files {
         let run = crate::data::read(f, data)?;
-        let seg = segment(&run, &SegmentOptions::default());
-        let sweeps = kingpin_fit::sweep::fit_sweeps(&run, &seg, Some(order), include_warmup);
+        let segments = segment(&run, &SegmentOptions::default());
+        runs.push(DataRun {
+            path: f.clone(),
+            run,
+            segments,
+        });
+    }
+    apply_selection(&mut runs, job, on)?;
+    for r in &runs {
+        let (f, run, seg) = (&r.path, &r.run, &r.segments);
+        let sweeps = kingpin_fit::sweep::fit_sweeps(run, seg, Some(order), include_warmup);
         for s in &sweeps {
             let Some(p) = &s.poly else { continue };
             let sg = &seg.segments[s.segment];

@@ -325,6 +325,7 @@ impl Steering {
             }
         };
         if let Some(obj) = j.as_object_mut() {
+            obj.insert("tables".into(), self.tables());
             obj.insert(
                 "steer_reference".into(),
                 serde_json::to_value(self.vehicle.analysis.steer_reference)?,
@@ -356,6 +357,58 @@ impl Steering {
             }
         }
         Ok(j)
+    }
+
+    /// The sweeps as named columns in the units the text gives (mm, deg, percent), each column a
+    /// list of the same length: `bump` (heave_mm, toe_in_deg, camber_deg), `roll` (roll_deg,
+    /// toe_in_left_deg, toe_in_right_deg), `ackermann` (rack_mm, steering_wheel_deg, inner_deg,
+    /// outer_deg, ideal_inner_deg, radius_m, percent_a/b/c) and, with a tyre, `toe` (radius_m,
+    /// ackermann_deg, need_deg, linkage_deg, load_outer_n, load_inner_n). The rest of the JSON
+    /// is SI (radians, metres), as every `--json`.
+    pub fn tables(&self) -> serde_json::Value {
+        use serde_json::json;
+        let g = self.geometry();
+        let deg = |x: f64| x.to_degrees();
+        let col = |f: &dyn Fn(usize) -> f64, n: usize| (0..n).map(f).collect::<Vec<f64>>();
+        let (nb, nr, na) = (g.bump.len(), g.roll.len(), g.ackermann.len());
+        let mut t = json!({
+            "bump": {
+                "heave_mm": col(&|i| g.bump[i].0 * 1e3, nb),
+                "toe_in_deg": col(&|i| deg(g.bump[i].1), nb),
+                "camber_deg": col(&|i| deg(g.bump[i].2), nb),
+            },
+            "roll": {
+                "roll_deg": col(&|i| deg(g.roll[i].0), nr),
+                "toe_in_left_deg": col(&|i| deg(g.roll[i].1), nr),
+                "toe_in_right_deg": col(&|i| deg(g.roll[i].2), nr),
+            },
+            "ackermann": {
+                "rack_mm": col(&|i| g.ackermann[i].rack * 1e3, na),
+                "steering_wheel_deg": col(&|i| deg(g.ackermann[i].pinion), na),
+                "inner_deg": col(&|i| deg(g.ackermann[i].inner), na),
+                "outer_deg": col(&|i| deg(g.ackermann[i].outer), na),
+                "ideal_inner_deg": col(&|i| deg(g.ackermann[i].ideal_inner), na),
+                "radius_m": col(&|i| g.ackermann[i].radius, na),
+                "percent_a": col(&|i| 100.0 * g.ackermann[i].percent[0], na),
+                "percent_b": col(&|i| 100.0 * g.ackermann[i].percent[1], na),
+                "percent_c": col(&|i| 100.0 * g.ackermann[i].percent[2], na),
+            },
+        });
+        if let (Some(r), Some(o)) = (self.result(), t.as_object_mut()) {
+            let n = r.toe.len();
+            o.insert(
+                "toe".into(),
+                json!({
+                    "radius_m": col(&|i| r.toe[i].need.radius, n),
+                    "ackermann_deg": col(&|i| deg(r.toe[i].need.ackermann_angle), n),
+                    "need_deg": col(&|i| deg(r.toe[i].need.difference), n),
+                    "linkage_deg": col(&|i| deg(r.toe[i].linkage_difference), n),
+                    "load_outer_n": col(&|i| r.toe[i].loads.0, n),
+                    "load_inner_n": col(&|i| r.toe[i].loads.1, n),
+                }),
+            );
+        }
+        t
     }
 
     /// The summary `kingpin steer` prints.

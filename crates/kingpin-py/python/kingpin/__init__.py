@@ -139,6 +139,57 @@ class Data:
     meta: Dict[str, Any]
     segments: List[Dict[str, Any]] = field(default_factory=list)
     levels: Dict[str, Any] = field(default_factory=dict)
+    convention: Optional[str] = None
+    only: List[str] = field(default_factory=list)
+    exclude: List[str] = field(default_factory=list)
+    notes: List[str] = field(default_factory=list)
+
+    def select(
+        self,
+        loads_n: Optional[Sequence[float]] = None,
+        pressures_kpa: Optional[Sequence[float]] = None,
+        inclinations_deg: Optional[Sequence[float]] = None,
+        speeds_kph: Optional[Sequence[float]] = None,
+        sweeps: Optional[Sequence[Union[int, str]]] = None,
+        exclude: Optional[Dict[str, Sequence[Union[float, int, str]]]] = None,
+    ) -> "Data":
+        """The same run with only the sweeps at these conditions (each value matches its level
+        within 5 % or 50 N, 3 kPa, 0.3 deg, 2 km/h; ``sweeps`` are numbers as ``kingpin inspect``
+        gives them, from 1, or ranges "3-7"), less those ``exclude`` names (a dict with the same
+        keys). A sweep must match every key given; selections chain. :func:`fit` of the result
+        fits the selection, as ``kingpin fit --only ... --exclude ...``; its ``segments`` mark
+        the sweeps left out ``"excluded"``. A value no sweep is at raises, naming the levels."""
+        def specs(d: Dict[str, Any]) -> List[str]:
+            keys = {"loads_n": "load-n", "pressures_kpa": "pressure-kpa", "inclinations_deg": "ia-deg", "speeds_kph": "speed-kph", "sweeps": "sweep"}
+            out = []
+            for k, v in d.items():
+                if v is None:
+                    continue
+                if k not in keys:
+                    raise KingpinError(f"select: unknown key {k!r} ({', '.join(keys)})")
+                vals = [v] if isinstance(v, (int, float, str)) else list(v)
+                out.append(f"{keys[k]}={','.join(str(x) for x in vals)}")
+            return out
+
+        only = self.only + specs(
+            dict(loads_n=loads_n, pressures_kpa=pressures_kpa, inclinations_deg=inclinations_deg, speeds_kph=speeds_kph, sweeps=sweeps)
+        )
+        excl = self.exclude + specs(dict(exclude or {}))
+        seg, notes = _kingpin.select_run(self.path, self.convention, json.dumps({"only": only, "exclude": excl}))
+        s = json.loads(seg)
+        return Data(
+            path=self.path,
+            channels=self.channels,
+            units=self.units,
+            signals=self.signals,
+            meta=self.meta,
+            segments=s.get("segments", []),
+            levels=s.get("levels", {}),
+            convention=self.convention,
+            only=only,
+            exclude=excl,
+            notes=list(notes),
+        )
 
     def signal(self, name: str) -> np.ndarray:
         """A channel by its signal (``"Fy"``, ``"SlipAngle"``, ... as in :attr:`signals`)."""
@@ -168,6 +219,7 @@ def read(path: PathLike, convention: Optional[str] = None) -> Data:
         meta=json.loads(meta),
         segments=s.get("segments", []),
         levels=s.get("levels", {}),
+        convention=convention,
     )
 
 
@@ -187,12 +239,35 @@ def fit(
     """The staged Magic Formula fit of ``kingpin fit``: returns the tyre and the fit report
     (stages with their quality, standard errors and correlations, per-condition quality).
 
-    ``data`` is a file, a :class:`Data` from :func:`read` (its file is fitted), or a list of
-    them. ``model`` is "mf61", "mf62" or "mf52"; ``stages`` a subset of fy0, mz0, mx, fx0, my,
-    fx, fy, mz (default: all the data supports). The same inputs and seed give the same tyre.
+    ``data`` is a file, a :class:`Data` from :func:`read` (its file is fitted in the convention
+    it was read in, and only the sweeps :meth:`Data.select` kept), or a list of them (one
+    convention, and a selection on one of them at most). ``model`` is "mf61", "mf62" or
+    "mf52"; ``stages`` a subset of fy0, mz0, mx, fx0, my, fx, fy, mz (default: all the data
+    supports). The same inputs and seed give the same tyre.
     """
     items = data if isinstance(data, (list, tuple)) else [data]
     paths = [d.path if isinstance(d, Data) else os.fspath(d) for d in items]
+    datas = [d for d in items if isinstance(d, Data)]
+    conventions = {d.convention for d in datas}
+    if len(conventions) > 1:
+        raise KingpinError(f"fit: the data were read in different conventions ({', '.join(sorted(map(str, conventions)))}); read them alike")
+    convention = conventions.pop() if conventions else None
+    only: List[str] = []
+    exclude: List[str] = []
+    selected = [(i, d) for i, d in enumerate(items) if isinstance(d, Data) and (d.only or d.exclude)]
+    if len(selected) > 1:
+        raise KingpinError("fit: a selection on one Data of several at most (or one file with its selection)")
+    for i, d in selected:
+        def pin(spec: str) -> str:
+            # sweep numbers name their file when there are several
+            k, v = spec.split("=", 1)
+            if k == "sweep" and len(items) > 1:
+                return "sweep=" + ",".join(f"{i + 1}:{x}" for x in v.split(","))
+            return spec
+        if len(items) > 1 and any(not s.startswith("sweep=") for s in d.only + d.exclude):
+            raise KingpinError("fit: with several files a selection by condition applies to all: select sweeps by number, or fit the files apart")
+        only = [pin(s) for s in d.only]
+        exclude = [pin(s) for s in d.exclude]
     job = _options(
         model=model,
         stages=list(stages or []),
@@ -203,8 +278,10 @@ def fit(
         seed=seed,
         starts=starts,
         include_warmup=include_warmup,
+        only=only or None,
+        exclude=exclude or None,
     )
-    tire, report = _kingpin.fit_files(paths, job, None if template is None else template._t)
+    tire, report = _kingpin.fit_files(paths, job, None if template is None else template._t, convention)
     return Tire(tire), json.loads(report)
 
 
@@ -250,6 +327,9 @@ def _arrays(x: Any) -> Any:
     if isinstance(x, list):
         if x and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in x):
             return np.asarray(x, dtype=np.float64)
+        # a column with gaps (NaN is null in JSON): NaN again
+        if x and all(v is None or (isinstance(v, (int, float)) and not isinstance(v, bool)) for v in x) and any(v is not None for v in x):
+            return np.asarray([np.nan if v is None else v for v in x], dtype=np.float64)
         if x and all(isinstance(v, list) and v and all(isinstance(e, (int, float)) and not isinstance(e, bool) for e in v) for v in x):
             try:
                 return np.asarray(x, dtype=np.float64)
@@ -279,7 +359,9 @@ def steer(vehicle: PathLike, **options: Any) -> Dict[str, Any]:
     steer, Ackermann, load transfer, peak lateral acceleration, the toe the tyres ask for; with
     ``loads=True`` the torque chain and parking. ``options`` are the CLI's flags with
     underscores (``transfer="milliken"``, ``ay_g=1.2``, ``optimise="steering-arm"``,
-    ``speed_kph=40``, ...). Lists of numbers come back as float64 arrays."""
+    ``speed_kph=40``, ...). Lists of numbers come back as float64 arrays; ``["tables"]`` holds
+    the sweeps as named columns in the text's units (``tables["bump"]["toe_in_deg"]``,
+    ``tables["ackermann"]["inner_deg"]``, ``tables["toe"]["need_deg"]``, ...), the rest is SI."""
     return _arrays(json.loads(_kingpin.steer(os.fspath(vehicle), _options(**options))))
 
 
