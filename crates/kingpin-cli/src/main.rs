@@ -138,6 +138,14 @@ wheel loads by Milliken's transfer, the kingpin moments in vector form at the li
 positions, the rack force by virtual work, the pinion and steering-wheel torque."
     )]
     Eps(eps::EpsArgs),
+    /// A steering box replaced by a rack and pinion: the pinion's turns and steering-wheel torque per module.
+    #[command(
+        after_help = "Example:\n  kingpin gear --wheel-torque-nm 50 --box-turns 3.5 --pitman-arm-mm 140 --pitman-swing-deg 37\n  kingpin gear --wheel-torque-nm 50 --box-turns 3.5 --travel-mm 168.5 --module-mm 3,2.5 --teeth 7 --json\n\n\
+The same work at the road wheels over the same travel (Barton & Fieldhouse 2018, section 2.7): \
+T = T0 eta_box n_box / (eta_rack n_rack), n_rack = travel / (pi PCD), PCD = module x teeth; and \
+the pinion that keeps the box's torque (n_box eta_box / eta_rack turns)."
+    )]
+    Gear(GearArgs),
     /// Virtual test rig on the physical (brush) tyre: footprint, stiffness, cornering, modal, a protocol run.
     #[command(
         after_help = "Example:\n  kingpin rig examples/truck_315_80R22.5.toml --test cornering --report rig/\n  kingpin rig examples/truck_315_80R22.5.toml --test protocol -o truck.dat\n  kingpin fit truck.dat -o truck.tir\n\n\
@@ -407,6 +415,7 @@ fn main() {
         Command::Doe(a) => doe::run(a),
         Command::Steer(a) => steer::run(a),
         Command::Eps(a) => eps::run(a),
+        Command::Gear(a) => gear(a),
         Command::Rig(a) => rig::run(a),
         Command::Study(a) => study::run(a),
     };
@@ -612,6 +621,25 @@ fn tir(t: TirCommand) -> Result<i32> {
             Ok(0)
         }
     }
+}
+
+#[derive(clap::Args)]
+struct GearArgs {
+    #[command(flatten)]
+    conversion: kingpin::gear::BoxToRack,
+    #[command(flatten)]
+    out: OutputArgs,
+}
+
+fn gear(a: GearArgs) -> Result<i32> {
+    a.out.check(&[])?;
+    let c = a.conversion.run()?;
+    a.out.emit(
+        || Ok(c.to_json(&a.conversion)),
+        || Ok(c.text(&a.conversion)),
+        || Ok(c.report(&a.conversion)),
+    )?;
+    Ok(0)
 }
 
 /// The summary `tir show` prints.

@@ -614,6 +614,7 @@ fn docs_quote_the_help_of_every_command() {
         "doe",
         "steer",
         "eps",
+        "gear",
         "rig",
         "study",
     ] {

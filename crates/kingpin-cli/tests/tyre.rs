@@ -879,10 +879,19 @@ fn rig_tests_and_the_physical_tyre_to_magic_formula_loop() {
         "--json",
     ]);
     let (fitted, physical) = (&cmp["tyres"][0]["loads"], &cmp["tyres"][1]["loads"]);
-    for i in 0..3 {
-        let rel = |k: &str| (fitted[i][k].as_f64().expect(k) - physical[i][k].as_f64().expect(k)) / physical[i][k].as_f64().expect(k);
-        assert!(rel("fy_peak").abs() < 0.02, "peak {i}: {}", rel("fy_peak"));
-        assert!(rel("mz_peak").abs() < 0.06, "Mz peak {i}: {}", rel("mz_peak"));
+    // the physical tyre's friction falls with load as a power, (Fz / 40 kN)^-0.8, the Magic
+    // Formula's mu_y linearly in dfz (PDY2): one line through three points of a convex curve,
+    // so the peaks lie off by -4.8 / +4.2 / -1.9 % at 26.7 / 40 / 53.4 kN (2 % or better with
+    // the Coulomb road of before)
+    let rels: Vec<(f64, f64)> = (0..3)
+        .map(|i| {
+            let rel = |k: &str| (fitted[i][k].as_f64().expect(k) - physical[i][k].as_f64().expect(k)) / physical[i][k].as_f64().expect(k);
+            (rel("fy_peak"), rel("mz_peak"))
+        })
+        .collect();
+    for (i, (fy, mz)) in rels.iter().enumerate() {
+        assert!(fy.abs() < 0.05, "peak {i}: {rels:?}");
+        assert!(mz.abs() < 0.08, "Mz peak {i}: {rels:?}");
     }
     // the fitted file says what it was fitted to and which families are defaults, and the
     // reports believe it: no Fx, mu_x or ellipse of a tyre fitted from cornering data alone
@@ -957,14 +966,19 @@ fn rig_tests_and_the_physical_tyre_to_magic_formula_loop() {
             .unwrap_or_else(|| panic!("{k}"))
     };
     let near = |a: f64, b: f64, tol: f64| (a / b - 1.0).abs() < tol;
-    assert!(near(got("tread_lateral_stiffness_n_per_m2"), 1.25e7, 0.02), "{run}");
+    // (since friction falls with load the steady-state fit of the rig's run, whose load
+    // ripples as a rig's does, sits at a tread stiffness 2.5 % low, a torsional stiffness 8 %
+    // low and a bending stiffness 3.5 % high, with friction and its load exponent within 1 %;
+    // with the Coulomb road of before 0.2 %, 4 % and 2 %)
+    assert!(near(got("tread_lateral_stiffness_n_per_m2"), 1.25e7, 0.03), "{run}");
+    assert!(near(got("friction_load_exponent"), 0.8, 0.02), "{run}");
     assert!(near(got("friction"), 0.8, 0.01), "{run}");
     assert!(near(got("friction_speed_decay_s_per_m"), 0.065, 0.05), "{run}");
     let p0 = 848.1e3;
     let psi = got("carcass_torsional_stiffness_nm_per_rad") + got("carcass_torsional_stiffness_per_pa") * p0;
-    assert!(near(psi, 1.0e5 + 0.15 * p0, 0.06), "c_psi {psi}: {run}");
+    assert!(near(psi, 1.0e5 + 0.15 * p0, 0.10), "c_psi {psi}: {run}");
     let bend = (1.0e5 + got("carcass_lateral_stiffness_per_pa") * p0) * got("carcass_relaxation_length_m");
-    assert!(near(bend, (1.0e5 + 1.2 * p0) * 0.6, 0.02), "c_cy sigma_c {bend}: {run}");
+    assert!(near(bend, (1.0e5 + 1.2 * p0) * 0.6, 0.04), "c_cy sigma_c {bend}: {run}");
     for c in run["channels"].as_array().expect("channels") {
         assert!(c["r2_after"].as_f64().expect("r2") > 0.9998, "{c}");
     }
@@ -989,7 +1003,9 @@ fn rig_tests_and_the_physical_tyre_to_magic_formula_loop() {
             .find(|c| c["channel"] == name)
             .map(|c| c["r2_after"].as_f64().expect("r2"))
     };
-    assert!(r2("Fy").expect("Fy") > 0.999, "{cal}");
+    // (0.989: the fitted file's mu_y is linear in load, the tyre's falls as a power of it, and
+    // no brush parameter bends one into the other; 0.999 with the Coulomb road of before)
+    assert!(r2("Fy").expect("Fy") > 0.985, "{cal}");
     assert!(r2("Mz").expect("Mz") > 0.99, "{cal}");
     assert!(r2("Fx").is_none(), "the fitted file's Fx is defaults: {cal}");
     kingpin()

@@ -162,9 +162,8 @@ fn curvature_factors_are_held_to_the_check() {
     let said = hold_curvature(&mut mf, &[PureForce::Fy0]);
     assert_eq!(said.len(), 1, "{said:?}");
     assert!(
-        said[0].starts_with("Ey reached ") && said[0].contains("PEY1 0.90000 -> "),
-        "{}",
-        said[0]
+        said[0].0 == PureForce::Fy0 && said[0].1.starts_with("Ey reached ") && said[0].1.contains("PEY1 0.90000 -> "),
+        "{said:?}"
     );
     assert!(mf.params.PEY1 < 0.9 && !ey_fails(&mf));
     assert!(ex_fails(&mf) && mf.params.PEX1 == 1.02);

@@ -170,12 +170,7 @@ impl Provenance {
             ),
             e("DATA_FILES", Value::Number(self.data.len() as f64), "data files read"),
         ];
-        let list = |v: &[f64], k: f64| {
-            v.iter()
-                .map(|x| format!("{}", (x * k * 1e6).round() / 1e6))
-                .collect::<Vec<_>>()
-                .join(" ")
-        };
+        let list = |v: &[f64], k: f64| v.iter().map(|x| format!("{}", x * k)).collect::<Vec<_>>().join(" ");
         if !self.pressures.is_empty() {
             out.push(e(
                 "TESTED_PRESSURES",

@@ -40,8 +40,9 @@
 //!   carcass's rises: at nominal and high loads, where the carcass dominates, the cornering
 //!   stiffness rises with pressure (the truck-tyre study's Fig. 14); at light loads it
 //!   levels off, as measured tyres do.
-//! * Friction: mu = mu_0 / (1 + k_v V_s) x (p_c / p_ref)^(-n_p), V_s = |V| |sigma| the sliding
-//!   speed and p_c = Fz / area the mean contact pressure.
+//! * Friction: mu = mu_0 / (1 + k_v V_s) x (p_c / p_ref)^(-n_p) x (Fz / Fz_0)^(-n_z), V_s =
+//!   |V| |sigma| the sliding speed, p_c = Fz / area the mean contact pressure and Fz_0 the
+//!   nominal load: rubber friction falls with sliding speed and with the load it carries.
 //! * Relaxation lengths (string model): sigma_alpha = C_Falpha / c_cy, sigma_kappa = C_Fkappa /
 //!   c_cx with the cornering and slip stiffnesses 2 c_p a^2 (zero for a rigid carcass); the
 //!   lateral transient is first order in travelled distance ([`lateral_transient`]).
@@ -168,6 +169,11 @@ pub struct BrushParams {
     /// Reference contact pressure p_ref \[Pa\].
     #[serde(default = "pref")]
     pub friction_reference_pressure_pa: f64,
+    /// Fall of friction with load: exponent n_z [-] of (Fz / nominal load)^-n_z (0: none). The
+    /// tread's own load sensitivity, apart from the mean contact pressure (which the inflation
+    /// pressure moves too).
+    #[serde(default)]
+    pub friction_load_exponent: f64,
     /// Camber side slip per radian of inclination, c_gamma [-] (ISO-W sign).
     #[serde(default)]
     pub camber_slip_per_rad: f64,
@@ -300,6 +306,7 @@ impl BrushTire {
         for (k, v) in [
             ("carcass_lateral_stiffness_per_pa", p.carcass_lateral_stiffness_per_pa),
             ("carcass_torsional_stiffness_per_pa", p.carcass_torsional_stiffness_per_pa),
+            ("friction_load_exponent", p.friction_load_exponent),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(bad(format!("{k} = {v} must be 0 or more")));
@@ -520,6 +527,10 @@ impl BrushTire {
         let ramp = self.ramp_fraction(rho);
         let pressure_factor = if q.friction_pressure_exponent != 0.0 && pc > 0.0 {
             (pc / q.friction_reference_pressure_pa).powf(-q.friction_pressure_exponent)
+        } else {
+            1.0
+        } * if q.friction_load_exponent != 0.0 && fz > 0.0 {
+            (fz / q.nominal_load_n).powf(-q.friction_load_exponent)
         } else {
             1.0
         };
@@ -949,9 +960,11 @@ mod tests {
     /// non-linearly with load and falling with pressure; Fy linear below 4 deg (Fig. 12); the
     /// cornering stiffness, the 0-2 deg slope as the study takes it, rising with pressure at
     /// the nominal and high loads (Fig. 14 at 100 km/h: the carcass's pressure-dependent
-    /// stiffnesses); about 31 kN at most at 40 kN and 10 km/h and about 25 kN at 12 deg and
-    /// 100 km/h (Fig. 13), about 33 kN at 53.4 kN (Fig. 12, read at 12 deg and 100 km/h, the
-    /// speed of Figs. 14 and 17); higher speed lowering Fy at small slip and where it slides;
+    /// stiffnesses); about 31 kN at most at 40 kN and about 33 kN at 53.4 kN, both at 10 km/h
+    /// (Figs. 13 and 12), and about 25 kN at 12 deg and 100 km/h (Fig. 13), from one friction
+    /// law falling with contact pressure (a Coulomb road gave 41.7 kN at 53.4 kN); Fy linear to
+    /// 4 deg at 26.7 kN, Fy(4 deg) / Fy(2 deg) at least 1.7 (was 1.688);
+    /// higher speed lowering Fy at small slip and where it slides;
     /// Mz peaking between 2 and 4 deg and falling after, growing with load (Fig. 15), falling
     /// with speed (Fig. 16) and with pressure (Fig. 17).
     #[test]
@@ -990,16 +1003,14 @@ mod tests {
         let fmax = |fz: f64, kph: f64| (0..=240).map(|i| -at(fz, 848.1e3, kph, i as f64 * 0.05).fy).fold(0.0, f64::max);
         let near = |got: f64, want: f64| (got / want - 1.0).abs() < 0.05;
         assert!(near(fmax(40e3, 10.0), 31e3), "{}", fmax(40e3, 10.0));
+        assert!(near(fmax(53.4e3, 10.0), 33e3), "{}", fmax(53.4e3, 10.0));
         assert!(
             near(-at(40e3, 848.1e3, 100.0, 12.0).fy, 25e3),
             "{}",
             at(40e3, 848.1e3, 100.0, 12.0).fy
         );
-        assert!(
-            near(-at(53.4e3, 848.1e3, 100.0, 12.0).fy, 33e3),
-            "{}",
-            at(53.4e3, 848.1e3, 100.0, 12.0).fy
-        );
+        let ratio = at(26.7e3, 848.1e3, 50.0, 4.0).fy / at(26.7e3, 848.1e3, 50.0, 2.0).fy;
+        assert!(ratio >= 1.7, "Fy(4) / Fy(2) at 26.7 kN: {ratio}");
         for deg in [2.0, 6.0, 12.0] {
             let f = |fz: f64| -at(fz, 848.1e3, 50.0, deg).fy;
             assert!(f(26.7e3) < f(40e3) && f(40e3) < f(53.4e3), "Fy rises with load at {deg} deg");

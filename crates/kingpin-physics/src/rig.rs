@@ -423,19 +423,17 @@ mod tests {
             assert_eq!(s.alpha.len(), 49);
         }
         // peak force grows with load and falls with speed; the truck-tyre study: about 31 kN
-        // at most at 40 kN and 10 km/h, 25 kN at 12 deg and 100 km/h, 33 kN at 53.4 kN (at 12
-        // deg and 100 km/h, the speed of its Figs. 14 and 17): one Coulomb road of 0.8 falling
-        // with sliding speed gives all three (0.78, 0.62, 0.62)
+        // at most at 40 kN and 33 kN at 53.4 kN at 10 km/h, 25 kN at 12 deg and 100 km/h: one
+        // friction law falling with sliding speed and contact pressure gives all three
         let peak = |s: &Cornering| s.fy.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         assert!(peak(&c[2]) > peak(&c[1]) && peak(&c[1]) > peak(&c[0]));
         assert!(peak(&c[5]) < peak(&c[2]));
         assert!((peak(&c[1]) / 31e3 - 1.0).abs() < 0.05, "{}", peak(&c[1]));
+        assert!((peak(&c[2]) / 33e3 - 1.0).abs() < 0.05, "{}", peak(&c[2]));
         assert!(
             (c[4].fy.last().expect("12 deg").abs() / 25e3 - 1.0).abs() < 0.05,
             "{}",
             c[4].fy.last().expect("12")
         );
-        let at12 = c[5].fy.last().expect("12 deg").abs();
-        assert!((at12 / 33e3 - 1.0).abs() < 0.05, "{at12}");
     }
 }

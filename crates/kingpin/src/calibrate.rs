@@ -112,12 +112,20 @@ fn params(t: &BrushTire, with_fx: bool) -> Vec<Param> {
             hi: 5.0,
         });
     }
-    {
+    // the load sensitivity of the target's friction needs a fall with load: from a small
+    // exponent where the tyre has none; the fall with contact pressure only where the tyre has
+    // one (at one inflation the two are one effect: both free, friction is not identifiable)
+    v.push(Param {
+        key: "friction_load_exponent",
+        get: |t| t.p.friction_load_exponent.max(0.02),
+        set: |t, x| t.p.friction_load_exponent = x,
+        lo: 1e-7,
+        hi: 3.0,
+    });
+    if t.p.friction_pressure_exponent > 0.0 {
         v.push(Param {
             key: "friction_pressure_exponent",
-            // from a small exponent where the tyre has none: the load sensitivity of the
-            // target's friction needs one
-            get: |t| t.p.friction_pressure_exponent.max(0.02),
+            get: |t| t.p.friction_pressure_exponent,
             set: |t, x| t.p.friction_pressure_exponent = x,
             lo: 1e-7,
             hi: 3.0,

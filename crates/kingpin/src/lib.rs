@@ -37,6 +37,7 @@ pub mod data;
 pub mod doe;
 pub mod eps;
 pub mod eval;
+pub mod gear;
 pub mod report;
 pub mod rig;
 pub mod steer;
