@@ -339,15 +339,17 @@ impl Characteristics {
                 .collect::<Vec<_>>()
         };
         let bad_mu = |mu: f64| !(mu.is_nan() || (0.0..=4.0).contains(&mu));
+        // the implausible friction coefficient furthest from zero
+        let worst = |pick: fn(&LoadSummary) -> f64| {
+            self.loads
+                .iter()
+                .map(pick)
+                .filter(|m| bad_mu(*m))
+                .fold(f64::NAN, |a, b| if a.is_nan() || b.abs() > a.abs() { b } else { a })
+        };
         let odd = loads(&|l| bad_mu(l.mu_y));
         if !odd.is_empty() {
-            let worst = self.loads.iter().map(|l| l.mu_y).filter(|m| bad_mu(*m)).fold(f64::NAN, |a, b| {
-                if a.is_nan() || b.abs() > a.abs() {
-                    b
-                } else {
-                    a
-                }
-            });
+            let worst = worst(|l| l.mu_y);
             say(format!(
                 "mu_y {worst:.3} (at {} N) is no tyre's: a friction coefficient lies between 0 and about 4, with the lateral force against the slip angle; check the file's sign convention (--convention), its pressure and its units",
                 odd.join(", ")
@@ -363,14 +365,7 @@ impl Characteristics {
         if self.longitudinal_measured() {
             let odd = loads(&|l| bad_mu(l.mu_x));
             if !odd.is_empty() {
-                let worst = self.loads.iter().map(|l| l.mu_x).filter(|m| bad_mu(*m)).fold(f64::NAN, |a, b| {
-                    if a.is_nan() || b.abs() > a.abs() {
-                        b
-                    } else {
-                        a
-                    }
-                });
-                say(format!("mu_x {worst:.3} (at {} N) is no tyre's", odd.join(", ")));
+                say(format!("mu_x {:.3} (at {} N) is no tyre's", worst(|l| l.mu_x), odd.join(", ")));
             }
             let odd = loads(&|l| l.slip_stiffness < 0.0);
             if !odd.is_empty() {

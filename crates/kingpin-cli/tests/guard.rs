@@ -97,6 +97,7 @@ const CASES: &[Case] = &[
     // ---- property files: unusable ones and missing core coefficients refused, duplicates warned
     Case { name: "eval refuses an unusable tir", files: &[("u.tir", Src::Copy(UNSTABLE)), ("in.csv", Src::Copy(SWEEP))], args: &["eval", "u.tir", "-i", "in.csv"], code: 2, stderr: "u.tir is unusable (`kingpin tir check` fails)" },
     Case { name: "analyze refuses an unusable tir", files: &[("u.tir", Src::Copy(UNSTABLE))], args: &["analyze", "u.tir"], code: 2, stderr: "is unusable" },
+    Case { name: "compare names the samples of the data that are not numbers", files: &[("t.tir", Src::Copy(FSAE)), ("d.dat", Src::Replace(RUN, &[("-73.3131", "NaN"), ("-420.745", "NaN")]))], args: &["compare", "t.tir", "d.dat"], code: 0, stderr: "channel FY (Fy): 2 of 638 samples are not numbers: they are left out" },
     Case { name: "compare refuses an unusable tir", files: &[("t.tir", Src::Copy(TIR61)), ("u.tir", Src::Copy(UNSTABLE))], args: &["compare", "t.tir", "u.tir"], code: 2, stderr: "u.tir is unusable" },
     Case { name: "eps refuses an unusable vehicle tyre", files: &[("t.tir", Src::Copy(UNSTABLE)), ("v.toml", PASSENGER)], args: &["eps", "v.toml"], code: 2, stderr: "t.tir is unusable" },
     Case { name: "steer refuses a vehicle tyre without PDY1", files: &[("t.tir", Src::Without(TIR61, &["PDY1 "])), ("v.toml", PASSENGER)], args: &["steer", "v.toml"], code: 2, stderr: "lacks PDY1" },

@@ -53,6 +53,73 @@ pub fn check(run: &Run) -> Vec<String> {
             ));
         }
     }
+    // samples that are not numbers in the channels the analyses read: left out, and said
+    for ch in &run.channels {
+        let Some(signal) = ch.signal else { continue };
+        if !matches!(
+            signal,
+            Signal::Fx
+                | Signal::Fy
+                | Signal::Fz
+                | Signal::Mx
+                | Signal::My
+                | Signal::Mz
+                | Signal::SlipAngle
+                | Signal::SlipRatio
+                | Signal::Inclination
+                | Signal::Pressure
+                | Signal::Speed
+        ) {
+            continue;
+        }
+        let bad = ch.values.iter().filter(|v| !v.is_finite()).count();
+        if bad > 0 && bad < ch.values.len() {
+            out.push(format!(
+                "channel {} ({signal:?}): {bad} of {} samples are not numbers: they are left out of the sweeps, fits and tyres made of this file",
+                ch.name,
+                ch.values.len()
+            ));
+        }
+    }
+    // channels that contradict the others (recorded wrong, or not at all: a real TTC run's N,
+    // RE and SR can be such). Kingpin's fits do not read them; they are said so that nobody else
+    // trusts them either.
+    let median = |s: Signal| -> Option<(String, f64)> {
+        let ch = run.channels.iter().find(|c| c.signal == Some(s))?;
+        let mut v: Vec<f64> = ch.values.iter().copied().filter(|x| x.is_finite()).collect();
+        if v.is_empty() {
+            return None;
+        }
+        v.sort_by(f64::total_cmp);
+        Some((ch.name.clone(), v[v.len() / 2]))
+    };
+    if let (Some((_, speed)), Some((_, rl))) = (median(Signal::Speed), median(Signal::LoadedRadius)) {
+        if speed.abs() > 1.0 && rl > 0.05 {
+            let rolling = speed.abs() / rl;
+            if let Some((name, n)) = median(Signal::WheelSpeed) {
+                if !(0.5 * rolling..=2.0 * rolling).contains(&n.abs()) {
+                    out.push(format!(
+                        "channel {name} (WheelSpeed): median {n:.4} rad/s against the {rolling:.1} rad/s of rolling at the speed and loaded radius: not the wheel's speed (not recorded, or another unit); Kingpin's fits do not use it"
+                    ));
+                }
+            }
+            if let Some((name, re)) = median(Signal::EffectiveRadius) {
+                if !(0.5 * rl..=1.5 * rl).contains(&re) {
+                    out.push(format!(
+                        "channel {name} (EffectiveRadius): median {re:.4} m against a loaded radius of {rl:.4} m: no rolling radius (computed from a wheel speed that is not one?); Kingpin's fits do not use it"
+                    ));
+                }
+            }
+        }
+    }
+    if let Some((name, sr)) = median(Signal::SlipRatioLoaded) {
+        if sr.abs() > 0.5 {
+            out.push(format!(
+                "channel {name} (SlipRatioLoaded): median {sr:.4}, a wheel {} through most of the run: not a slip ratio of this test (computed from a wheel speed that is not one?); Kingpin's fits use the slip ratio SL",
+                if sr < 0.0 { "locked" } else { "spinning" }
+            ));
+        }
+    }
     // held positive in compression (ISO-W): mostly negative loads mean the wrong convention
     if let Some(ch) = run.channels.iter().find(|c| c.signal == Some(Signal::Fz)) {
         let finite = ch.values.iter().filter(|v| v.is_finite()).count();
@@ -112,6 +179,50 @@ mod tests {
         assert!(w.len() == 1 && w[0].contains("negative in 2 of 3 samples"), "{w:?}");
         let ok = run_with(Signal::Fz, "FZ", "N", vec![1000.0, 1100.0, -5.0]);
         assert!(check(&ok).is_empty(), "{:?}", check(&ok));
+    }
+
+    /// Samples that are not numbers are counted; channels that contradict the others (the
+    /// real TTC cornering run: N about 0 rad/s at 11.2 m/s, RE from -2682 to 3755 m, SR -1.000)
+    /// are named.
+    #[test]
+    fn not_numbers_and_contradicting_channels_are_named() {
+        let mut r = run_with(Signal::Fy, "FY", "N", vec![0.0, f64::NAN, 900.0]);
+        let w = check(&r);
+        assert!(
+            w.len() == 1 && w[0].contains("channel FY (Fy): 1 of 3 samples are not numbers"),
+            "{w:?}"
+        );
+        r.channels[2].values[1] = -900.0;
+        for (s, n, u, v) in [
+            (Signal::Speed, "V", "m/s", 11.17),
+            (Signal::LoadedRadius, "RL", "m", 0.198),
+            (Signal::WheelSpeed, "N", "rad/s", 0.0031),
+            (Signal::EffectiveRadius, "RE", "m", 641.8),
+            (Signal::SlipRatioLoaded, "SR", "-", -0.9999),
+        ] {
+            r.channels.push(channel(s, n, u, vec![v; 3]));
+        }
+        let w = check(&r);
+        assert_eq!(w.len(), 3, "{w:?}");
+        assert!(
+            w[0].contains("channel N (WheelSpeed): median 0.0031 rad/s against the 56.4 rad/s"),
+            "{w:?}"
+        );
+        assert!(w[1].contains("channel RE (EffectiveRadius): median 641.8000 m"), "{w:?}");
+        assert!(
+            w[2].contains("channel SR (SlipRatioLoaded): median -0.9999, a wheel locked"),
+            "{w:?}"
+        );
+        // a consistent wheel says nothing
+        for c in &mut r.channels {
+            match c.signal {
+                Some(Signal::WheelSpeed) => c.values = vec![11.17 / 0.2; 3],
+                Some(Signal::EffectiveRadius) => c.values = vec![0.2; 3],
+                Some(Signal::SlipRatioLoaded) => c.values = vec![0.001; 3],
+                _ => {}
+            }
+        }
+        assert!(check(&r).is_empty(), "{:?}", check(&r));
     }
 
     #[test]

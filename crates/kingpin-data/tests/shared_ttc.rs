@@ -139,6 +139,15 @@ fn real_cornering_run_is_one_sweep_a_condition() {
     let seg = segment(&run, &SegmentOptions::default());
     let count = |k: Kind| seg.segments.iter().filter(|s| s.kind == k).count();
     assert_eq!((count(Kind::Sweep), count(Kind::Repeat), count(Kind::Warmup)), (45, 3, 0));
+    // its wheel speed, rolling radius and loaded slip ratio are not recorded as such: said
+    let said = kingpin_data::plausible::check(&run).join("\n");
+    for ch in [
+        "channel N (WheelSpeed)",
+        "channel RE (EffectiveRadius)",
+        "channel SR (SlipRatioLoaded)",
+    ] {
+        assert!(said.contains(ch), "{ch}: {said}");
+    }
     assert_eq!(seg.levels.load_n.len(), 5, "{:?}", seg.levels.load_n);
     assert_eq!(seg.levels.pressure_pa.len(), 3);
     assert_eq!(seg.levels.inclination_rad.len(), 3);

@@ -1051,6 +1051,8 @@ pub fn unloaded_radius_from_data(runs: &[&Run]) -> Option<f64> {
 /// Set the file's validity ranges (FZMIN/FZMAX, ALPMIN/ALPMAX, KPUMIN/KPUMAX, CAMMIN/CAMMAX,
 /// PRESMIN/PRESMAX) from the span of the runs' data (every sample).
 pub fn set_ranges_from_data(mf: &mut MagicFormula, runs: &[&Run]) {
+    // one range a run: every sample
+    #[allow(clippy::single_range_in_vec_init)]
     let whole: Vec<(&Run, Vec<std::ops::Range<usize>>)> = runs.iter().map(|r| (*r, vec![0..r.len()])).collect();
     set_ranges(mf, &whole);
 }

@@ -275,6 +275,11 @@ def test_eps_matches_the_cli_and_gives_columns():
     coarse = kingpin.eps(VEHICLE, speeds_kph=[30.0], steer_max_deg=30.0, step_deg=5.0)
     assert kingpin.columns(coarse["map"])["wheel_torque"].shape == (13,)
     np.testing.assert_array_equal(cols["rack_parts_0"], [p["rack_parts"][0] for p in theirs["map"]])
+    # named columns in the text's units
+    t = mine["tables"]["map"]
+    np.testing.assert_allclose(t["steering_wheel_deg"], np.degrees(cols["steering_wheel"]))
+    np.testing.assert_allclose(t["rack_from_fy_mz_n"], cols["rack_parts_1"])
+    assert t["speed_kph"][0] == pytest.approx(30.0)
     with pytest.raises(kingpin.KingpinError, match="--friction"):
         kingpin.eps(VEHICLE, friction=-1.0)
 

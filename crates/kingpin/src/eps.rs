@@ -312,8 +312,31 @@ impl EpsRun {
             "front_fx_n": [self.options.fx_left_n, self.options.fx_right_n],
             "motor_sizing": self.motor.map(|(f, m)| json!({"assist_rack_force_n": f, "duty": m})),
             "straight_ahead": self.straight,
+            "tables": self.tables(),
             "column": self.vehicle.column,
         })
+    }
+
+    /// The map as named columns in the text's units (km/h, deg, N, N m), one entry a map point:
+    /// speed_kph, steering_wheel_deg, road_wheel_left_deg, road_wheel_right_deg, ay_m_s2,
+    /// rack_n, rack_from_fx_n, rack_from_fy_mz_n, rack_from_fz_n, pinion_nm, wheel_nm,
+    /// wheel_return_nm. The map itself is SI.
+    pub fn tables(&self) -> Value {
+        let col = |f: fn(&EpsPoint) -> f64| self.map.iter().map(f).collect::<Vec<f64>>();
+        json!({"map": {
+            "speed_kph": col(|p| p.speed * 3.6),
+            "steering_wheel_deg": col(|p| p.steering_wheel.to_degrees()),
+            "road_wheel_left_deg": col(|p| p.road_wheel.0.to_degrees()),
+            "road_wheel_right_deg": col(|p| p.road_wheel.1.to_degrees()),
+            "ay_m_s2": col(|p| p.ay),
+            "rack_n": col(|p| p.rack_force),
+            "rack_from_fx_n": col(|p| p.rack_parts.0),
+            "rack_from_fy_mz_n": col(|p| p.rack_parts.1),
+            "rack_from_fz_n": col(|p| p.rack_parts.2),
+            "pinion_nm": col(|p| p.pinion_torque),
+            "wheel_nm": col(|p| p.wheel_torque),
+            "wheel_return_nm": col(|p| p.wheel_torque_return),
+        }})
     }
 
     /// The point whose textbook scalar forms the text and the report show: the largest

@@ -368,8 +368,9 @@ def steer(vehicle: PathLike, **options: Any) -> Dict[str, Any]:
 def eps(vehicle: PathLike, **options: Any) -> Dict[str, Any]:
     """The EPS resistant torque of ``kingpin eps VEHICLE --json`` by source, with the boost
     curve, the motor and parking. ``options`` as the CLI's flags (``speeds_kph=[10, 50]``,
-    ``steer_max_deg=90``, ``model="tyre"``, ...). :func:`columns` turns ``["map"]`` into
-    arrays."""
+    ``steer_max_deg=90``, ``model="tyre"``, ...). ``["tables"]["map"]`` holds the map as named
+    columns in the text's units (``steering_wheel_deg``, ``rack_n``, ``wheel_nm``, ...);
+    :func:`columns` turns ``["map"]`` (SI) into arrays too."""
     return _arrays(json.loads(_kingpin.eps(os.fspath(vehicle), _options(**options))))
 
 
