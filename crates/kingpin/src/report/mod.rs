@@ -2,9 +2,7 @@
 //! drawn (charts, HTML, PNG) is `kingpin-report`'s.
 
 pub mod doe;
-pub mod eps;
 pub mod fit;
-pub mod rig;
 pub mod steer;
 pub mod study;
 pub mod tyre;

@@ -1,4 +1,4 @@
-//! The rig report (`kingpin rig --report`): each test's charts and tables.
+//! The rig report: the truck-tyre study's figures and the tables, from the run's outcome.
 
 use crate::rig::{RigResult, RigRun};
 use kingpin_physics::rig::Cornering;
@@ -6,7 +6,7 @@ use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
 use kingpin_tire::TireModel;
 
-const DEG: f64 = 180.0 / std::f64::consts::PI;
+pub(super) const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// The report of a rig run.
 pub fn rig_report(r: &RigRun) -> Report {
@@ -225,5 +225,12 @@ pub fn rig_report(r: &RigRun) -> Report {
         subtitle: "The truck-tyre cornering study's virtual tests on the physical tyre".into(),
         inputs: vec![("tyre".into(), r.file.display().to_string())],
         sections: vec![section],
+    }
+}
+
+impl RigRun {
+    /// The HTML report.
+    pub fn report(&self) -> Report {
+        rig_report(self)
     }
 }

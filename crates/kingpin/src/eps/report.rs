@@ -1,10 +1,10 @@
-//! The EPS report (`kingpin eps --report`).
+//! The EPS report, from the run's outcome.
 
 use crate::eps::EpsRun;
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
 
-const DEG: f64 = 180.0 / std::f64::consts::PI;
+pub(super) const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// The EPS report (`kingpin eps --report`): torque by speed, rack force by source.
 pub fn eps_report(run: &EpsRun) -> Report {
@@ -137,4 +137,11 @@ pub fn eps_report(run: &EpsRun) -> Report {
     }],
 };
     r
+}
+
+impl EpsRun {
+    /// The HTML report.
+    pub fn report(&self) -> Report {
+        eps_report(self)
+    }
 }
