@@ -1,7 +1,6 @@
 //! The report builders of every job, beside each other: what each report shows. How a report is
 //! drawn (charts, HTML, PNG) is `kingpin-report`'s.
 
-pub mod doe;
 pub mod fit;
 pub mod steer;
 pub mod study;

@@ -1,6 +1,7 @@
-//! The design-of-experiments report (`kingpin doe --report`).
+//! The DOE report, from the run's outcome.
 
-use crate::doe::{response, Prepared, RESPONSES};
+use super::run::*;
+use super::spec::{response, RESPONSES};
 use kingpin_analysis::characteristics::Responses;
 use kingpin_analysis::doe::{Factor, Goal, Surface};
 use kingpin_report::html::fmt_num;
@@ -125,13 +126,13 @@ pub(crate) fn doe_report(
 
 /// The main effects (the surface along each factor, the others at the optimum, with the runs)
 /// and the interaction of the first two factors.
-fn effect_charts(p: &Prepared, obj: &Surface, pts: &[Vec<f64>], res: &[Responses], x_opt: &[f64], unit: &str) -> Vec<Chart> {
+pub(super) fn effect_charts(p: &Prepared, obj: &Surface, pts: &[Vec<f64>], res: &[Responses], x_opt: &[f64], unit: &str) -> Vec<Chart> {
     let ys: Vec<f64> = res.iter().map(|r| response(r, &p.objective)).collect();
     surface_charts(&p.factors, &p.objective, obj, pts, &ys, x_opt, unit)
 }
 
 /// [`effect_charts`] for any factors and measured responses `ys`.
-fn surface_charts(
+pub(super) fn surface_charts(
     factors: &[Factor],
     objective: &str,
     obj: &Surface,
@@ -303,7 +304,7 @@ pub(crate) fn measured_report(
 }
 
 /// The report's input rows of the factors: "factor camber" -> "0 to 4 deg (levels 0, 2, 4)".
-fn factor_inputs(factors: &[Factor]) -> Vec<(String, String)> {
+pub(super) fn factor_inputs(factors: &[Factor]) -> Vec<(String, String)> {
     factors
         .iter()
         .map(|f| {
@@ -319,4 +320,37 @@ fn factor_inputs(factors: &[Factor]) -> Vec<(String, String)> {
             )
         })
         .collect()
+}
+
+impl Evaluated {
+    /// The report of the design.
+    pub fn report(&self) -> Report {
+        doe_report(
+            &self.study,
+            &self.p,
+            &self.pts,
+            &self.res,
+            &self.surfaces,
+            &self.x_opt,
+            self.y_opt,
+            self.best_run,
+        )
+    }
+}
+
+impl Measured {
+    /// The report of the measured design.
+    pub fn report(&self) -> Report {
+        measured_report(
+            &self.path,
+            &self.factors,
+            &self.response,
+            &self.pts,
+            &self.ys,
+            &self.surface,
+            self.goal,
+            (&self.x_opt, self.y_opt),
+            self.best_run,
+        )
+    }
 }

@@ -1,106 +1,14 @@
-//! `kingpin doe STUDY.toml`: camber, pressure and caster by design of experiments (seed 001,
-//! §2.5 and §2.6) on a tyre model.
+//! The runs: a design evaluated on a tyre model, or measured responses read, to a fitted surface.
 
+use super::spec::*;
 use crate::error::{bail, Context, Error, Result};
 use kingpin_analysis::characteristics::{responses, Responses, Setup};
-pub use kingpin_analysis::doe::Goal;
+use kingpin_analysis::doe::Goal;
 use kingpin_analysis::doe::{self, Design, Factor, Surface};
 use kingpin_report::html::fmt_num;
-use kingpin_report::Report;
 use kingpin_tire::{OperatingPoint, TireModel};
-use serde::Deserialize;
-use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-
-const DEG: f64 = 180.0 / std::f64::consts::PI;
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct Study {
-    tyre: PathBuf,
-    pub(crate) load_n: f64,
-    speed_kph: Option<f64>,
-    #[serde(default = "default_alpha_max")]
-    alpha_max_deg: f64,
-    /// Fixed values of the factors not varied.
-    #[serde(default)]
-    camber_deg: f64,
-    pressure_kpa: Option<f64>,
-    #[serde(default)]
-    caster_trail_mm: f64,
-    factor: Vec<FactorSpec>,
-    design: DesignSpec,
-    objective: Option<Objective>,
-}
-
-fn default_alpha_max() -> f64 {
-    15.0
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct FactorSpec {
-    name: String,
-    #[serde(default)]
-    levels: Vec<f64>,
-    range: Option<[f64; 2]>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct DesignSpec {
-    kind: String,
-    points: Option<usize>,
-    seed: Option<u64>,
-    alpha: Option<f64>,
-    centre: Option<usize>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Objective {
-    response: String,
-    #[serde(default = "default_goal")]
-    goal: String,
-    target: Option<f64>,
-}
-
-fn default_goal() -> String {
-    "max".into()
-}
-
-/// The factors a study can vary, with their units.
-const FACTORS: [(&str, &str); 4] = [("camber", "deg"), ("pressure", "kPa"), ("caster", "deg"), ("caster_trail", "mm")];
-
-/// The responses, their units and how to read them (natural units as reported).
-pub(crate) const RESPONSES: [(&str, &str); 10] = [
-    ("peak_fy", "N"),
-    ("peak_fy_neg", "N"),
-    ("mu_y", "-"),
-    ("alpha_fy_peak", "deg"),
-    ("cornering_stiffness", "N/deg"),
-    ("mz_peak", "N m"),
-    ("alpha_mz_peak", "deg"),
-    ("steer_moment_peak", "N m"),
-    ("alpha_steer_peak", "deg"),
-    ("steer_peak_ratio", "-"),
-];
-
-pub(crate) fn response(r: &Responses, name: &str) -> f64 {
-    match name {
-        "peak_fy" => r.peak_fy,
-        "peak_fy_neg" => r.peak_fy_neg,
-        "mu_y" => r.mu_y,
-        "alpha_fy_peak" => r.alpha_fy_peak * DEG,
-        "cornering_stiffness" => r.cornering_stiffness / DEG,
-        "mz_peak" => r.mz_peak,
-        "alpha_mz_peak" => r.alpha_mz_peak * DEG,
-        "steer_moment_peak" => r.steer_moment_peak,
-        "alpha_steer_peak" => r.alpha_steer_peak * DEG,
-        _ => r.steer_peak_ratio,
-    }
-}
 
 pub(crate) struct Prepared {
     pub(crate) model: Arc<dyn TireModel>,
@@ -111,7 +19,11 @@ pub(crate) struct Prepared {
     pub(crate) objective: String,
 }
 
-fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>, checks: crate::tyre::Checks) -> Result<(Prepared, Vec<String>)> {
+pub(super) fn prepare(
+    path: &Path,
+    tyre_override: Option<Arc<dyn TireModel>>,
+    checks: crate::tyre::Checks,
+) -> Result<(Prepared, Vec<String>)> {
     let text = crate::files::read_text(path)?;
     let study: Study = toml::from_str(&text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
     let base = path.parent().unwrap_or(Path::new("."));
@@ -217,7 +129,7 @@ fn prepare(path: &Path, tyre_override: Option<Arc<dyn TireModel>>, checks: crate
 /// within 15 deg, pressure 20 to 2000 kPa). Beyond the range by more than its width (at least
 /// 2 deg or 20 kPa) is an error: an "optimum" at 90 deg of camber or 5000 kPa is no set-up.
 /// Outside it by less is a warning: the surface is extrapolated there.
-fn within_model(path: &Path, model: &dyn TireModel, factors: &[Factor], study: &Study) -> Result<Vec<String>> {
+pub(super) fn within_model(path: &Path, model: &dyn TireModel, factors: &[Factor], study: &Study) -> Result<Vec<String>> {
     let v = model.validity();
     let camber = v.map_or((-15.0, 15.0), |v| (v.inclination.0 * DEG, v.inclination.1 * DEG));
     let pressure = v.and_then(|v| v.pressure).map_or((20.0, 2000.0), |p| (p.0 / 1e3, p.1 / 1e3));
@@ -265,7 +177,7 @@ fn within_model(path: &Path, model: &dyn TireModel, factors: &[Factor], study: &
 }
 
 /// The set-up of a design point (factor values in natural units) on the study's fixed values.
-fn setup(p: &Prepared, v: &[f64]) -> Setup {
+pub(super) fn setup(p: &Prepared, v: &[f64]) -> Setup {
     let s = &p.study;
     let mut camber = s.camber_deg;
     let mut pressure = s.pressure_kpa.map_or(0.0, |k| k * 1e3);
@@ -310,7 +222,7 @@ fn setup(p: &Prepared, v: &[f64]) -> Setup {
 }
 
 /// The index of the best of `ys` for `goal` (the first of equals; 0 for none).
-fn best_of(ys: &[f64], goal: Goal) -> usize {
+pub(super) fn best_of(ys: &[f64], goal: Goal) -> usize {
     (0..ys.len())
         .reduce(|b, i| {
             let better = match goal {
@@ -332,14 +244,14 @@ fn best_of(ys: &[f64], goal: Goal) -> usize {
 pub struct Evaluated {
     /// The tyre file's warnings.
     pub warnings: Vec<String>,
-    study: PathBuf,
-    p: Prepared,
-    pts: Vec<Vec<f64>>,
-    res: Vec<Responses>,
-    surfaces: Vec<(&'static str, Surface)>,
-    x_opt: Vec<f64>,
-    y_opt: f64,
-    best_run: usize,
+    pub(super) study: PathBuf,
+    pub(super) p: Prepared,
+    pub(super) pts: Vec<Vec<f64>>,
+    pub(super) res: Vec<Responses>,
+    pub(super) surfaces: Vec<(&'static str, Surface)>,
+    pub(super) x_opt: Vec<f64>,
+    pub(super) y_opt: f64,
+    pub(super) best_run: usize,
 }
 
 impl Evaluated {
@@ -358,20 +270,6 @@ impl Evaluated {
             .find(|(n, _)| *n == self.p.objective)
             .map_or(f64::NAN, |s| s.1.r2);
         (self.p.objective.clone(), at.join(", "), self.y_opt, r2)
-    }
-
-    /// The report of the design.
-    pub fn report(&self) -> Report {
-        crate::report::doe::doe_report(
-            &self.study,
-            &self.p,
-            &self.pts,
-            &self.res,
-            &self.surfaces,
-            &self.x_opt,
-            self.y_opt,
-            self.best_run,
-        )
     }
 }
 
@@ -424,68 +322,6 @@ pub fn evaluate(
     })
 }
 
-impl Evaluated {
-    /// `kingpin doe --json`.
-    pub fn to_json(&self) -> Value {
-        let p = &self.p;
-        json!({
-            "study": self.study.display().to_string(),
-            "factors": p.factors,
-            "runs": self.pts.iter().zip(&self.res).map(|(x, r)| json!({"factors": x, "responses": r})).collect::<Vec<_>>(),
-            "surfaces": self.surfaces.iter().map(|(n, s)| json!({
-                "response": n,
-                "terms": s.terms.iter().map(|t| t.label(&s.factors)).collect::<Vec<_>>(),
-                "coef": s.coef, "se": s.se, "r2": s.r2, "adj_r2": s.adj_r2, "rmse": s.rmse,
-                "main_effects": s.main_effects(),
-            })).collect::<Vec<_>>(),
-            "objective": {"response": p.objective, "goal": p.goal, "optimum": self.x_opt, "value": self.y_opt, "best_run": self.best_run + 1},
-        })
-    }
-
-    /// The tables `kingpin doe` prints.
-    pub fn text(&self) -> Result<String> {
-        let Evaluated {
-            p,
-            pts,
-            res,
-            surfaces,
-            x_opt,
-            y_opt,
-            best_run,
-            ..
-        } = self;
-        let (x_opt, y_opt, best_run) = (x_opt.as_slice(), *y_opt, *best_run);
-        let obj = &surfaces.iter().find(|(n, _)| *n == p.objective).context("objective surface")?.1;
-        let ys: Vec<f64> = res.iter().map(|r| response(r, &p.objective)).collect();
-        let unit_of = |r: &str| RESPONSES.iter().find(|(n, _)| *n == r).map_or("", |x| x.1);
-        let mut out = String::new();
-        outln!(out, "{} runs ({}) on {}:", pts.len(), p.design, p.model.name());
-        surface_text(&mut out, &p.factors, pts, &ys, &p.objective, unit_of(&p.objective), obj);
-        let at: Vec<String> = p
-            .factors
-            .iter()
-            .zip(x_opt.iter())
-            .map(|(f, v)| format!("{} {} {}", f.name, fmt_num(*v), f.unit))
-            .collect();
-        outln!(
-            out,
-            "optimum ({}) of the surface: {} -> {} {}",
-            p.goal,
-            at.join(", "),
-            fmt_num(y_opt),
-            unit_of(&p.objective)
-        );
-        let bx: Vec<String> = p
-            .factors
-            .iter()
-            .zip(&pts[best_run])
-            .map(|(f, v)| format!("{} {} {}", f.name, fmt_num(*v), f.unit))
-            .collect();
-        outln!(out, "best run: {} ({}) -> {}", best_run + 1, bx.join(", "), fmt_num(ys[best_run]));
-        Ok(out)
-    }
-}
-
 /// A design of experiments on measured responses (`kingpin doe RESPONSES.csv`): the factor
 /// levels and results a team measured, fitted with the same quadratic response surface, its
 /// optimum and effects, as a study on a tyre model (Swamy et al. 2020, section 2.5, Table 2 is
@@ -499,20 +335,20 @@ impl Evaluated {
 pub struct Measured {
     /// Rows left out and other notes, for the user.
     pub warnings: Vec<String>,
-    path: PathBuf,
-    factors: Vec<Factor>,
-    response: (String, String),
-    pts: Vec<Vec<f64>>,
-    ys: Vec<f64>,
-    surface: Surface,
-    goal: Goal,
-    x_opt: Vec<f64>,
-    y_opt: f64,
-    best_run: usize,
+    pub(super) path: PathBuf,
+    pub(super) factors: Vec<Factor>,
+    pub(super) response: (String, String),
+    pub(super) pts: Vec<Vec<f64>>,
+    pub(super) ys: Vec<f64>,
+    pub(super) surface: Surface,
+    pub(super) goal: Goal,
+    pub(super) x_opt: Vec<f64>,
+    pub(super) y_opt: f64,
+    pub(super) best_run: usize,
 }
 
 /// A header cell's name and unit: `peak Fy [N]` -> ("peak Fy", "N").
-fn name_unit(cell: &str) -> (String, String) {
+pub(super) fn name_unit(cell: &str) -> (String, String) {
     let c = cell.trim().trim_matches('"').trim();
     match (c.rfind('['), c.ends_with(']')) {
         (Some(i), true) => (c[..i].trim().to_string(), c[i + 1..c.len() - 1].trim().to_string()),
@@ -689,7 +525,7 @@ impl Measured {
         (self.best_run, self.ys[self.best_run])
     }
 
-    fn at(&self, x: &[f64]) -> String {
+    pub(super) fn at(&self, x: &[f64]) -> String {
         self.factors
             .iter()
             .zip(x)
@@ -697,121 +533,13 @@ impl Measured {
             .collect::<Vec<_>>()
             .join(", ")
     }
-
-    /// `kingpin doe RESPONSES.csv --json`.
-    pub fn to_json(&self) -> Value {
-        let s = &self.surface;
-        json!({
-            "measured": self.path.display().to_string(),
-            "factors": self.factors,
-            "response": {"name": self.response.0, "unit": self.response.1},
-            "runs": self.pts.iter().zip(&self.ys).map(|(x, y)| json!({"factors": x, "response": y})).collect::<Vec<_>>(),
-            "surface": {
-                "terms": s.terms.iter().map(|t| t.label(&s.factors)).collect::<Vec<_>>(),
-                "coef": s.coef, "se": s.se, "r2": s.r2, "adj_r2": s.adj_r2, "rmse": s.rmse,
-                "main_effects": s.main_effects(),
-            },
-            "objective": {"goal": self.goal, "optimum": self.x_opt, "value": self.y_opt, "best_run": self.best_run + 1},
-            "warnings": self.warnings,
-        })
-    }
-
-    /// The tables `kingpin doe RESPONSES.csv` prints.
-    pub fn text(&self) -> String {
-        let (name, unit) = (&self.response.0, &self.response.1);
-        let s = &self.surface;
-        let mut out = String::new();
-        outln!(out, "{} measured runs from {}:", self.pts.len(), self.path.display());
-        surface_text(&mut out, &self.factors, &self.pts, &self.ys, name, unit, s);
-        outln!(
-            out,
-            "optimum ({}) of the surface inside the measured ranges: {} -> {} {unit}",
-            self.goal,
-            self.at(&self.x_opt),
-            fmt_num(self.y_opt)
-        );
-        outln!(
-            out,
-            "best measured run: {} ({}) -> {} {unit}",
-            self.best_run + 1,
-            self.at(&self.pts[self.best_run]),
-            fmt_num(self.ys[self.best_run])
-        );
-        out
-    }
-
-    /// The report of the measured design.
-    pub fn report(&self) -> Report {
-        crate::report::doe::measured_report(
-            &self.path,
-            &self.factors,
-            &self.response,
-            &self.pts,
-            &self.ys,
-            &self.surface,
-            self.goal,
-            (&self.x_opt, self.y_opt),
-            self.best_run,
-        )
-    }
-}
-
-/// The runs table (factor values and the response), the surface's fit and its main effects
-/// and interactions, as both designs print them.
-fn surface_text(out: &mut String, factors: &[Factor], pts: &[Vec<f64>], ys: &[f64], name: &str, unit: &str, s: &Surface) {
-    let head: Vec<String> = factors.iter().map(|f| label(&f.name, &f.unit)).collect();
-    outln!(out, "  run  {}  {}", head.join("  "), label(name, unit));
-    for (i, (x, y)) in pts.iter().zip(ys).enumerate() {
-        let xs: Vec<String> = x
-            .iter()
-            .zip(&head)
-            .map(|(v, h)| format!("{:>w$}", fmt_num(*v), w = h.len()))
-            .collect();
-        outln!(out, "  {:>3}  {}  {}", i + 1, xs.join("  "), fmt_num(*y));
-    }
-    outln!(
-        out,
-        "surface of {name}: R^2 {:.5}, adjusted {:.5}, RMSE {} {unit}",
-        s.r2,
-        s.adj_r2,
-        fmt_num(s.rmse)
-    );
-    for (f, e) in factors.iter().zip(s.main_effects()) {
-        outln!(
-            out,
-            "  main effect of {} ({} to {} {}): {} {unit}",
-            f.name,
-            fmt_num(f.low),
-            fmt_num(f.high),
-            f.unit,
-            fmt_num(e)
-        );
-    }
-    for (i, j, c) in s.interactions() {
-        outln!(
-            out,
-            "  interaction {} x {}: {} {unit} (coded)",
-            factors[i].name,
-            factors[j].name,
-            fmt_num(c)
-        );
-    }
-}
-
-/// `name [unit]`, or the name alone without a unit.
-fn label(name: &str, unit: &str) -> String {
-    if unit.is_empty() {
-        name.to_string()
-    } else {
-        format!("{name} [{unit}]")
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn table2() -> PathBuf {
+    pub(super) fn table2() -> PathBuf {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/doe/swamy2020_table2.csv")
     }
 
@@ -821,7 +549,7 @@ mod tests {
     /// range, with the best measured run the paper's run 1 (2109 N); pressure's main effect is
     /// the larger and negative, as its Figure 6 discussion says.
     #[test]
-    fn swamy_table_2_from_measurements() {
+    pub(super) fn swamy_table_2_from_measurements() {
         let m = measured(&table2(), None, Goal::Max).expect("table 2");
         let (x, y) = m.optimum();
         assert_eq!(x[0], 0.0, "inclination at its low end: {x:?}");
@@ -843,7 +571,7 @@ mod tests {
     /// 0, +1 with a warning, and the same surface as the natural levels (inclination 0 / 2 / 4
     /// deg is -1 / 0 / +1, so the optimum maps back).
     #[test]
-    fn coded_levels_as_papers_print_them() {
+    pub(super) fn coded_levels_as_papers_print_them() {
         let text = std::fs::read_to_string(table2()).expect("table 2");
         let mut coded = String::from("inclination,pressure,peak Fy [N]\n");
         for l in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
@@ -877,7 +605,7 @@ mod tests {
     /// and column), a factor that never varies; a row with an empty response is left out and
     /// counted.
     #[test]
-    fn measured_files_that_are_refused_or_warned() {
+    pub(super) fn measured_files_that_are_refused_or_warned() {
         let dir = std::env::temp_dir().join(format!("kingpin-doe-measured-{}", std::process::id()));
         std::fs::create_dir_all(&dir).expect("dir");
         let write = |name: &str, text: &str| {
