@@ -1,6 +1,5 @@
 //! The EPS report, from the run's outcome.
 
-use crate::eps::EpsRun;
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
 

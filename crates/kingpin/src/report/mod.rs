@@ -2,6 +2,5 @@
 //! drawn (charts, HTML, PNG) is `kingpin-report`'s.
 
 pub mod fit;
-pub mod steer;
 pub mod study;
 pub mod tyre;

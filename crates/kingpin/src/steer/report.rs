@@ -1,6 +1,7 @@
-//! The steering report (`kingpin steer --report`).
+//! The steering report, from the run's outcome.
 
-use crate::steer::{shift_sentence, Loads};
+use super::run::*;
+use super::text::*;
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
 use kingpin_steer::ackermann::AckermannDefinition;
@@ -9,7 +10,7 @@ use kingpin_steer::analysis::SteerReport;
 use kingpin_steer::vehicle::Vehicle;
 use std::path::Path;
 
-const DEG: f64 = 180.0 / std::f64::consts::PI;
+pub(super) const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// The report of `kingpin steer`: geometry, bump and roll steer, Ackermann, transfer, toe need.
 /// `overlay`: a toe table's name and its (Ackermann angle L/R \[rad\], outer minus inner \[rad\])
@@ -314,7 +315,7 @@ pub fn loads_section(l: &Loads) -> Section {
 
 /// The tightest turn's kingpin moments by source, the vector form beside the textbook scalar
 /// forms (Gillespie 1992; the EPS summary after Jazar 2013), per wheel.
-fn textbook_table(l: &Loads) -> Option<Table> {
+pub(super) fn textbook_table(l: &Loads) -> Option<Table> {
     let p = l.turns.first()?;
     let (i, o) = p.wheels;
     let (a, b) = (i.textbook?, o.textbook?);
@@ -336,4 +337,158 @@ fn textbook_table(l: &Loads) -> Option<Table> {
             row("total", i.kingpin.total, a.total, o.kingpin.total, b.total),
         ],
     })
+}
+
+impl Steering {
+    /// The HTML report.
+    pub fn report(&self) -> Report {
+        let overlay = self.toe_overlay.as_ref().map(|(f, rows)| {
+            let name = f
+                .file_name()
+                .map_or_else(|| f.display().to_string(), |n| n.to_string_lossy().into_owned());
+            let l = self.vehicle.chassis.wheelbase;
+            (name, rows.iter().map(|r| (l / r.radius, r.difference)).collect::<Vec<_>>())
+        });
+        let mut rep = steer_report(
+            &self.file,
+            &self.tyre_path,
+            &self.vehicle,
+            self.geometry(),
+            self.result(),
+            overlay.as_ref().map(|(n, p)| (n.as_str(), p.as_slice())),
+        );
+        if let Some(l) = &self.loads {
+            rep.sections.push(loads_section(l));
+        }
+        if let Some(sec) = self.extras_section() {
+            rep.sections.push(sec);
+        }
+        rep
+    }
+}
+
+impl Steering {
+    /// The report section of the optional analyses (`--transfer-at-g`, `--bank-deg`,
+    /// `--parking-at-deg`, `--wrench`, `--box-ratio`, `--swamy-chain`), when any was asked for.
+    pub(super) fn extras_section(&self) -> Option<kingpin_report::Section> {
+        use kingpin_report::html::fmt_num;
+        use kingpin_report::{Section, Table};
+        use kingpin_steer::transfer::G;
+        let mut tables = Vec::new();
+        let mut text = Vec::new();
+        if !self.turns.is_empty() {
+            tables.push(Table {
+                caption: "Wheel loads at the asked lateral accelerations (Milliken's form; positive: a left turn) [N]".into(),
+                header: ["ay [g]", "FL", "FR", "RL", "RR", "dW front", "dW rear", "roll [deg]"]
+                    .map(String::from)
+                    .to_vec(),
+                rows: self
+                    .turns
+                    .iter()
+                    .map(|t| {
+                        let mut r = vec![fmt_num(t.ay / G)];
+                        r.extend(t.wheels.iter().map(|w| fmt_num(*w)));
+                        r.extend([fmt_num(t.transfer.0), fmt_num(t.transfer.1), fmt_num(t.roll * DEG)]);
+                        r
+                    })
+                    .collect(),
+            });
+        }
+        if let Some(b) = &self.banked {
+            let t = &b.turn;
+            tables.push(Table {
+                caption: "Banked left turn".into(),
+                header: vec!["quantity".into(), "value".into()],
+                rows: vec![
+                    vec!["bank [deg]".into(), fmt_num(b.bank * DEG)],
+                    vec!["radius [m]".into(), fmt_num(b.radius)],
+                    vec!["speed [km/h]".into(), fmt_num(b.speed * 3.6)],
+                    vec!["neutral speed [km/h]".into(), fmt_num(b.neutral_speed * 3.6)],
+                    vec!["ay in the road plane [g]".into(), fmt_num(t.ay / G)],
+                    vec!["normal acceleration [g]".into(), fmt_num(t.an / G)],
+                    vec!["effective weight [N]".into(), fmt_num(b.effective_weight)],
+                    vec!["wheel loads FL / FR / RL / RR [N]".into(), t.wheels.map(fmt_num).join(" / ")],
+                ],
+            });
+        }
+        if let Some(p) = self.loads.as_ref().and_then(|l| l.parking_at.as_ref()) {
+            let (i, o) = (p.wheels.0.parking, p.wheels.1.parking);
+            if let (Some(i), Some(o)) = (i, o) {
+                tables.push(Table {
+                    caption: format!(
+                        "Parking with the inner wheel at {} deg: exact beside Barton & Fieldhouse (2018) eqs. 2.15-2.17 [N m]",
+                        fmt_num(p.wheels.0.steer.abs() * DEG)
+                    ),
+                    header: ["moment", "inner", "inner textbook", "outer", "outer textbook"]
+                        .map(String::from)
+                        .to_vec(),
+                    rows: vec![
+                        vec![
+                            "scrub".into(),
+                            fmt_num(i.scrub),
+                            fmt_num(i.scrub_textbook),
+                            fmt_num(o.scrub),
+                            fmt_num(o.scrub_textbook),
+                        ],
+                        vec![
+                            "jacking".into(),
+                            fmt_num(i.jacking),
+                            fmt_num(i.jacking_textbook),
+                            fmt_num(o.jacking),
+                            fmt_num(o.jacking_textbook),
+                        ],
+                    ],
+                });
+            }
+        }
+        if let Some((steer, m)) = &self.wrench {
+            text.push(format!(
+                "The given wrench at the left wheel ({} deg of steer): kingpin moment {} N m = Fx {} + Fy {} + Fz {} + Mx {} + My {} + Mz {} (vector form).",
+                fmt_num(steer * DEG),
+                fmt_num(m.total),
+                fmt_num(m.fx),
+                fmt_num(m.fy),
+                fmt_num(m.fz),
+                fmt_num(m.mx),
+                fmt_num(m.my),
+                fmt_num(m.mz)
+            ));
+        }
+        if let Some(b) = &self.steering_box {
+            text.push(format!(
+                "Against a steering box of ratio {} (efficiency {}): {} turns lock to lock against this rack's {}; the rack of the box's ratio for this corner's {} mm steering arm moves {} mm a turn.",
+                fmt_num(b.ratio),
+                fmt_num(b.efficiency),
+                fmt_num(b.box_turns),
+                fmt_num(b.rack_turns),
+                fmt_num(b.steering_arm * 1e3),
+                fmt_num(b.equivalent_rack_per_turn * 1e3)
+            ));
+        }
+        if let Some(checks) = &self.swamy_chain {
+            tables.push(Table {
+                caption: "Swamy et al. (2020), Tables 4-7, from the paper's inputs".into(),
+                header: ["formula", "stepwise", "chained", "printed", "agrees"].map(String::from).to_vec(),
+                rows: checks
+                    .iter()
+                    .map(|c| {
+                        vec![
+                            c.name.clone(),
+                            fmt_num(c.stepwise),
+                            fmt_num(c.chained),
+                            fmt_num(c.published),
+                            if c.agrees { "yes".into() } else { "no".into() },
+                        ]
+                    })
+                    .collect(),
+            });
+            text.extend(SWAMY_NOTES.iter().map(|n| format!("Note: {n}.")));
+        }
+        (!tables.is_empty() || !text.is_empty()).then(|| Section {
+            title: "Further analyses asked for".into(),
+            text,
+            tables,
+            charts: Vec::new(),
+        })
+    }
 }
