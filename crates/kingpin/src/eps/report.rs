@@ -1,5 +1,6 @@
 //! The EPS report, from the run's outcome.
 
+use super::run::*;
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
 

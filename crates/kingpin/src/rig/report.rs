@@ -1,5 +1,6 @@
 //! The rig report: the truck-tyre study's figures and the tables, from the run's outcome.
 
+use super::run::*;
 use kingpin_physics::rig::Cornering;
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
