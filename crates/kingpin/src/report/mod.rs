@@ -2,5 +2,4 @@
 //! drawn (charts, HTML, PNG) is `kingpin-report`'s.
 
 pub mod fit;
-pub mod study;
 pub mod tyre;

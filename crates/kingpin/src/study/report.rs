@@ -1,11 +1,11 @@
-//! The study report (`kingpin study`).
+//! The study report, from the run's outcome.
 
+use super::run::Study;
 use crate::report::tyre::{ranking_section, sections};
-use crate::study::Study;
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
 
-const DEG: f64 = 180.0 / std::f64::consts::PI;
+pub(super) const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// The study report: decisions, ranking, the tyres' characteristics, steering, the DOE.
 pub fn study_report(study: &Study) -> Report {
@@ -130,4 +130,11 @@ pub fn study_report(study: &Study) -> Report {
     };
 
     report
+}
+
+impl Study {
+    /// The report (decisions, ranking, tyres, steering, the DOE).
+    pub fn report(&self) -> Report {
+        study_report(self)
+    }
 }

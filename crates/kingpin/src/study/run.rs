@@ -1,200 +1,19 @@
-//! `kingpin study STUDY.toml`: the seeds' workflow in one run. Each step calls the library code
-//! (or the command) of its issue: fit the tyres that come as test data, compare and choose one by
-//! the study's criteria, the steering geometry with the chosen tyre (load transfer, peak lateral
-//! acceleration, Ackermann and static toe), the steering loads in the tightest turn of the radius
-//! range the linkage holds at 90 % of the peak (kingpin moments, column torque and its stress), the EPS resistant torque, and one report with a summary page.
-//!
-//! ## Study file (TOML)
-//! ```toml
-//! name = "FSAE study"
-//! vehicle = "../vehicles/fsae.toml"           # relative to the study file
-//! [[tyre]]                                      # two or more
-//! name = "A"
-//! tir = "a.tir"                                 # a property file, a physical tyre (.toml), or
-//! # data = ["corner.dat", "brake.mat"]          # test data, fitted to MF 6.1 first
-//! # synth = "b.tir"                              # virtual test data made from a model, then fitted
-//! [selection]                                   # optional
-//! load_n = 1100.0                               # reference load (default: the first tyre's FNOMIN)
-//! weights = { grip = 1.0, stiffness = 1.0 }     # kingpin compare's criteria
-//! [column]                                      # optional: the column / universal-joint shaft
-//! outer_diameter_mm = 19.05
-//! inner_diameter_mm = 0.0
-//! yield_mpa = 245.0                             # mild steel (seed 001)
-//! [doe]                                         # optional: a `kingpin doe` file, run on the chosen tyre
-//! file = "../doe/fsae_camber_pressure.toml"
-//! [eps]                                         # optional
-//! speeds_kph = [10.0, 50.0, 100.0]
-//! steer_max_deg = 90.0
-//! ```
+//! The run: every step of the chain from one study file, in memory, to a typed outcome.
 
+use super::spec::*;
 use crate::doe::Evaluated;
 use crate::error::{bail, Context, Error, Result};
 use crate::fit::{DataRun, FitJob};
 use crate::report::tyre::{rank, Criterion, Ranked};
 use kingpin_analysis::characteristics::{characteristics, Characteristics, Spec};
-use kingpin_report::html::fmt_num;
-use kingpin_report::Report;
 use kingpin_steer::analysis::{analyse, SteerReport};
 use kingpin_steer::eps::EpsPoint;
 use kingpin_steer::loads::Shaft;
 use kingpin_steer::manoeuvre::{turn_chain, ChainPoint, Pace};
 use kingpin_steer::vehicle::Vehicle;
 use kingpin_tire::TireModel;
-use serde::Deserialize;
-use serde_json::{json, Value};
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-
-const DEG: f64 = 180.0 / std::f64::consts::PI;
-
-/// A study file.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct StudyFile {
-    /// The study's name.
-    pub name: String,
-    /// The vehicle file (relative to the study file).
-    pub vehicle: PathBuf,
-    /// The tyres, two or more.
-    pub tyre: Vec<TireEntry>,
-    /// How the tyre is chosen.
-    #[serde(default)]
-    pub selection: Selection,
-    /// The column shaft.
-    pub column: Option<ColumnSpec>,
-    /// The EPS map.
-    pub eps: Option<EpsSpec>,
-    /// A DOE run on the chosen tyre.
-    pub doe: Option<DoeSpec>,
-}
-
-/// `[doe]`.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DoeSpec {
-    /// A `kingpin doe` study file; its tyre is replaced by the chosen one.
-    pub file: PathBuf,
-}
-
-/// A `[[tyre]]` of a study.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TireEntry {
-    /// Its label.
-    pub name: String,
-    /// A property file or a physical tyre (.toml).
-    pub tir: Option<PathBuf>,
-    /// Test data, fitted to MF 6.1.
-    #[serde(default)]
-    pub data: Vec<PathBuf>,
-    /// A tyre model (.tir or physical .toml) to make virtual test data from (a cornering
-    /// protocol at 0.5, 1 and 1.5 x its nominal load, 0 and 2 deg, 0.85, 1 and 1.15 x its
-    /// nominal pressure), which is then fitted like measured data.
-    pub synth: Option<PathBuf>,
-}
-
-/// `[selection]`.
-#[derive(Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-pub struct Selection {
-    /// Reference load \[N\] (default: the first tyre's FNOMIN).
-    pub load_n: Option<f64>,
-    /// Weights of the ranking criteria.
-    #[serde(default)]
-    pub weights: BTreeMap<String, f64>,
-}
-
-/// `[column]`.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ColumnSpec {
-    /// Outer diameter \[mm\].
-    pub outer_diameter_mm: f64,
-    /// Inner diameter \[mm\].
-    #[serde(default)]
-    pub inner_diameter_mm: f64,
-    /// Yield stress \[MPa\].
-    #[serde(default = "yield_default")]
-    pub yield_mpa: f64,
-}
-
-fn yield_default() -> f64 {
-    245.0
-}
-
-/// `[eps]`.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct EpsSpec {
-    /// Speeds \[km/h\].
-    #[serde(default = "eps_speeds")]
-    pub speeds_kph: Vec<f64>,
-    /// Largest steering-wheel angle \[deg\].
-    #[serde(default = "eps_steer")]
-    pub steer_max_deg: f64,
-}
-
-fn eps_speeds() -> Vec<f64> {
-    vec![10.0, 50.0, 100.0]
-}
-fn eps_steer() -> f64 {
-    90.0
-}
-
-impl StudyFile {
-    /// The values that cannot be right (a load, a diameter, a speed that is not positive, an
-    /// empty list), named with their section.
-    pub fn check(&self) -> std::result::Result<(), String> {
-        let positive = |what: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(format!("{what} = {v} must be positive"))
-            }
-        };
-        if let Some(l) = self.selection.load_n {
-            positive("[selection] load_n", l)?;
-        }
-        if let Some((k, w)) = self.selection.weights.iter().find(|(_, w)| !w.is_finite()) {
-            return Err(format!("[selection] weights: {k} = {w} is not a number"));
-        }
-        if let Some(c) = &self.column {
-            positive("[column] outer_diameter_mm", c.outer_diameter_mm)?;
-            positive("[column] yield_mpa", c.yield_mpa)?;
-            if !(c.inner_diameter_mm >= 0.0 && c.inner_diameter_mm < c.outer_diameter_mm) {
-                return Err(format!(
-                    "[column] inner_diameter_mm = {} must be at least 0 and below outer_diameter_mm = {}",
-                    c.inner_diameter_mm, c.outer_diameter_mm
-                ));
-            }
-        }
-        if let Some(e) = &self.eps {
-            if e.speeds_kph.is_empty() {
-                return Err("[eps] speeds_kph is empty: give one or more speeds".into());
-            }
-            for v in &e.speeds_kph {
-                if !(v.is_finite() && *v > 0.5) {
-                    return Err(format!("[eps] speeds_kph: {v} is not a speed above 0.5 km/h"));
-                }
-            }
-            positive("[eps] steer_max_deg", e.steer_max_deg)?;
-        }
-        for t in &self.tyre {
-            if t.name.trim().is_empty() {
-                return Err("a [[tyre]] has an empty name".into());
-            }
-            let sources = usize::from(t.tir.is_some()) + usize::from(t.synth.is_some()) + usize::from(!t.data.is_empty());
-            if sources != 1 {
-                return Err(format!(
-                    "[[tyre]] {}: give exactly one of tir = \"...\", data = [...] or synth = \"...\" (it has {sources})",
-                    t.name
-                ));
-            }
-        }
-        Ok(())
-    }
-}
 
 /// What the study tells its caller as it goes.
 pub enum StudyEvent<'a> {
@@ -253,7 +72,7 @@ pub struct Study {
 }
 
 /// Runs `f` as step `n`, telling `on` when it starts and ends, naming it on error.
-fn step<T>(
+pub(super) fn step<T>(
     n: usize,
     name: &'static str,
     what: &Path,
@@ -270,7 +89,7 @@ fn step<T>(
 }
 
 /// A file-name-safe label.
-fn slug(name: &str) -> String {
+pub(super) fn slug(name: &str) -> String {
     name.replace(|c: char| !c.is_ascii_alphanumeric(), "_")
 }
 
@@ -303,7 +122,7 @@ impl Study {
         Ok(study)
     }
 
-    fn run_steps(path: &Path, out_dir: &Path, checks: crate::tyre::Checks, on: &mut dyn FnMut(StudyEvent)) -> Result<Study> {
+    pub(super) fn run_steps(path: &Path, out_dir: &Path, checks: crate::tyre::Checks, on: &mut dyn FnMut(StudyEvent)) -> Result<Study> {
         let s = Study::read(path)?;
         let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
         let rel = |p: &Path| crate::tyre::relative_to(&base, p);
@@ -438,7 +257,7 @@ impl Study {
 
 /// Before any work: the report folder can be written, every tyre has its own name (and so its
 /// own fitted `.tir` and virtual run), and nothing the study writes is one of its inputs.
-fn guard_outputs(s: &StudyFile, path: &Path, out_dir: &Path, rel: &dyn Fn(&Path) -> PathBuf) -> Result<()> {
+pub(super) fn guard_outputs(s: &StudyFile, path: &Path, out_dir: &Path, rel: &dyn Fn(&Path) -> PathBuf) -> Result<()> {
     for (k, a) in s.tyre.iter().enumerate() {
         if let Some(b) = s.tyre[k + 1..].iter().find(|b| slug(&b.name) == slug(&a.name)) {
             bail!(
@@ -478,7 +297,7 @@ fn guard_outputs(s: &StudyFile, path: &Path, out_dir: &Path, rel: &dyn Fn(&Path)
 
 /// One `[[tyre]]`: its file and model; a tyre of data (or of virtual data) is fitted in memory
 /// and its `.tir` written into `out_dir`.
-fn tyre_of(
+pub(super) fn tyre_of(
     t: &TireEntry,
     rel: &dyn Fn(&Path) -> PathBuf,
     out_dir: &Path,
@@ -540,7 +359,7 @@ fn tyre_of(
 
 /// A virtual cornering run of a model: 0.5, 1 and 1.5 x its nominal load, 0 and 2 deg,
 /// 0.85, 1 and 1.15 x its nominal pressure.
-fn virtual_run(model: &dyn TireModel) -> Result<kingpin_data::Run> {
+pub(super) fn virtual_run(model: &dyn TireModel) -> Result<kingpin_data::Run> {
     let f0 = model.nominal_load();
     let p0 = model.nominal_pressure().unwrap_or(0.0);
     let pressures = if p0 > 0.0 { vec![0.85 * p0, p0, 1.15 * p0] } else { vec![0.0] };
@@ -549,7 +368,7 @@ fn virtual_run(model: &dyn TireModel) -> Result<kingpin_data::Run> {
 }
 
 /// The ranking weights: the defaults with the study's `[selection] weights`.
-fn selection_weights(sel: &Selection, path: &Path) -> Result<Vec<(Criterion, f64)>> {
+pub(super) fn selection_weights(sel: &Selection, path: &Path) -> Result<Vec<(Criterion, f64)>> {
     let mut weights: Vec<(Criterion, f64)> = Criterion::ALL.iter().map(|c| (*c, c.default_weight())).collect();
     for (k, v) in &sel.weights {
         let c = Criterion::from_key(k).with_context(|| format!("{}: unknown criterion '{k}' in [selection] weights", path.display()))?;
@@ -562,7 +381,7 @@ fn selection_weights(sel: &Selection, path: &Path) -> Result<Vec<(Criterion, f64
 
 /// The steady-state turn at the smallest radius of the range the linkage holds at 90 % of the
 /// peak lateral acceleration (the smaller of the two forms'), through the torque chain.
-fn tightest_turn(v: &Vehicle, tyre: &dyn TireModel, sr: &SteerReport) -> Result<ChainPoint> {
+pub(super) fn tightest_turn(v: &Vehicle, tyre: &dyn TireModel, sr: &SteerReport) -> Result<ChainPoint> {
     let ay = 0.9 * sr.peak_ay.0.min(sr.peak_ay_milliken.ay);
     let mut last = None;
     for r in sr.toe.iter().map(|t| t.need.radius) {
@@ -575,7 +394,7 @@ fn tightest_turn(v: &Vehicle, tyre: &dyn TireModel, sr: &SteerReport) -> Result<
 }
 
 /// The EPS map with the linear model of the chosen tyre, steering-wheel angles in 10 deg steps.
-fn eps_map(v: &Vehicle, tyre: &dyn TireModel, e: Option<&EpsSpec>) -> Result<Vec<EpsPoint>> {
+pub(super) fn eps_map(v: &Vehicle, tyre: &dyn TireModel, e: Option<&EpsSpec>) -> Result<Vec<EpsPoint>> {
     let speeds: Vec<f64> = e
         .map_or_else(eps_speeds, |e| e.speeds_kph.clone())
         .iter()
@@ -594,161 +413,7 @@ impl Study {
         &self.spec.tyre[self.ranked[0].index].name
     }
 
-    fn best_eps(&self) -> f64 {
+    pub(super) fn best_eps(&self) -> f64 {
         self.eps.iter().fold(0.0f64, |m, p| m.max(p.wheel_torque.abs()))
-    }
-
-    /// The decisions: (what, value) rows of the summary.
-    pub fn summary_rows(&self) -> Vec<Vec<String>> {
-        let (s, sr, chain, ranked) = (&self.spec, &self.steering, &self.chain, &self.ranked);
-        let chosen = ranked[0].index;
-        let tyre = self.chosen_model.as_ref();
-        let (kl, kr) = (chain.wheels.0.kingpin.total, chain.wheels.1.kingpin.total);
-        let (column, stress, tie_left) = (chain.pinion_torque, chain.stress, chain.wheels.0.tie_rod);
-        let best_eps = self.best_eps();
-        let (ay, _, _) = sr.peak_ay;
-        let mut summary_rows = vec![
-            vec!["chosen tyre".to_string(), format!("{} ({})", s.tyre[chosen].name, tyre.name())],
-            vec![
-                "ranking score".into(),
-                format!(
-                    "{:.4} of {} tyres{}",
-                    ranked[0].score,
-                    ranked.len(),
-                    if ranked.get(1).is_some_and(|r| r.tied_with_above) {
-                        " (a tie: see the ranking)"
-                    } else {
-                        ""
-                    }
-                ),
-            ],
-            vec![
-                "peak lateral acceleration".into(),
-                format!("{} m/s^2 ({} g)", fmt_num(ay), fmt_num(ay / kingpin_steer::transfer::G)),
-            ],
-            vec![
-                "castor / kingpin inclination".into(),
-                format!(
-                    "{} / {} deg",
-                    fmt_num(sr.geometry.static_left.kingpin.castor * DEG),
-                    fmt_num(sr.geometry.static_left.kingpin.kingpin_inclination * DEG)
-                ),
-            ],
-            vec![
-                "static toe-in (now) and best change".into(),
-                format!(
-                    "{:.3} deg, {:+.3} deg per wheel (RMS mismatch left {:.3} deg)",
-                    sr.geometry.static_toe * DEG + 0.0,
-                    sr.best_toe_change.0 * DEG,
-                    sr.best_toe_change.1 * DEG
-                ),
-            ],
-            vec![
-                "percent Ackermann at full rack (A / B / C)".into(),
-                sr.geometry.ackermann.last().map_or(String::new(), |p| {
-                    format!(
-                        "{:.1} / {:.1} / {:.1} %",
-                        100.0 * p.percent[0],
-                        100.0 * p.percent[1],
-                        100.0 * p.percent[2]
-                    )
-                }),
-            ],
-            vec![
-                "kingpin moments at the tightest radius held (inner / outer; negative: restoring)".into(),
-                format!(
-                    "{} / {} N m at {} m, {} m/s^2 (90 % of the peak)",
-                    fmt_num(kl),
-                    fmt_num(kr),
-                    fmt_num(chain.radius),
-                    fmt_num(chain.ay)
-                ),
-            ],
-            vec![
-                "inner tie-rod force there (tension positive)".into(),
-                format!("{} N", fmt_num(tie_left)),
-            ],
-            vec![
-                "pinion (column) torque there (positive: the driver holds against it)".into(),
-                format!(
-                    "{} N m; at the wheel {} N m steering further, {} N m letting it return",
-                    fmt_num(column),
-                    fmt_num(chain.wheel_torque.0),
-                    fmt_num(chain.wheel_torque.1)
-                ),
-            ],
-            vec![
-                "column stress, factor of safety".into(),
-                stress.map_or("no [column] or vehicle shaft given".into(), |st| {
-                    format!(
-                        "shear {} MPa, von Mises {} MPa, FoS {} (von Mises) / {} (Tresca shear)",
-                        fmt_num(st.shear / 1e6),
-                        fmt_num(st.von_mises / 1e6),
-                        fmt_num(st.safety_von_mises),
-                        fmt_num(st.safety_shear_tresca)
-                    )
-                }),
-            ],
-            vec![
-                "largest EPS resistant torque at the wheel".into(),
-                format!("{} N m", fmt_num(best_eps)),
-            ],
-        ];
-
-        if let Some(e) = &self.doe {
-            let (objective, at, value, r2) = e.decision();
-            summary_rows.insert(
-                2,
-                vec![
-                    format!("set-up by DOE ({objective})"),
-                    format!("{at} -> {} (surface R^2 {:.4})", fmt_num(value), r2),
-                ],
-            );
-        }
-        summary_rows
-    }
-
-    /// The report (decisions, ranking, tyres, steering, the DOE).
-    pub fn report(&self) -> Report {
-        crate::report::study::study_report(self)
-    }
-
-    /// `kingpin study --json`; `page` is the written report.
-    pub fn to_json(&self, page: &Path) -> Value {
-        let (s, sr, chain, ranked) = (&self.spec, &self.steering, &self.chain, &self.ranked);
-        let (kl, kr) = (chain.wheels.0.kingpin.total, chain.wheels.1.kingpin.total);
-        let (column, stress) = (chain.pinion_torque, chain.stress);
-        let (ay, _, _) = sr.peak_ay;
-        let doe = &self.doe;
-        json!({
-            "chosen_tyre": self.chosen(),
-            "warnings": self.warnings,
-            "ranking": ranked.iter().map(|r| json!({
-                "name": s.tyre[r.index].name,
-                "score": r.score,
-                "tied_with_above": r.tied_with_above,
-                "contributions": r.contributions.iter().map(|(c, w, p)| json!({"criterion": c.key(), "weight": w, "contribution": p})).collect::<Vec<_>>(),
-            })).collect::<Vec<_>>(),
-            "peak_ay_mps2": ay,
-            "static_toe_rad": sr.geometry.static_toe,
-            "best_toe_change_rad": sr.best_toe_change.0,
-            "kingpin_moments_nm": [kl, kr],
-            "column_torque_nm": column,
-            "steering_loads": chain,
-            "column_stress": stress,
-            "eps_max_wheel_torque_nm": self.best_eps(),
-            "doe": doe.as_ref().map(|e| { let (o, at, v, r2) = e.decision(); json!({"objective": o, "optimum": at, "value": v, "r2": r2}) }),
-            "report": page.display().to_string(),
-        })
-    }
-
-    /// The summary `kingpin study` prints; `page` is the written report.
-    pub fn text(&self, page: &Path) -> String {
-        let mut out = String::new();
-        outln!(out, "study {}: report in {}", self.spec.name, page.display());
-        for r in &self.summary_rows() {
-            outln!(out, "  {:<55} {}", r[0], r[1]);
-        }
-        out
     }
 }
