@@ -2,4 +2,3 @@
 //! drawn (charts, HTML, PNG) is `kingpin-report`'s.
 
 pub mod fit;
-pub mod tyre;

@@ -1,7 +1,7 @@
 //! The study report, from the run's outcome.
 
 use super::run::Study;
-use crate::report::tyre::{ranking_section, sections};
+use crate::characteristics::{ranking_section, sections};
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
 

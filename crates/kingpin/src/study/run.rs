@@ -1,10 +1,10 @@
 //! The run: every step of the chain from one study file, in memory, to a typed outcome.
 
 use super::spec::*;
+use crate::characteristics::{rank, Criterion, Ranked};
 use crate::doe::Evaluated;
 use crate::error::{bail, Context, Error, Result};
 use crate::fit::{DataRun, FitJob};
-use crate::report::tyre::{rank, Criterion, Ranked};
 use kingpin_analysis::characteristics::{characteristics, Characteristics, Spec};
 use kingpin_steer::analysis::{analyse, SteerReport};
 use kingpin_steer::eps::EpsPoint;
@@ -192,7 +192,7 @@ impl Study {
             "      chosen: {} (score {:.4})",
             s.tyre[chosen].name, ranked[0].score
         )));
-        if let Some(t) = crate::report::tyre::tie_note(&ranked) {
+        if let Some(t) = crate::characteristics::tie_note(&ranked) {
             on(StudyEvent::Note(format!("warning: {t}")));
         }
         let doe = match &s.doe {

@@ -1,232 +1,24 @@
-//! Tyre characteristics as report sections, and the ranking of tyres by weighted criteria
-//! (seed 001's tyre selection): the same axes for every tyre, a table of key numbers with the
-//! differences to the first tyre in percent.
+//! The tyre reports (characteristics, comparison, ranking), from the runs' outcomes.
 
+use super::rank::*;
+use super::run::*;
+use super::spec::*;
+use super::text::*;
 use kingpin_analysis::characteristics::{Characteristics, LoadSummary};
 use kingpin_report::html::fmt_num;
+use kingpin_report::Report;
 use kingpin_report::{Chart, Series};
 use kingpin_report::{Section, Table};
-use serde::Serialize;
 
-const DEG: f64 = 180.0 / std::f64::consts::PI;
+pub(super) const DEG: f64 = 180.0 / std::f64::consts::PI;
 
-/// A criterion of the ranking, each "higher is better" (give a negative weight to invert).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub enum Criterion {
-    /// Lateral friction coefficient at the reference load.
-    Grip,
-    /// Cornering stiffness at zero slip at the reference load.
-    CorneringStiffness,
-    /// Slope of the lateral friction coefficient against load (less negative is better).
-    LoadSensitivity,
-    /// Magnitude of the camber stiffness at zero slip at the reference load.
-    CamberSensitivity,
-    /// C_alpha alpha_peak / Fy_peak: 1 for a force that stays linear to a sharp peak, larger
-    /// for one that bends over gently (seed 001's "smoother feedback before breakaway").
-    Progressiveness,
-}
-
-impl Criterion {
-    /// All criteria, in report order.
-    pub const ALL: [Criterion; 5] = [
-        Criterion::Grip,
-        Criterion::CorneringStiffness,
-        Criterion::LoadSensitivity,
-        Criterion::CamberSensitivity,
-        Criterion::Progressiveness,
-    ];
-
-    /// The name used on the command line.
-    pub fn key(self) -> &'static str {
-        match self {
-            Criterion::Grip => "grip",
-            Criterion::CorneringStiffness => "stiffness",
-            Criterion::LoadSensitivity => "load-sensitivity",
-            Criterion::CamberSensitivity => "camber",
-            Criterion::Progressiveness => "progressive",
-        }
-    }
-
-    /// The criterion of a command-line name.
-    pub fn from_key(k: &str) -> Option<Self> {
-        Criterion::ALL.into_iter().find(|c| c.key() == k)
-    }
-
-    /// Default weight.
-    pub fn default_weight(self) -> f64 {
-        match self {
-            Criterion::Grip | Criterion::CorneringStiffness | Criterion::LoadSensitivity => 1.0,
-            Criterion::CamberSensitivity | Criterion::Progressiveness => 0.5,
-        }
-    }
-
-    /// The unit the reports give the criterion in.
-    pub fn unit(self) -> &'static str {
-        match self {
-            Criterion::Grip | Criterion::Progressiveness => "-",
-            Criterion::CorneringStiffness | Criterion::CamberSensitivity => "N/deg",
-            Criterion::LoadSensitivity => "1/kN",
-        }
-    }
-
-    /// A value (SI: N/rad, 1/N) in [`Criterion::unit`].
-    pub fn display(self, v: f64) -> f64 {
-        match self {
-            Criterion::Grip | Criterion::Progressiveness => v,
-            Criterion::CorneringStiffness | Criterion::CamberSensitivity => v / DEG,
-            Criterion::LoadSensitivity => v * 1e3,
-        }
-    }
-
-    fn value(self, c: &Characteristics, at: &LoadSummary) -> f64 {
-        match self {
-            Criterion::Grip => at.mu_y,
-            Criterion::CorneringStiffness => at.cornering_stiffness,
-            Criterion::LoadSensitivity => c.load_sensitivity_y.slope,
-            Criterion::CamberSensitivity => at.camber_stiffness.abs(),
-            Criterion::Progressiveness => at.cornering_stiffness * at.alpha_fy_peak / at.fy_peak,
-        }
-    }
-}
-
-/// One tyre's place in the ranking.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Ranked {
-    /// Index of the tyre in the input.
-    pub index: usize,
-    /// Its name.
-    pub name: String,
-    /// Weighted score in [0, 1] (1: the best on every weighted criterion); NaN when a weighted
-    /// criterion is not a number for this tyre (it is then not ranked, and listed last).
-    pub score: f64,
-    /// The weighted criteria that are not a number for this tyre (why it is not ranked).
-    pub not_a_number: Vec<Criterion>,
-    /// Raw value of each criterion at the reference load.
-    pub values: Vec<(Criterion, f64)>,
-    /// Each weighted criterion's weight and its contribution to the score (the contributions
-    /// add up to the score).
-    pub contributions: Vec<(Criterion, f64, f64)>,
-    /// The score is within [`TIE`] of the tyre ranked above: a tie, not a choice.
-    pub tied_with_above: bool,
-}
-
-/// Scores closer than this are a tie (0.1 % of the scale).
-pub const TIE: f64 = 1e-3;
-
-impl Ranked {
-    /// The criteria that are not a number, as their keys (`grip, stiffness`).
-    pub fn missing(&self) -> String {
-        self.not_a_number.iter().map(|c| c.key()).collect::<Vec<_>>().join(", ")
-    }
-}
-
-/// The summary row of `c` at the load nearest `load`.
-pub fn at_load(c: &Characteristics, load: f64) -> Option<&LoadSummary> {
-    c.loads
-        .iter()
-        .min_by(|a, b| (a.load - load).abs().total_cmp(&(b.load - load).abs()))
-}
-
-/// Rank tyres by weighted criteria at the reference load. Each criterion is scaled relative to
-/// the best tyre's value: 1 - |v - best| / max |v| over the tyres (clamped to [0, 1]), so a tyre
-/// 1 % below the best scores 0.99 on it, not 0 as min-max scaling would give two tyres; the
-/// score is the weighted mean, each criterion's contribution w_k s_k / sum |w|. A negative
-/// weight prefers the low end. Scores within [`TIE`] of the one above are marked tied. Sorted
-/// best first; a tyre with a weighted criterion that is not a number (a model that gives NaN at
-/// the reference load) has a NaN score, names the criteria and comes last, unranked: it is
-/// never scored as if that criterion were its worst.
-pub fn rank(tyres: &[Characteristics], load: f64, weights: &[(Criterion, f64)]) -> Vec<Ranked> {
-    let rows: Vec<Vec<(Criterion, f64)>> = tyres
-        .iter()
-        .map(|c| {
-            let at = at_load(c, load);
-            Criterion::ALL
-                .iter()
-                .map(|k| (*k, at.map_or(f64::NAN, |a| k.value(c, a))))
-                .collect()
-        })
-        .collect();
-    let wsum: f64 = weights.iter().map(|(_, w)| w.abs()).sum();
-    let mut out: Vec<Ranked> = tyres
-        .iter()
-        .enumerate()
-        .map(|(i, c)| {
-            let mut score = 0.0;
-            let mut not_a_number = Vec::new();
-            let mut contributions = Vec::new();
-            for (k, w) in weights {
-                let vals: Vec<f64> = rows
-                    .iter()
-                    .map(|r| r.iter().find(|(c, _)| c == k).map_or(f64::NAN, |v| v.1))
-                    .collect();
-                let finite = || vals.iter().copied().filter(|v| v.is_finite());
-                let best = if *w >= 0.0 {
-                    finite().fold(f64::NEG_INFINITY, f64::max)
-                } else {
-                    finite().fold(f64::INFINITY, f64::min)
-                };
-                let scale = finite().fold(0.0f64, |m, v| m.max(v.abs()));
-                let v = vals[i];
-                if !v.is_finite() {
-                    if *w != 0.0 {
-                        not_a_number.push(*k);
-                    }
-                    continue;
-                }
-                let norm = if scale > 0.0 {
-                    (1.0 - (v - best).abs() / scale).clamp(0.0, 1.0)
-                } else {
-                    1.0
-                };
-                let part = if wsum > 0.0 { w.abs() * norm / wsum } else { 0.0 };
-                score += part;
-                contributions.push((*k, *w, part));
-            }
-            Ranked {
-                index: i,
-                name: c.name.clone(),
-                score: if !not_a_number.is_empty() { f64::NAN } else { score },
-                not_a_number,
-                values: rows[i].clone(),
-                contributions,
-                tied_with_above: false,
-            }
-        })
-        .collect();
-    // the ranked by score, then the unranked in input order
-    out.sort_by(|a, b| {
-        a.score
-            .is_nan()
-            .cmp(&b.score.is_nan())
-            .then(b.score.total_cmp(&a.score))
-            .then(a.index.cmp(&b.index))
-    });
-    for k in 1..out.len() {
-        let (above, here) = (out[k - 1].score, out[k].score);
-        out[k].tied_with_above = here.is_finite() && above.is_finite() && above - here < TIE;
-    }
-    out
-}
-
-/// "A and B tie (0.9991 and 0.9987): the first in input order is listed first", or None.
-pub fn tie_note(ranked: &[Ranked]) -> Option<String> {
-    let n = ranked.iter().skip(1).take_while(|r| r.tied_with_above).count();
-    (n > 0).then(|| {
-        let names: Vec<String> = ranked[..=n].iter().map(|r| format!("{} ({:.4})", r.name, r.score)).collect();
-        format!(
-            "a tie at the top: {} differ by less than {TIE} in score; the order between them is the input order, not a choice: decide on other grounds",
-            names.join(", ")
-        )
-    })
-}
-
-fn load_label(fz: f64) -> String {
+pub(super) fn load_label(fz: f64) -> String {
     format!("Fz {fz:.0} N")
 }
 
 /// The loads shown in the per-load charts: all of them for one tyre, three (lowest, nominal,
 /// highest) when several tyres share the axes.
-fn shown_loads(c: &Characteristics, several: bool) -> Vec<usize> {
+pub(super) fn shown_loads(c: &Characteristics, several: bool) -> Vec<usize> {
     let n = c.loads.len();
     if !several || n <= 3 {
         return (0..n).collect();
@@ -241,7 +33,7 @@ fn shown_loads(c: &Characteristics, several: bool) -> Vec<usize> {
     vec![0, mid, n - 1]
 }
 
-fn series_name(c: &Characteristics, several: bool, load: f64) -> String {
+pub(super) fn series_name(c: &Characteristics, several: bool, load: f64) -> String {
     if several {
         format!("{} {}", short(&c.name), load_label(load))
     } else {
@@ -252,7 +44,7 @@ fn series_name(c: &Characteristics, several: bool, load: f64) -> String {
 /// A tyre's label in legends: its name without the "(MF 6.1)" part and without ".tir" (a study
 /// names its tyres; a file's model is named by its file name, never its path, so a '/' in a
 /// name is the name's: "tyre B (drive/brake)"), cut at 40 characters.
-fn short(name: &str) -> String {
+pub(super) fn short(name: &str) -> String {
     let n = name.split(" (MF").next().unwrap_or(name);
     let n = n.trim_end_matches(".tir");
     if n.chars().count() > 40 {
@@ -265,7 +57,7 @@ fn short(name: &str) -> String {
 
 /// A tyre's line style: the same colour for the same load position across tyres, a dash per
 /// tyre (solid, dashed, then solid with markers, dashed with markers).
-fn styled(s: Series, tyre: usize, load_pos: usize) -> Series {
+pub(super) fn styled(s: Series, tyre: usize, load_pos: usize) -> Series {
     let s = s.colour(load_pos);
     let s = if tyre % 2 == 1 { s.dashed() } else { s };
     if tyre >= 2 {
@@ -276,7 +68,7 @@ fn styled(s: Series, tyre: usize, load_pos: usize) -> Series {
 }
 
 /// A chart of one lateral-sweep quantity against slip angle (deg) for every tyre and shown load.
-fn lateral_chart(
+pub(super) fn lateral_chart(
     tyres: &[Characteristics],
     title: &str,
     y_label: &str,
@@ -286,7 +78,7 @@ fn lateral_chart(
 }
 
 /// [`lateral_chart`] leaving out the tyres `skip` names (a family with no data behind it).
-fn lateral_chart_of(
+pub(super) fn lateral_chart_of(
     tyres: &[Characteristics],
     title: &str,
     y_label: &str,
@@ -311,12 +103,12 @@ fn lateral_chart_of(
 }
 
 /// A chart of per-load numbers against load for every tyre.
-fn load_chart(tyres: &[Characteristics], title: &str, y_label: &str, f: impl Fn(&LoadSummary) -> f64) -> Chart {
+pub(super) fn load_chart(tyres: &[Characteristics], title: &str, y_label: &str, f: impl Fn(&LoadSummary) -> f64) -> Chart {
     load_chart_of(tyres, title, y_label, |_| false, f)
 }
 
 /// [`load_chart`] leaving out the tyres `skip` names.
-fn load_chart_of(
+pub(super) fn load_chart_of(
     tyres: &[Characteristics],
     title: &str,
     y_label: &str,
@@ -340,7 +132,7 @@ fn load_chart_of(
 }
 
 /// The key-number table of one tyre (and, for the others, the difference to the first in %).
-fn key_table(tyres: &[Characteristics]) -> Vec<Table> {
+pub(super) fn key_table(tyres: &[Characteristics]) -> Vec<Table> {
     let header: Vec<String> = [
         "Fz [N]",
         "Fy peak [N]",
@@ -417,13 +209,13 @@ fn key_table(tyres: &[Characteristics]) -> Vec<Table> {
     out
 }
 
-fn several_tyres(tyres: &[Characteristics]) -> bool {
+pub(super) fn several_tyres(tyres: &[Characteristics]) -> bool {
     tyres.len() > 1
 }
 
 /// Fy against slip angle for a family of conditions (`family` picks the curves, `label` names
 /// a curve's value) at each tyre's family load.
-fn family_chart(
+pub(super) fn family_chart(
     tyres: &[Characteristics],
     title: &str,
     family: impl Fn(&Characteristics) -> &Vec<kingpin_analysis::characteristics::FamilyCurve>,
@@ -450,7 +242,7 @@ fn family_chart(
 
 /// "Left out: B (its longitudinal coefficients were not fitted: Magic Formula defaults)", for
 /// the tyres `defaulted` names.
-fn defaults_note(tyres: &[Characteristics], defaulted: impl Fn(&Characteristics) -> bool, what: &str) -> Option<String> {
+pub(super) fn defaults_note(tyres: &[Characteristics], defaulted: impl Fn(&Characteristics) -> bool, what: &str) -> Option<String> {
     let names: Vec<String> = tyres.iter().filter(|c| defaulted(c)).map(|c| short(&c.name)).collect();
     (!names.is_empty()).then(|| {
         format!(
@@ -776,7 +568,7 @@ mod tests {
     use super::*;
     use kingpin_analysis::characteristics::{characteristics, Spec};
 
-    fn tyre(file: &str) -> Characteristics {
+    pub(super) fn tyre(file: &str) -> Characteristics {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
         let m = kingpin_mf::MagicFormula::from_file(root.join(file)).expect("tir");
         characteristics(&m, &Spec::for_model(&m)).expect("characteristics")
@@ -785,14 +577,14 @@ mod tests {
     /// A legend label is the name, not a path: a study's "tyre B (drive/brake)" was cut to
     /// "brake)".
     #[test]
-    fn legend_labels_are_names_not_paths() {
+    pub(super) fn legend_labels_are_names_not_paths() {
         assert_eq!(short("tyre B (drive/brake)"), "tyre B (drive/brake)");
         assert_eq!(short("truth_fsae_10in.tir (MF 6.1)"), "truth_fsae_10in");
         assert_eq!(short(&"x".repeat(50)).chars().count(), 40);
     }
 
     #[test]
-    fn a_tyre_with_a_criterion_that_is_not_a_number_is_not_ranked_and_comes_last() {
+    pub(super) fn a_tyre_with_a_criterion_that_is_not_a_number_is_not_ranked_and_comes_last() {
         let a = tyre("tests/fixtures/ttc/truth_fsae_10in.tir");
         let b = tyre("examples/fsae/tyre_b_lower_grip.tir");
         let load = a.loads[a.loads.len() / 2].load;
@@ -821,7 +613,7 @@ mod tests {
     /// scores 0.99 on it, not 0 (min-max scaling of two tyres gave 0 and 1); the contributions
     /// add up to the score; equal tyres tie and are said to.
     #[test]
-    fn ranking_keeps_small_differences_small_and_states_ties() {
+    pub(super) fn ranking_keeps_small_differences_small_and_states_ties() {
         let a = tyre("tests/fixtures/ttc/truth_fsae_10in.tir");
         let mut b = a.clone();
         b.name = "B".into();
@@ -847,5 +639,42 @@ mod tests {
         assert!(t[1].tied_with_above && t[0].index == 0);
         let note = tie_note(&t).expect("tie");
         assert!(note.contains("a tie at the top") && note.contains("A2"), "{note}");
+    }
+}
+
+impl Analysis {
+    /// The HTML report.
+    pub fn report(&self) -> Report {
+        let chars = &self.tyres;
+        Report {
+            title: if chars.len() == 1 {
+                format!("Tyre characteristics: {}", chars[0].name)
+            } else {
+                format!("Tyre characteristics: {} tyres", chars.len())
+            },
+            subtitle: "Swamy et al.'s (2020) reading of a tyre: grip, stiffness, load and camber sensitivity, aligning moment, trail"
+                .into(),
+            inputs: inputs(&self.files, &self.spec),
+            sections: warnings_section(&self.warnings).into_iter().chain(sections(chars)).collect(),
+        }
+    }
+}
+
+impl Comparison {
+    /// The HTML report.
+    pub fn report(&self) -> Report {
+        let chars = &self.analysis.tyres;
+        let mut secs: Vec<_> = warnings_section(&self.analysis.warnings).into_iter().collect();
+        secs.push(ranking_section(&self.ranked, self.load, &self.weights));
+        secs.extend(sections(chars));
+        Report {
+            title: format!(
+                "Tyre comparison: {}",
+                chars.iter().map(|c| c.name.clone()).collect::<Vec<_>>().join(" vs ")
+            ),
+            subtitle: "The same characteristics on the same axes; differences to the first tyre; ranking by weighted criteria".into(),
+            inputs: inputs(&self.analysis.files, &self.analysis.spec),
+            sections: secs,
+        }
     }
 }
