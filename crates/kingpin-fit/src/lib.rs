@@ -28,6 +28,7 @@
 //! iteratively-reweighted form (B. Triggs et al., "Bundle adjustment — a modern synthesis", 2000,
 //! section 3.3).
 
+pub mod brush;
 pub mod curve;
 mod lm;
 pub mod mf;

@@ -38,7 +38,6 @@ pub mod doe;
 pub mod eps;
 pub mod eval;
 pub mod gear;
-pub mod report;
 pub mod rig;
 pub mod steer;
 pub mod study;

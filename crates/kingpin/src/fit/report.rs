@@ -1,6 +1,6 @@
-//! The fit report (`kingpin fit --report DIR`): the fitted model against the data per segment, residuals, the
-//! stage and condition tables.
+//! The fit report, from the run's outcome.
 
+use super::run::*;
 use kingpin_data::segment::{Segmentation, Swept};
 use kingpin_data::Run;
 use kingpin_fit::mf::{pure_samples, ConditionQuality, StageReport};
@@ -8,14 +8,15 @@ use kingpin_fit::staged::FamilyFit;
 use kingpin_mf::{MagicFormula, MfOptions, PureForce};
 use kingpin_report::html::fmt_num;
 use kingpin_report::{Chart, Report, Section, Series, Table};
+use std::path::Path;
 use std::path::PathBuf;
 
-const DEG: f64 = 180.0 / std::f64::consts::PI;
+pub(super) const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 /// Radians to degrees, with the sign of a value that prints as zero dropped.
 /// A test level as a label: two decimals at most, trailing zeros dropped, no "-0" (1.59 deg is
 /// "1.59", not "2"; 83.37 kPa "83.37"; 0.0 and -0.004 "0").
-fn level(x: f64) -> String {
+pub(super) fn level(x: f64) -> String {
     let t = format!("{x:.2}");
     let t = if t.contains('.') {
         t.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -29,7 +30,7 @@ fn level(x: f64) -> String {
     }
 }
 
-fn deg0(r: f64) -> f64 {
+pub(super) fn deg0(r: f64) -> f64 {
     let d = r * DEG;
     if d.abs() < 0.005 {
         0.0
@@ -38,7 +39,7 @@ fn deg0(r: f64) -> f64 {
     }
 }
 
-fn quantity(which: PureForce) -> (&'static str, &'static str) {
+pub(super) fn quantity(which: PureForce) -> (&'static str, &'static str) {
     match which {
         PureForce::Fy0 => ("lateral force Fy (pure slip)", "N"),
         PureForce::Fx0 => ("longitudinal force Fx (pure slip)", "N"),
@@ -96,7 +97,7 @@ pub fn fit_report(
 }
 
 /// The table of every stage: samples, coefficients, solver outcome, quality, hold-out quality.
-fn stage_section(stages: &[(String, StageReport)], model: &MagicFormula, output: &std::path::Path) -> Section {
+pub(super) fn stage_section(stages: &[(String, StageReport)], model: &MagicFormula, output: &std::path::Path) -> Section {
     let stage_rows: Vec<Vec<String>> = stages
         .iter()
         .map(|(f, s)| {
@@ -144,7 +145,7 @@ fn stage_section(stages: &[(String, StageReport)], model: &MagicFormula, output:
 
 /// One family's section: data against the final model on every sweep (a chart per condition), the
 /// residuals over all of them, the quality per test condition and the coefficients.
-fn family_section(
+pub(super) fn family_section(
     model: &MagicFormula,
     runs: &[(PathBuf, &Run, &Segmentation)],
     fam: &FamilyFit,
@@ -285,7 +286,7 @@ fn family_section(
 /// The sweeps grouped by test condition (inclination within 0.5 deg, pressure within 3 kPa,
 /// fixed slip within 0.01), groups in order of pressure, inclination and slip, each group's
 /// sweeps in order of load, cut into charts of eight sweeps at most.
-fn sweep_groups(segs: &[usize], seg: &Segmentation) -> Vec<Vec<usize>> {
+pub(super) fn sweep_groups(segs: &[usize], seg: &Segmentation) -> Vec<Vec<usize>> {
     let mut groups: Vec<Vec<usize>> = Vec::new();
     for k in segs {
         let sg = &seg.segments[*k];
@@ -320,7 +321,7 @@ fn sweep_groups(segs: &[usize], seg: &Segmentation) -> Vec<Vec<usize>> {
 
 /// The coefficients of a family's last stage: value, standard error, and the coefficient each
 /// is most correlated with (|r| >= 0.95 is marked: the data hardly tells the two apart).
-fn coefficient_table(st: &StageReport) -> Table {
+pub(super) fn coefficient_table(st: &StageReport) -> Table {
     let n = st.params.len();
     let rows = st
         .params
@@ -377,7 +378,7 @@ mod label_tests {
     /// Chart labels of test levels: "IA -0°" and 1.59 / 3.19 deg labelled "2°" / "3°" were what
     /// the fit report of a real run showed.
     #[test]
-    fn levels_read_as_tested() {
+    pub(super) fn levels_read_as_tested() {
         assert_eq!(super::level(1.59), "1.59");
         assert_eq!(super::level(3.19), "3.19");
         assert_eq!(super::level(-0.004), "0");
@@ -385,5 +386,13 @@ mod label_tests {
         assert_eq!(super::level(2.0), "2");
         assert_eq!(super::level(83.37), "83.37");
         assert_eq!(super::level(69.7), "69.7");
+    }
+}
+
+impl Fitted {
+    /// The HTML report (data against model per segment, residuals, stage and condition tables).
+    pub fn report(&self, output: &Path) -> kingpin_report::Report {
+        let runs: Vec<(PathBuf, &Run, &Segmentation)> = self.runs.iter().map(|r| (r.path.clone(), &r.run, &r.segments)).collect();
+        fit_report(&self.model, &runs, &self.families, &self.stage_reports(), &self.warnings, output)
     }
 }

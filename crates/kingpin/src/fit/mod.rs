@@ -1,0 +1,13 @@
+//! The fit front end: test-data files to a Magic Formula tyre (the staged fit of
+//! [`kingpin_fit::staged`]) or to a table of per-sweep polynomials, with typed options, events
+//! for progress, and the report. `kingpin fit`, the study and the Python package all run this.
+
+mod report;
+mod run;
+mod spec;
+mod text;
+
+pub use report::fit_report;
+pub use run::*;
+pub use spec::*;
+pub use text::*;

@@ -1,4 +1,0 @@
-//! The report builders of every job, beside each other: what each report shows. How a report is
-//! drawn (charts, HTML, PNG) is `kingpin-report`'s.
-
-pub mod fit;
