@@ -26,6 +26,11 @@
 //! speeds_kph = [10.0, 50.0, 100.0]
 //! steer_max_deg = 90.0
 //! ```
+//!
+//! Its parts, in the order they depend on each other: `spec` (what it is asked: options and
+//! file format), `run` (to a typed outcome), `text` (what the command prints, and its
+//! JSON) and `report` (the HTML report, from the outcome). A report depends on its run, never
+//! the other way round.
 
 mod report;
 mod run;
