@@ -563,6 +563,43 @@ pub fn ranking_section(ranked: &[Ranked], load: f64, weights: &[(Criterion, f64)
     }
 }
 
+impl Analysis {
+    /// The HTML report.
+    pub fn report(&self) -> Report {
+        let chars = &self.tyres;
+        Report {
+            title: if chars.len() == 1 {
+                format!("Tyre characteristics: {}", chars[0].name)
+            } else {
+                format!("Tyre characteristics: {} tyres", chars.len())
+            },
+            subtitle: "Swamy et al.'s (2020) reading of a tyre: grip, stiffness, load and camber sensitivity, aligning moment, trail"
+                .into(),
+            inputs: inputs(&self.files, &self.spec),
+            sections: warnings_section(&self.warnings).into_iter().chain(sections(chars)).collect(),
+        }
+    }
+}
+
+impl Comparison {
+    /// The HTML report.
+    pub fn report(&self) -> Report {
+        let chars = &self.analysis.tyres;
+        let mut secs: Vec<_> = warnings_section(&self.analysis.warnings).into_iter().collect();
+        secs.push(ranking_section(&self.ranked, self.load, &self.weights));
+        secs.extend(sections(chars));
+        Report {
+            title: format!(
+                "Tyre comparison: {}",
+                chars.iter().map(|c| c.name.clone()).collect::<Vec<_>>().join(" vs ")
+            ),
+            subtitle: "The same characteristics on the same axes; differences to the first tyre; ranking by weighted criteria".into(),
+            inputs: inputs(&self.analysis.files, &self.analysis.spec),
+            sections: secs,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -639,42 +676,5 @@ mod tests {
         assert!(t[1].tied_with_above && t[0].index == 0);
         let note = tie_note(&t).expect("tie");
         assert!(note.contains("a tie at the top") && note.contains("A2"), "{note}");
-    }
-}
-
-impl Analysis {
-    /// The HTML report.
-    pub fn report(&self) -> Report {
-        let chars = &self.tyres;
-        Report {
-            title: if chars.len() == 1 {
-                format!("Tyre characteristics: {}", chars[0].name)
-            } else {
-                format!("Tyre characteristics: {} tyres", chars.len())
-            },
-            subtitle: "Swamy et al.'s (2020) reading of a tyre: grip, stiffness, load and camber sensitivity, aligning moment, trail"
-                .into(),
-            inputs: inputs(&self.files, &self.spec),
-            sections: warnings_section(&self.warnings).into_iter().chain(sections(chars)).collect(),
-        }
-    }
-}
-
-impl Comparison {
-    /// The HTML report.
-    pub fn report(&self) -> Report {
-        let chars = &self.analysis.tyres;
-        let mut secs: Vec<_> = warnings_section(&self.analysis.warnings).into_iter().collect();
-        secs.push(ranking_section(&self.ranked, self.load, &self.weights));
-        secs.extend(sections(chars));
-        Report {
-            title: format!(
-                "Tyre comparison: {}",
-                chars.iter().map(|c| c.name.clone()).collect::<Vec<_>>().join(" vs ")
-            ),
-            subtitle: "The same characteristics on the same axes; differences to the first tyre; ranking by weighted criteria".into(),
-            inputs: inputs(&self.analysis.files, &self.analysis.spec),
-            sections: secs,
-        }
     }
 }

@@ -373,6 +373,14 @@ pub(super) fn coefficient_table(st: &StageReport) -> Table {
     }
 }
 
+impl Fitted {
+    /// The HTML report (data against model per segment, residuals, stage and condition tables).
+    pub fn report(&self, output: &Path) -> kingpin_report::Report {
+        let runs: Vec<(PathBuf, &Run, &Segmentation)> = self.runs.iter().map(|r| (r.path.clone(), &r.run, &r.segments)).collect();
+        fit_report(&self.model, &runs, &self.families, &self.stage_reports(), &self.warnings, output)
+    }
+}
+
 #[cfg(test)]
 mod label_tests {
     /// Chart labels of test levels: "IA -0°" and 1.59 / 3.19 deg labelled "2°" / "3°" were what
@@ -386,13 +394,5 @@ mod label_tests {
         assert_eq!(super::level(2.0), "2");
         assert_eq!(super::level(83.37), "83.37");
         assert_eq!(super::level(69.7), "69.7");
-    }
-}
-
-impl Fitted {
-    /// The HTML report (data against model per segment, residuals, stage and condition tables).
-    pub fn report(&self, output: &Path) -> kingpin_report::Report {
-        let runs: Vec<(PathBuf, &Run, &Segmentation)> = self.runs.iter().map(|r| (r.path.clone(), &r.run, &r.segments)).collect();
-        fit_report(&self.model, &runs, &self.families, &self.stage_reports(), &self.warnings, output)
     }
 }
