@@ -146,6 +146,23 @@ T = T0 eta_box n_box / (eta_rack n_rack), n_rack = travel / (pi PCD), PCD = modu
 the pinion that keeps the box's torque (n_box eta_box / eta_rack turns)."
     )]
     Gear(GearArgs),
+    /// A lap of a point-mass car on a track: time, thirds, speed and accelerations (quasi-steady-state).
+    #[command(
+        after_help = "Example:\n  kingpin lap examples/laptime/gp2_openlapsim.toml examples/laptime/openlapsim_track.txt\n  kingpin lap examples/laptime/fs_car.toml skidpad\n  kingpin lap examples/laptime/fs_car.toml acceleration --json\n\n\
+TRACK: skidpad (the Formula Student timed circle, centre-line radius 9.125 m, a flying lap), \
+acceleration (75 m from standing), a .toml of segments ([[segment]] straight_m = 100, or \
+radius_m = 20 with angle_deg = 90, positive radius a left turn; closed = true), or a text/CSV \
+file of distance [m] and curvature [1/m] (OpenLapSim's). The car file (TOML) gives mass_kg, \
+[friction] mu_x, mu_y (with their fall per kN and a scale for rig-versus-road grip), [aero], \
+[powertrain] (power_kw, or torque_curve with gears and tyre_radius_m) and [brakes]: see \
+docs/formats.md. At each point the least of what the curvature allows (steady: the friction \
+ellipse holding the speed against drag), the speed reached accelerating from before and the \
+speed that can still brake for what comes after."
+    )]
+    Lap(LapArgs),
+    /// The g-g-V envelope of a point-mass car: driving and braking against lateral acceleration at each speed.
+    #[command(after_help = "Example:\n  kingpin gg examples/laptime/fs_car.toml --speeds-kph 30,60,90 --report gg/")]
+    Gg(GgArgs),
     /// Virtual test rig on the physical (brush) tyre: footprint, stiffness, cornering, modal, a protocol run.
     #[command(
         after_help = "Example:\n  kingpin rig examples/truck_315_80R22.5.toml --test cornering --report rig/\n  kingpin rig examples/truck_315_80R22.5.toml --test protocol -o truck.dat\n  kingpin fit truck.dat -o truck.tir\n\n\
@@ -416,6 +433,8 @@ fn main() {
         Command::Steer(a) => steer::run(a),
         Command::Eps(a) => eps::run(a),
         Command::Gear(a) => gear(a),
+        Command::Lap(a) => lap(a),
+        Command::Gg(a) => gg(a),
         Command::Rig(a) => rig::run(a),
         Command::Study(a) => study::run(a),
     };
@@ -639,6 +658,47 @@ fn gear(a: GearArgs) -> Result<i32> {
         || Ok(c.text(&a.conversion)),
         || Ok(c.report(&a.conversion)),
     )?;
+    Ok(0)
+}
+
+#[derive(clap::Args)]
+struct LapArgs {
+    /// The car file (TOML, a point mass).
+    car: PathBuf,
+    /// The track: skidpad, acceleration, a segments .toml, or a distance/curvature file.
+    track: String,
+    #[command(flatten)]
+    options: kingpin::lap::LapOptions,
+    #[command(flatten)]
+    out: OutputArgs,
+}
+
+fn lap(a: LapArgs) -> Result<i32> {
+    let track = Path::new(&a.track);
+    let inputs: Vec<&Path> = if track.exists() { vec![&a.car, track] } else { vec![&a.car] };
+    a.out.check(&inputs)?;
+    let r = kingpin::lap::LapRun::run(&a.car, &a.track, &a.options)?;
+    for n in &r.notes {
+        eprintln!("note: {n}");
+    }
+    a.out.emit(|| Ok(r.to_json()), || Ok(r.text()), || Ok(r.report()))?;
+    Ok(0)
+}
+
+#[derive(clap::Args)]
+struct GgArgs {
+    /// The car file (TOML, a point mass).
+    car: PathBuf,
+    #[command(flatten)]
+    options: kingpin::lap::GgOptions,
+    #[command(flatten)]
+    out: OutputArgs,
+}
+
+fn gg(a: GgArgs) -> Result<i32> {
+    a.out.check(&[&a.car])?;
+    let r = kingpin::lap::GgRun::run(&a.car, &a.options)?;
+    a.out.emit(|| Ok(r.to_json()), || Ok(r.text()), || Ok(r.report()))?;
     Ok(0)
 }
 

@@ -615,6 +615,8 @@ fn docs_quote_the_help_of_every_command() {
         "steer",
         "eps",
         "gear",
+        "lap",
+        "gg",
         "rig",
         "study",
     ] {

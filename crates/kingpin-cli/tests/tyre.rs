@@ -502,6 +502,60 @@ fn compare_says_a_mirrored_pair_and_reads_it_back() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// `kingpin lap` on OpenLapSim's own case, shipped in examples/laptime: within 2 % of its
+/// published 121.054 s and 296.6 km/h; the skidpad at the closed form sqrt(mu g R) of the car's
+/// friction there; `kingpin gg` closes at the lateral limit; bad input is named.
+#[test]
+fn lap_and_gg_on_the_shipped_cars() {
+    let gp2 = root().join("examples/laptime/gp2_openlapsim.toml").display().to_string();
+    let track = root().join("examples/laptime/openlapsim_track.txt").display().to_string();
+    let v = json_of(&["lap", &gp2, &track, "--json"]);
+    let t = v["time_s"].as_f64().expect("time");
+    let top = v["top_speed_m_s"].as_f64().expect("top") * 3.6;
+    assert!((t / 121.054 - 1.0).abs() < 0.02, "{t}");
+    assert!((top / 296.6 - 1.0).abs() < 0.02, "{top}");
+    assert_eq!(v["speed_m_s"].as_array().expect("speed").len(), 6951);
+    let o = kingpin().args(["lap", &gp2, &track]).assert().success();
+    let text = String::from_utf8_lossy(&o.get_output().stdout).to_string();
+    assert!(text.contains("flying lap 2:01.") && text.contains(&format!("({t:.3} s)")), "{text}");
+    // the skidpad: m v^2 / R = mu(Fz) (m g + downforce), the car's friction at its load there
+    let fs = root().join("examples/laptime/fs_car.toml").display().to_string();
+    let sk = json_of(&["lap", &fs, "skidpad", "--json"]);
+    let v = sk["speed_m_s"][0].as_f64().expect("v");
+    let (m, r, g) = (280.0, 9.125, 9.80665);
+    let fz = m * g + 0.5 * 1.2 * 3.0 * v * v;
+    let mu = (2.4 - 0.25 * (fz / 4.0 / 1e3 - 0.7)) * 0.65;
+    // (with drag the steady limit sits a little below the lateral one)
+    assert!(m * v * v / r <= mu * fz * (1.0 + 1e-9) && m * v * v / r > 0.97 * mu * fz, "{v}");
+    let acc = json_of(&["lap", &fs, "acceleration", "--json"]);
+    assert_eq!(acc["start"], "from standing");
+    assert!(acc["time_s"].as_f64().expect("t") > 3.0);
+    let gg = json_of(&["gg", &fs, "--speeds-kph", "60", "--points", "5", "--json"]);
+    let s = &gg["slices"][0];
+    assert!(
+        s["ax_drive"][0].as_f64().expect("edge") < 0.0,
+        "only drag and rolling at the lateral limit: {s}"
+    );
+    // bad input
+    let dir = tmp("lap");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let car = std::fs::read_to_string(&gp2).expect("car");
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, car.replace("[3000, 300], [7000, 430]", "[7000, 430], [3000, 300]")).expect("w");
+    let o = kingpin().args(["lap", bad.to_str().expect("p"), "skidpad"]).assert().code(2);
+    assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("torque_curve[2] = 3000: engine speeds must rise"));
+    std::fs::write(&bad, car.replace("tyre_radius_m = 0.32", "tyre_radius_m = 320")).expect("w");
+    let o = kingpin().args(["lap", bad.to_str().expect("p"), "skidpad"]).assert().code(2);
+    assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("mm given as m?"));
+    let kink = dir.join("kink.txt");
+    std::fs::write(&kink, "0 0\n10 0.9\n20 0\n").expect("w");
+    let o = kingpin().args(["lap", &gp2, kink.to_str().expect("p")]).assert().code(2);
+    assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("point 2 (at 10 m): radius 1.111 m"));
+    let o = kingpin().args(["lap", &gp2, "nowhere.txt"]).assert().code(2);
+    assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("nowhere.txt"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn steer_reports_geometry_ackermann_transfer_and_toe_need() {
     let pass = root().join("examples/vehicles/passenger.toml").display().to_string();

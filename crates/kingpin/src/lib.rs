@@ -38,6 +38,7 @@ pub mod doe;
 pub mod eps;
 pub mod eval;
 pub mod gear;
+pub mod lap;
 pub mod rig;
 pub mod steer;
 pub mod study;
