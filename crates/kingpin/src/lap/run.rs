@@ -31,7 +31,7 @@ impl LapRun {
         let (name, car) = read_car(car_file)?;
         let (track, notes) = read_track(track, a.step_m, a.open)?;
         let start = match a.start_kph {
-            Some(v) if !(v >= 0.0 && v < 500.0) => bail!("--start-kph {v}: a speed from 0 to 500 km/h"),
+            Some(v) if !(0.0..500.0).contains(&v) => bail!("--start-kph {v}: a speed from 0 to 500 km/h"),
             Some(v) => Start::From(v / 3.6),
             None if track.closed => Start::Flying,
             None => Start::From(0.0),

@@ -16,7 +16,7 @@ impl LapRun {
     fn start_text(&self) -> String {
         match self.start {
             Start::Flying => "flying lap".into(),
-            Start::From(v) if v == 0.0 => "from standing".into(),
+            Start::From(0.0) => "from standing".into(),
             Start::From(v) => format!("from {:.1} km/h", v * 3.6),
         }
     }
