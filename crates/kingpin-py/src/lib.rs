@@ -344,6 +344,26 @@ fn eps(py: Python<'_>, vehicle: PathBuf, options: &str) -> PyResult<String> {
         .map_err(err)
 }
 
+/// `kingpin lap CAR TRACK --json`, as JSON text; `options` is a JSON object of
+/// `kingpin::lap::LapOptions`'s fields.
+#[pyfunction]
+#[pyo3(signature = (car, track, options="{}"))]
+fn lap(py: Python<'_>, car: PathBuf, track: String, options: &str) -> PyResult<String> {
+    let o: kingpin::lap::LapOptions = self::options("lap", options)?;
+    py.allow_threads(|| -> kingpin::Result<String> { Ok(kingpin::lap::LapRun::run(&car, &track, &o)?.to_json().to_string()) })
+        .map_err(err)
+}
+
+/// `kingpin gg CAR --json`, as JSON text; `options` is a JSON object of
+/// `kingpin::lap::GgOptions`'s fields.
+#[pyfunction]
+#[pyo3(signature = (car, options="{}"))]
+fn gg(py: Python<'_>, car: PathBuf, options: &str) -> PyResult<String> {
+    let o: kingpin::lap::GgOptions = self::options("gg", options)?;
+    py.allow_threads(|| -> kingpin::Result<String> { Ok(kingpin::lap::GgRun::run(&car, &o)?.to_json().to_string()) })
+        .map_err(err)
+}
+
 /// `kingpin doe STUDY --json`, as JSON text.
 #[pyfunction]
 #[pyo3(signature = (study, allow_defaults=false))]
@@ -440,6 +460,8 @@ fn _kingpin(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(read_run, m)?)?;
     m.add_function(wrap_pyfunction!(fit_files, m)?)?;
     m.add_function(wrap_pyfunction!(select_run, m)?)?;
+    m.add_function(wrap_pyfunction!(lap, m)?)?;
+    m.add_function(wrap_pyfunction!(gg, m)?)?;
     m.add_function(wrap_pyfunction!(steer, m)?)?;
     m.add_function(wrap_pyfunction!(eps, m)?)?;
     m.add_function(wrap_pyfunction!(doe, m)?)?;

@@ -304,3 +304,20 @@ def test_study_matches_the_cli(tmp_path):
     assert mine["report"].endswith("index.html") and pathlib.Path(mine["report"]).exists()
     mine.pop("report"), theirs.pop("report")
     same(mine, theirs)
+
+
+def test_lap_and_gg_match_the_cli():
+    car = ROOT / "examples/laptime/gp2_openlapsim.toml"
+    track = ROOT / "examples/laptime/openlapsim_track.txt"
+    mine = kingpin.lap(car, track)
+    theirs = json.loads(cli("lap", car, track, "--json").stdout)
+    same(mine, theirs)
+    assert isinstance(mine["speed_m_s"], np.ndarray) and mine["speed_m_s"].shape == (6951,)
+    assert abs(mine["time_s"] / 121.054 - 1) < 0.02
+    fs = ROOT / "examples/laptime/fs_car.toml"
+    sk = kingpin.lap(fs, "skidpad")
+    assert sk["start"] == "flying lap"
+    g = kingpin.gg(fs, speeds_kph=[60.0], points=5)
+    assert g["slices"][0]["ay"].shape == (5,)
+    with pytest.raises(kingpin.KingpinError, match="step"):
+        kingpin.lap(fs, "skidpad", step_m=-1.0)

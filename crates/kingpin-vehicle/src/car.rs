@@ -78,7 +78,7 @@ pub enum Powertrain {
     /// force, F = T(rpm) x ratio x final_drive x efficiency / tyre radius, no torque outside the
     /// curve's speeds (the last point is the rev limit).
     Engine {
-        /// (engine speed [rpm], torque [N m]) points, speeds rising; linear between.
+        /// (engine speed \[rpm\], torque \[N m\]) points, speeds rising; linear between.
         torque_curve: Vec<(f64, f64)>,
         /// Gear ratios [-] (with `final_drive` their product is the overall ratio).
         gears: Vec<f64>,

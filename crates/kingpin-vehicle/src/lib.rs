@@ -14,7 +14,7 @@
 //! * [`track`]: tracks as distance and curvature (OpenLapSim's form), as straights and arcs,
 //!   and the built-in Formula Student skidpad and acceleration. (An x, y centre line, TUMFTM's
 //!   raceline CSV, is to come with the `lap` command's file formats.)
-//! * [`lap`]: the quasi-steady-state lap: the speed each curvature allows, a forward pass on the
+//! * [`mod@lap`]: the quasi-steady-state lap: the speed each curvature allows, a forward pass on the
 //!   driving limit and a backward pass on the braking limit, flying or standing start.
 //!
 //! ## What it is for, and not for

@@ -374,6 +374,20 @@ def eps(vehicle: PathLike, **options: Any) -> Dict[str, Any]:
     return _arrays(json.loads(_kingpin.eps(os.fspath(vehicle), _options(**options))))
 
 
+def lap(car: PathLike, track: Union[PathLike, str], **options: Any) -> Dict[str, Any]:
+    """``kingpin lap CAR TRACK --json``: a quasi-steady-state lap of a point-mass car; ``track``
+    is ``"skidpad"``, ``"acceleration"``, a segments ``.toml`` or a distance/curvature file.
+    ``options``: ``step_m``, ``start_kph``, ``open``. The traces (``distance_m``, ``speed_m_s``,
+    ``ax_m_s2``, ``ay_m_s2``, ``elapsed_s``) come back as float64 arrays."""
+    return _arrays(json.loads(_kingpin.lap(os.fspath(car), os.fspath(track), _options(**options))))
+
+
+def gg(car: PathLike, **options: Any) -> Dict[str, Any]:
+    """``kingpin gg CAR --json``: the g-g-V envelope, a slice per speed (``speeds_kph``,
+    ``points``) with ``ay``, ``ax_drive`` and ``ax_brake`` as float64 arrays [m/s^2]."""
+    return _arrays(json.loads(_kingpin.gg(os.fspath(car), _options(**options))))
+
+
 def doe(study: PathLike, allow_defaults: bool = False) -> Dict[str, Any]:
     """``kingpin doe STUDY --json``: the runs, a quadratic response surface per response and the
     objective's optimum."""
