@@ -163,6 +163,17 @@ speed that can still brake for what comes after."
     /// The g-g-V envelope of a point-mass car: driving and braking against lateral acceleration at each speed.
     #[command(after_help = "Example:\n  kingpin gg examples/laptime/fs_car.toml --speeds-kph 30,60,90 --report gg/")]
     Gg(GgArgs),
+    /// The yaw-moment diagram of a vehicle file's car on its tyre: CN against Ay over steer and body slip, with its key numbers.
+    #[command(
+        after_help = "Example:\n  kingpin ymd examples/vehicles/fsae.toml --speed-kph 60 --report ymd/\n\n\
+The four-wheel car at constant speed (Milliken & Milliken 1995, ch. 8): for each steer and body \
+slip the lateral acceleration the tyres balance (yaw rate Ay / u, wheel loads by Milliken's \
+transfer) and the yaw moment left, CN = N / (m g l). Key numbers: the largest Ay at trim \
+(CN = 0), the limit balance (CN at the largest Ay: negative understeer), the control and \
+stability moments at straight running. For now the front wheels steer parallel, camber does not \
+change with roll and the same tyre is on both axles."
+    )]
+    Ymd(YmdArgs),
     /// Virtual test rig on the physical (brush) tyre: footprint, stiffness, cornering, modal, a protocol run.
     #[command(
         after_help = "Example:\n  kingpin rig examples/truck_315_80R22.5.toml --test cornering --report rig/\n  kingpin rig examples/truck_315_80R22.5.toml --test protocol -o truck.dat\n  kingpin fit truck.dat -o truck.tir\n\n\
@@ -435,6 +446,7 @@ fn main() {
         Command::Gear(a) => gear(a),
         Command::Lap(a) => lap(a),
         Command::Gg(a) => gg(a),
+        Command::Ymd(a) => ymd(a),
         Command::Rig(a) => rig::run(a),
         Command::Study(a) => study::run(a),
     };
@@ -698,6 +710,24 @@ struct GgArgs {
 fn gg(a: GgArgs) -> Result<i32> {
     a.out.check(&[&a.car])?;
     let r = kingpin::lap::GgRun::run(&a.car, &a.options)?;
+    a.out.emit(|| Ok(r.to_json()), || Ok(r.text()), || Ok(r.report()))?;
+    Ok(0)
+}
+
+#[derive(clap::Args)]
+struct YmdArgs {
+    /// The vehicle file (as for `kingpin steer`).
+    vehicle: PathBuf,
+    #[command(flatten)]
+    options: kingpin::ymd::YmdOptions,
+    #[command(flatten)]
+    out: OutputArgs,
+}
+
+fn ymd(a: YmdArgs) -> Result<i32> {
+    a.out.check(&[&a.vehicle])?;
+    let r = kingpin::ymd::YmdRun::run(&a.vehicle, &a.options)?;
+    warn_all(&r.warnings);
     a.out.emit(|| Ok(r.to_json()), || Ok(r.text()), || Ok(r.report()))?;
     Ok(0)
 }

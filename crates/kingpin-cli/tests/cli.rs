@@ -617,6 +617,7 @@ fn docs_quote_the_help_of_every_command() {
         "gear",
         "lap",
         "gg",
+        "ymd",
         "rig",
         "study",
     ] {

@@ -556,6 +556,30 @@ fn lap_and_gg_on_the_shipped_cars() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// `kingpin ymd` on the passenger car: a stable, understeering car (positive stability moment,
+/// negative limit balance), its trim limit below the tyre's friction; the grid in JSON; bad
+/// options named.
+#[test]
+fn ymd_of_the_passenger_car() {
+    let pass = root().join("examples/vehicles/passenger.toml").display().to_string();
+    let v = json_of(&["ymd", &pass, "--speed-kph", "80", "--grid", "11", "--json"]);
+    let d = &v["diagram"];
+    assert_eq!(d["points"].as_array().expect("rows").len(), 11);
+    assert_eq!(d["points"][0].as_array().expect("row").len(), 11);
+    let trim = d["trim_ay_max"][0].as_f64().expect("trim") / 9.80665;
+    assert!(trim > 0.5 && trim < 1.2, "{trim}");
+    assert!(d["stability"].as_f64().expect("s") > 0.0 && d["control"].as_f64().expect("c") > 0.0);
+    assert!(d["limit_balance"].as_f64().expect("b") < 0.0);
+    for (arg, msg) in [
+        ("--speed-kph=0", "--speed-kph"),
+        ("--grid=1", "--grid"),
+        ("--beta-max-deg=90", "--beta-max-deg"),
+    ] {
+        let o = kingpin().args(["ymd", &pass, arg]).assert().code(2);
+        assert!(String::from_utf8_lossy(&o.get_output().stderr).contains(msg), "{arg}");
+    }
+}
+
 #[test]
 fn steer_reports_geometry_ackermann_transfer_and_toe_need() {
     let pass = root().join("examples/vehicles/passenger.toml").display().to_string();

@@ -39,6 +39,7 @@ pub mod car;
 pub mod envelope;
 pub mod lap;
 pub mod track;
+pub mod ymd;
 
 pub use car::PointMass;
 pub use lap::{lap, Lap, Start};

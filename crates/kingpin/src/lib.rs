@@ -48,6 +48,7 @@ pub mod files;
 pub mod fit;
 
 pub mod tyre;
+pub mod ymd;
 
 #[doc(hidden)]
 pub mod fuzz;

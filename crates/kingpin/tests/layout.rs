@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-const JOBS: [&str; 8] = ["fit", "characteristics", "doe", "steer", "eps", "rig", "study", "lap"];
+const JOBS: [&str; 9] = ["fit", "characteristics", "doe", "steer", "eps", "rig", "study", "lap", "ymd"];
 
 fn src() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("src")

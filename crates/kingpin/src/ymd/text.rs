@@ -1,0 +1,64 @@
+//! What `kingpin ymd` prints: the key numbers and the JSON.
+
+use super::run::*;
+use serde_json::{json, Value};
+
+const G: f64 = kingpin_vehicle::G;
+
+impl YmdRun {
+    /// The key numbers `kingpin ymd` prints.
+    pub fn text(&self) -> String {
+        let d = &self.diagram;
+        let mut out = String::new();
+        outln!(
+            out,
+            "{} on {}: yaw-moment diagram at {:.0} km/h",
+            self.name,
+            self.tyre,
+            d.speed * 3.6
+        );
+        let (ay, steer, beta) = d.trim_ay_max;
+        outln!(
+            out,
+            "  largest Ay at trim (CN = 0): {:.3} g at steer {:.2} deg, body slip {:.2} deg",
+            ay / G,
+            steer.to_degrees(),
+            beta.to_degrees()
+        );
+        outln!(
+            out,
+            "  limit balance (CN at the largest Ay): {:+.4} ({})",
+            d.limit_balance,
+            if d.limit_balance < 0.0 {
+                "understeer: the car pushes"
+            } else {
+                "oversteer: it turns in"
+            }
+        );
+        outln!(
+            out,
+            "  at straight running: control moment {:.0} N m/deg, stability moment {:.0} N m/deg ({})",
+            d.control.to_radians(),
+            d.stability.to_radians(),
+            if d.stability > 0.0 { "stable" } else { "unstable" }
+        );
+        if d.unconverged > 0 {
+            outln!(
+                out,
+                "  {} points of the grid did not balance laterally (beyond the tyres' grip)",
+                d.unconverged
+            );
+        }
+        out
+    }
+
+    /// `kingpin ymd --json`: SI, the grid's points with their steer, slip, Ay, N and CN.
+    pub fn to_json(&self) -> Value {
+        json!({
+            "vehicle": self.name,
+            "tyre": self.tyre,
+            "warnings": self.warnings,
+            "diagram": self.diagram,
+        })
+    }
+}
