@@ -364,6 +364,16 @@ fn gg(py: Python<'_>, car: PathBuf, options: &str) -> PyResult<String> {
         .map_err(err)
 }
 
+/// `kingpin ymd VEHICLE --json`, as JSON text; `options` is a JSON object of
+/// `kingpin::ymd::YmdOptions`'s fields.
+#[pyfunction]
+#[pyo3(signature = (vehicle, options="{}"))]
+fn ymd(py: Python<'_>, vehicle: PathBuf, options: &str) -> PyResult<String> {
+    let o: kingpin::ymd::YmdOptions = self::options("ymd", options)?;
+    py.allow_threads(|| -> kingpin::Result<String> { Ok(kingpin::ymd::YmdRun::run(&vehicle, &o)?.to_json().to_string()) })
+        .map_err(err)
+}
+
 /// `kingpin doe STUDY --json`, as JSON text.
 #[pyfunction]
 #[pyo3(signature = (study, allow_defaults=false))]
@@ -462,6 +472,7 @@ fn _kingpin(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(select_run, m)?)?;
     m.add_function(wrap_pyfunction!(lap, m)?)?;
     m.add_function(wrap_pyfunction!(gg, m)?)?;
+    m.add_function(wrap_pyfunction!(ymd, m)?)?;
     m.add_function(wrap_pyfunction!(steer, m)?)?;
     m.add_function(wrap_pyfunction!(eps, m)?)?;
     m.add_function(wrap_pyfunction!(doe, m)?)?;

@@ -321,3 +321,12 @@ def test_lap_and_gg_match_the_cli():
     assert g["slices"][0]["ay"].shape == (5,)
     with pytest.raises(kingpin.KingpinError, match="step"):
         kingpin.lap(fs, "skidpad", step_m=-1.0)
+
+
+def test_ymd_matches_the_cli():
+    mine = kingpin.ymd(VEHICLE, speed_kph=80.0, grid=7)
+    theirs = json.loads(cli("ymd", VEHICLE, "--speed-kph", "80", "--grid", "7", "--json").stdout)
+    same(mine, theirs)
+    a = kingpin.ymd_arrays(mine["diagram"])
+    assert a["cn"].shape == (7, 7) and a["ay"].dtype == np.float64
+    np.testing.assert_allclose(a["steer"][:, 0], mine["diagram"]["steers"])

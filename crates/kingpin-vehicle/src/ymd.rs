@@ -98,16 +98,43 @@ impl FourWheel<'_> {
     /// acceleration balanced by fixed-point iteration (r = Ay / u).
     pub fn point(&self, u: f64, beta: f64, steer: f64) -> Point {
         let m = self.chassis.mass;
-        let mut ay = 0.0;
-        let mut converged = false;
-        for _ in 0..200 {
-            let (fy, _) = self.forces(u, beta, steer, ay / u, ay);
-            let next = fy / m;
-            let d = next - ay;
-            ay += 0.5 * d;
-            if d.abs() < 1e-7 * G {
-                converged = true;
-                break;
+        // the lateral balance h(ay) = sum Fy(ay) / m - ay = 0 by the secant method from the
+        // fixed-point step (a few evaluations where relaxation took tens); a relaxed
+        // fixed-point iteration where the secant does not settle
+        let h = |ay: f64| self.forces(u, beta, steer, ay / u, ay).0 / m - ay;
+        let tol = 1e-7 * G;
+        let (mut x0, mut h0) = (0.0, h(0.0));
+        let mut x1 = x0 + h0;
+        let mut converged = h0.abs() < tol;
+        let mut ay = if converged { x0 } else { x1 };
+        if !converged {
+            for _ in 0..30 {
+                let h1 = h(x1);
+                if h1.abs() < tol {
+                    ay = x1;
+                    converged = true;
+                    break;
+                }
+                let d = h1 - h0;
+                if d.abs() < 1e-300 {
+                    break;
+                }
+                let x2 = x1 - h1 * (x1 - x0) / d;
+                (x0, h0, x1) = (x1, h1, x2);
+                if !x1.is_finite() || x1.abs() > 20.0 * G {
+                    break;
+                }
+            }
+            if !converged {
+                ay = 0.0;
+                for _ in 0..300 {
+                    let d = h(ay);
+                    ay += 0.5 * d;
+                    if d.abs() < tol {
+                        converged = true;
+                        break;
+                    }
+                }
             }
         }
         let (_, n) = self.forces(u, beta, steer, ay / u, ay);
@@ -173,16 +200,28 @@ pub fn ymd(car: &FourWheel, u: f64, steer_max: f64, beta_max: f64, n: usize) -> 
     for (i, row) in points.iter().enumerate() {
         for w in row.windows(2) {
             if w[0].cn * w[1].cn <= 0.0 && w[0].cn != w[1].cn {
-                let (mut lo, mut hi) = (w[0].beta, w[1].beta);
-                let sign_lo = w[0].cn.signum();
+                // Illinois regula falsi on CN between the two grid slips
+                let (mut a, mut b) = ((w[0].beta, w[0].cn), (w[1].beta, w[1].cn));
                 let mut p = w[0];
-                for _ in 0..40 {
-                    let mid = 0.5 * (lo + hi);
-                    p = car.point(u, mid, steers[i]);
-                    if p.cn.signum() == sign_lo {
-                        lo = mid;
+                let mut side = 0;
+                for _ in 0..30 {
+                    let x = (a.0 * b.1 - b.0 * a.1) / (b.1 - a.1);
+                    p = car.point(u, x, steers[i]);
+                    if p.cn.abs() < 1e-9 || (b.0 - a.0).abs() < 1e-10 {
+                        break;
+                    }
+                    if p.cn.signum() == a.1.signum() {
+                        a = (x, p.cn);
+                        if side == -1 {
+                            b.1 *= 0.5;
+                        }
+                        side = -1;
                     } else {
-                        hi = mid;
+                        b = (x, p.cn);
+                        if side == 1 {
+                            a.1 *= 0.5;
+                        }
+                        side = 1;
                     }
                 }
                 if p.ay > trim.0 {

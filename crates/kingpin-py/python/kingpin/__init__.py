@@ -388,6 +388,20 @@ def gg(car: PathLike, **options: Any) -> Dict[str, Any]:
     return _arrays(json.loads(_kingpin.gg(os.fspath(car), _options(**options))))
 
 
+def ymd(vehicle: PathLike, **options: Any) -> Dict[str, Any]:
+    """``kingpin ymd VEHICLE --json``: the yaw-moment diagram (``speed_kph``, ``steer_max_deg``,
+    ``beta_max_deg``, ``grid``). ``["diagram"]["points"]`` is the grid of points (a row a
+    constant steer); ``ymd_arrays`` turns it into float64 arrays."""
+    return _arrays(json.loads(_kingpin.ymd(os.fspath(vehicle), _options(**options))))
+
+
+def ymd_arrays(diagram: Dict[str, Any]) -> Dict[str, np.ndarray]:
+    """The diagram's grid as 2-D float64 arrays ``steer``, ``beta``, ``ay``, ``yaw_moment``,
+    ``cn`` (row i: ``steers[i]``; column j: ``betas[j]``), SI."""
+    rows = diagram["points"]
+    return {k: np.asarray([[p[k] for p in row] for row in rows], dtype=np.float64) for k in ("steer", "beta", "ay", "yaw_moment", "cn")}
+
+
 def doe(study: PathLike, allow_defaults: bool = False) -> Dict[str, Any]:
     """``kingpin doe STUDY --json``: the runs, a quadratic response surface per response and the
     objective's optimum."""
