@@ -151,8 +151,9 @@ the pinion that keeps the box's torque (n_box eta_box / eta_rack turns)."
         after_help = "Example:\n  kingpin lap examples/laptime/gp2_openlapsim.toml examples/laptime/openlapsim_track.txt\n  kingpin lap examples/laptime/fs_car.toml skidpad\n  kingpin lap examples/laptime/fs_car.toml acceleration --json\n\n\
 TRACK: skidpad (the Formula Student timed circle, centre-line radius 9.125 m, a flying lap), \
 acceleration (75 m from standing), a .toml of segments ([[segment]] straight_m = 100, or \
-radius_m = 20 with angle_deg = 90, positive radius a left turn; closed = true), or a text/CSV \
-file of distance [m] and curvature [1/m] (OpenLapSim's). The car file (TOML) gives mass_kg, \
+radius_m = 20 with angle_deg = 90, positive radius a left turn; closed = true), an x, y \
+centre line (TUMFTM's raceline CSV, header x_m,y_m,...), or a text/CSV file of distance [m] \
+and curvature [1/m] (OpenLapSim's). The car file (TOML) gives mass_kg, \
 [friction] mu_x, mu_y (with their fall per kN and a scale for rig-versus-road grip), [aero], \
 [powertrain] (power_kw, or torque_curve with gears and tyre_radius_m) and [brakes]: see \
 docs/formats.md. At each point the least of what the curvature allows (steady: the friction \

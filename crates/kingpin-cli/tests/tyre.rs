@@ -551,6 +551,29 @@ fn lap_and_gg_on_the_shipped_cars() {
     std::fs::write(&kink, "0 0\n10 0.9\n20 0\n").expect("w");
     let o = kingpin().args(["lap", &gp2, kink.to_str().expect("p")]).assert().code(2);
     assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("point 2 (at 10 m): radius 1.111 m"));
+    // an x, y centre line (TUMFTM's raceline CSV): a 50 m circle drives as the segments' arc;
+    // half of it said to be closed does not close
+    let circle = |n: usize| -> String {
+        let mut t = String::from("# x_m,y_m,w_tr_right_m,w_tr_left_m\n");
+        for i in 0..n {
+            let a = 2.0 * std::f64::consts::PI * i as f64 / 300.0;
+            t.push_str(&format!("{},{},3.0,3.0\n", 50.0 * a.cos(), 50.0 * a.sin()));
+        }
+        t
+    };
+    let xy = dir.join("circle.csv");
+    std::fs::write(&xy, circle(300)).expect("w");
+    let seg = dir.join("circle.toml");
+    std::fs::write(&seg, "closed = true\n[[segment]]\nradius_m = 50.0\nangle_deg = 360.0\n").expect("w");
+    let (a, b) = (
+        json_of(&["lap", &fs, xy.to_str().expect("p"), "--json"]),
+        json_of(&["lap", &fs, seg.to_str().expect("p"), "--json"]),
+    );
+    let (ta, tb) = (a["time_s"].as_f64().expect("a"), b["time_s"].as_f64().expect("b"));
+    assert!((ta / tb - 1.0).abs() < 2e-3, "{ta} vs {tb}");
+    std::fs::write(&xy, circle(150)).expect("w");
+    let o = kingpin().args(["lap", &fs, xy.to_str().expect("p")]).assert().code(2);
+    assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("the line does not close"));
     let o = kingpin().args(["lap", &gp2, "nowhere.txt"]).assert().code(2);
     assert!(String::from_utf8_lossy(&o.get_output().stderr).contains("nowhere.txt"));
     let _ = std::fs::remove_dir_all(&dir);

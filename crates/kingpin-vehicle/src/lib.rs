@@ -11,17 +11,18 @@
 //!   efficiency and a rotating-mass factor), brakes and rolling resistance.
 //! * [`envelope`]: the g-g-V envelope: at each speed the largest lateral acceleration and the
 //!   driving and braking accelerations at each lateral one.
-//! * [`track`]: tracks as distance and curvature (OpenLapSim's form), as straights and arcs,
-//!   and the built-in Formula Student skidpad and acceleration. (An x, y centre line, TUMFTM's
-//!   raceline CSV, is to come with the `lap` command's file formats.)
+//! * [`track`]: tracks as distance and curvature (OpenLapSim's form), as an x, y centre line
+//!   (TUMFTM's raceline form), as straights and arcs, and the built-in Formula Student skidpad
+//!   and acceleration.
+//! * [`ymd`]: the four-wheel car at constant speed on any tyre model and its yaw-moment diagram.
 //! * [`mod@lap`]: the quasi-steady-state lap: the speed each curvature allows, a forward pass on the
 //!   driving limit and a backward pass on the braking limit, flying or standing start.
 //!
 //! ## What it is for, and not for
 //! For lap time and the g-g-V envelope of a car whose tyres are summed up as friction per
-//! direction. It is not the four-wheel model (wheel loads from the linkage and transfer, slip
-//! angles, any `TireModel`, the yaw-moment diagram): that layer comes on top of this one and
-//! hands the same envelope to the same lap solver. SI throughout, angles in radians.
+//! direction, and for the yaw-moment diagram of the four-wheel car on its tyre models. The
+//! four-wheel model does not yet take the linkage's wheel angles or camber with roll, nor drive
+//! the lap (the g-g-V of the four-wheel car comes next). SI throughout, angles in radians.
 //!
 //! ## Reference
 //! Quasi-steady-state lap simulation as in OpenLapSim (D. Strassera) and TUMFTM's

@@ -115,6 +115,82 @@ impl Track {
         Track::from_curvature(name, &pts, step, closed)
     }
 
+    /// From an x, y centre line \[m\] (TUMFTM's raceline form; a closed line does not repeat its
+    /// first point): the curvature of each point from its neighbours (the circle through three
+    /// points), smoothed over five points, along the arc length, resampled at `step`. A closed
+    /// line whose end lies more than five spacings from its start does not close, and is an
+    /// error saying how far; points closer than 1 mm to the one before are an error.
+    pub fn from_xy(name: &str, points: &[(f64, f64)], step: f64, closed: bool) -> Result<Track, VehicleError> {
+        let n = points.len();
+        if n < 5 {
+            return Err(VehicleError::Track(format!(
+                "{name}: {n} points; a centre line needs five at least"
+            )));
+        }
+        let d = |a: (f64, f64), b: (f64, f64)| ((a.0 - b.0).powi(2) + (a.1 - b.1).powi(2)).sqrt();
+        let mut seg: Vec<f64> = (1..n).map(|i| d(points[i - 1], points[i])).collect();
+        if let Some(i) = seg.iter().position(|l| !(*l >= 1e-3)) {
+            return Err(VehicleError::Track(format!(
+                "{name}: point {} lies within 1 mm of the one before (or is not a number)",
+                i + 2
+            )));
+        }
+        let mut spacing = seg.clone();
+        spacing.sort_by(f64::total_cmp);
+        let median = spacing[spacing.len() / 2];
+        if closed {
+            let gap = d(points[n - 1], points[0]);
+            if gap > 5.0 * median {
+                return Err(VehicleError::Track(format!(
+                    "{name}: the line does not close: its last point lies {gap:.1} m from its first ({median:.2} m between points); give a closed line, or drive it open"
+                )));
+            }
+            seg.push(gap.max(1e-3));
+        }
+        let at = |i: isize| -> (f64, f64) { points[i.rem_euclid(n as isize) as usize] };
+        let menger = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
+            let cross = (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0);
+            2.0 * cross / (d(a, b) * d(b, c) * d(a, c))
+        };
+        let raw: Vec<f64> = (0..n as isize)
+            .map(|i| {
+                if !closed && (i == 0 || i == n as isize - 1) {
+                    let j = i.clamp(1, n as isize - 2);
+                    menger(at(j - 1), at(j), at(j + 1))
+                } else {
+                    menger(at(i - 1), at(i), at(i + 1))
+                }
+            })
+            .collect();
+        // a kink is a kink in the points as given, before the smoothing spreads it
+        if let Some((i, k)) = raw.iter().enumerate().find(|(_, k)| !(k.abs() <= 1.0 / MIN_RADIUS)) {
+            return Err(VehicleError::Track(format!(
+                "{name}: point {} (x {:.2}, y {:.2} m): radius {:.3} m through it and its neighbours, below {MIN_RADIUS} m: a kink in the points, not a corner",
+                i + 1,
+                points[i].0,
+                points[i].1,
+                1.0 / k.abs()
+            )));
+        }
+        let smooth: Vec<f64> = (0..n as isize)
+            .map(|i| {
+                let idx: Vec<isize> = (-2..=2).map(|k| i + k).filter(|j| closed || (*j >= 0 && *j < n as isize)).collect();
+                idx.iter().map(|j| raw[j.rem_euclid(n as isize) as usize]).sum::<f64>() / idx.len() as f64
+            })
+            .collect();
+        let mut s_at = vec![0.0];
+        for l in &seg[..n - 1] {
+            let last = *s_at.last().unwrap_or(&0.0);
+            s_at.push(last + l);
+        }
+        let mut pts: Vec<(f64, f64)> = s_at.iter().copied().zip(smooth.iter().copied()).collect();
+        if closed {
+            // back to the start: the first point's curvature at the full length
+            pts.push((s_at[n - 1] + seg[n - 1], smooth[0]));
+        }
+        Track::from_curvature(name, &pts, step, closed)
+    }
+
     /// The Formula Student skidpad's timed lap: one circle of the centre-line radius 9.125 m (a
     /// flying lap: the car arrives at its steady speed).
     pub fn skidpad() -> Track {

@@ -96,6 +96,56 @@ fn a_flying_lap_is_the_second_of_two() {
     assert!((first - last).abs() < 1e-6 * first, "{first} {last}");
 }
 
+/// An x, y centre line (TUMFTM's form): a circle of 50 m sampled at 300 points drives as the
+/// arc of segments; a line that does not close, and a square's kinked corners, are errors.
+#[test]
+fn a_centre_line_is_its_curvature() {
+    use std::f64::consts::PI;
+    let c = car(1.5, 60e3);
+    let r = 50.0;
+    let pts: Vec<(f64, f64)> = (0..300)
+        .map(|i| {
+            let t = 2.0 * PI * i as f64 / 300.0;
+            (r * t.cos(), r * t.sin())
+        })
+        .collect();
+    let xy = Track::from_xy("circle", &pts, 0.5, true).expect("circle");
+    assert!((xy.length() / (2.0 * PI * r) - 1.0).abs() < 1e-3, "{}", xy.length());
+    assert!(xy.curvature.iter().all(|k| (k * r - 1.0).abs() < 1e-3), "left turn, 1/50");
+    let arc = Track::from_segments(
+        "arc",
+        &[Segment::Arc {
+            radius: r,
+            angle: 2.0 * PI,
+        }],
+        0.5,
+        true,
+    )
+    .expect("arc");
+    let (a, b) = (lap(&c, &xy, Start::Flying).expect("xy"), lap(&c, &arc, Start::Flying).expect("arc"));
+    assert!((a.time / b.time - 1.0).abs() < 2e-3, "{} vs {}", a.time, b.time);
+    // half the circle, said to be closed
+    let e = Track::from_xy("half", &pts[..150], 0.5, true).expect_err("open");
+    assert!(
+        e.to_string().contains("does not close: its last point lies 100.0 m from its first"),
+        "{e}"
+    );
+    // a square of 100 m sides, 1 m apart: its corners are kinks
+    let mut sq = Vec::new();
+    for (x0, y0, dx, dy) in [
+        (0.0, 0.0, 1.0, 0.0),
+        (100.0, 0.0, 0.0, 1.0),
+        (100.0, 100.0, -1.0, 0.0),
+        (0.0, 100.0, 0.0, -1.0),
+    ] {
+        for k in 0..100 {
+            sq.push((x0 + dx * k as f64, y0 + dy * k as f64));
+        }
+    }
+    let e = Track::from_xy("square", &sq, 0.5, true).expect_err("kink");
+    assert!(e.to_string().contains("a kink in the points"), "{e}");
+}
+
 /// The envelope: at zero lateral acceleration the whole grip (or the power) drives and brakes;
 /// at the largest lateral acceleration nothing is left; it is symmetric in ay.
 #[test]

@@ -243,7 +243,8 @@ struct SegmentSpec {
 
 /// The track a `TRACK` argument names: `skidpad`, `acceleration`, a `.toml` of segments
 /// (`[[segment]] straight_m = ..` or `radius_m = .., angle_deg = ..`, radius positive left;
-/// `closed`, default true), or a text/CSV file of distance \[m\] and curvature [1/m] columns
+/// `closed`, default true), an x, y centre-line CSV with an `x_m,y_m[,...]` header (TUMFTM's
+/// raceline form), or a text/CSV file of distance \[m\] and curvature [1/m] columns
 /// (OpenLapSim's; lines that are not two numbers are counted and said), a lap unless `open`.
 /// Returns the track and what was skipped.
 pub fn read_track(arg: &str, step: f64, open: bool) -> Result<(Track, Vec<String>)> {
@@ -275,6 +276,24 @@ pub fn read_track(arg: &str, step: f64, open: bool) -> Result<(Track, Vec<String
             });
         }
         let t = Track::from_segments(&f.name.unwrap_or(name), &segs, step, f.closed && !open).map_err(invalid)?;
+        return Ok((t, Vec::new()));
+    }
+    // TUMFTM's raceline CSV: `# x_m,y_m,w_tr_right_m,w_tr_left_m`, a closed centre line
+    let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("").to_ascii_lowercase();
+    if first.contains("x_m") {
+        let mut xy = Vec::new();
+        for (k, line) in text.lines().enumerate() {
+            let l = line.trim();
+            if l.is_empty() || l.starts_with('#') || l.to_ascii_lowercase().contains("x_m") {
+                continue;
+            }
+            let cells: Vec<Option<f64>> = l.split([',', ';']).map(|c| c.trim().parse::<f64>().ok()).collect();
+            match (cells.first().copied().flatten(), cells.get(1).copied().flatten()) {
+                (Some(x), Some(y)) => xy.push((x, y)),
+                _ => bail!("{}: line {}: x_m and y_m must be numbers", path.display(), k + 1),
+            }
+        }
+        let t = Track::from_xy(&name, &xy, step, !open).map_err(invalid)?;
         return Ok((t, Vec::new()));
     }
     let mut points = Vec::new();
