@@ -227,7 +227,11 @@ pub fn richardson<M: TireModel + ?Sized>(m: &M, op: &OperatingPoint, wrt: Input)
     Ok(TireOutput::from_array(&r))
 }
 
-impl<T: TireModel + ?Sized> TireModel for &T {
+/// A reference or a box of a model is the model: every method forwarded, the defaults too (a
+/// wrapper that forgot `validity` once hid a fitted file's slip range).
+macro_rules! forward_tire_model {
+    ($($ty:ty),*) => {$(
+        impl<T: TireModel + ?Sized> TireModel for $ty {
     fn evaluate(&self, op: &OperatingPoint) -> Result<TireOutput, ModelError> {
         (**self).evaluate(op)
     }
@@ -258,37 +262,8 @@ impl<T: TireModel + ?Sized> TireModel for &T {
     fn derivative(&self, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
         (**self).derivative(op, wrt)
     }
+        }
+    )*};
 }
 
-impl<T: TireModel + ?Sized> TireModel for Box<T> {
-    fn evaluate(&self, op: &OperatingPoint) -> Result<TireOutput, ModelError> {
-        (**self).evaluate(op)
-    }
-    fn nominal_load(&self) -> f64 {
-        (**self).nominal_load()
-    }
-    fn nominal_pressure(&self) -> Option<f64> {
-        (**self).nominal_pressure()
-    }
-    fn unloaded_radius(&self) -> f64 {
-        (**self).unloaded_radius()
-    }
-    fn name(&self) -> String {
-        (**self).name()
-    }
-    fn nominal_speed(&self) -> Option<f64> {
-        (**self).nominal_speed()
-    }
-    fn validity(&self) -> Option<Validity> {
-        (**self).validity()
-    }
-    fn sources(&self) -> Option<Sources> {
-        (**self).sources()
-    }
-    fn tested(&self) -> Option<Tested> {
-        (**self).tested()
-    }
-    fn derivative(&self, op: &OperatingPoint, wrt: Input) -> Result<TireOutput, ModelError> {
-        (**self).derivative(op, wrt)
-    }
-}
+forward_tire_model!(&T, Box<T>);

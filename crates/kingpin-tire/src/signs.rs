@@ -206,6 +206,12 @@ mod tests {
         let v = m.validity().expect("validity");
         assert_eq!((v.slip_angle, v.inclination), (Some((-0.2, 0.1)), (-0.05, 0.07)));
         assert!(m.name().ends_with(", read in sae signs"));
+        // a reference and a box of a model forward what it states (a reference once dropped
+        // the validity)
+        let r: &dyn TireModel = &Lin;
+        assert_eq!(TireModel::validity(&r), Lin.validity());
+        let b: Box<dyn TireModel> = Box::new(Lin);
+        assert_eq!(b.validity(), Lin.validity());
         let iso = ReadAs {
             inner: Lin,
             convention: Convention::IsoW,
