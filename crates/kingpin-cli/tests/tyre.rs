@@ -593,6 +593,8 @@ fn ymd_of_the_passenger_car() {
     assert!(trim > 0.5 && trim < 1.2, "{trim}");
     assert!(d["stability"].as_f64().expect("s") > 0.0 && d["control"].as_f64().expect("c") > 0.0);
     assert!(d["limit_balance"].as_f64().expect("b") < 0.0);
+    let k = d["understeer_gradient"].as_f64().expect("K").to_degrees() * 9.80665;
+    assert!(k > 0.0 && k < 10.0, "a passenger car understeers a few deg/g: {k}");
     for (arg, msg) in [
         ("--speed-kph=0", "--speed-kph"),
         ("--grid=1", "--grid"),

@@ -180,6 +180,9 @@ pub struct Ymd {
     /// Stability moment at straight running, the partial dN/d(beta) at zero yaw rate [N m/rad]
     /// (positive: a slip to the left yaws the car left, back into its path: stable).
     pub stability: f64,
+    /// Understeer gradient K = d(steer)/d(Ay) - l / u^2 from the trim points of the two smallest
+    /// positive steers (the linear range) [rad per m/s^2]; positive: understeer.
+    pub understeer_gradient: f64,
     /// Points whose lateral balance did not converge.
     pub unconverged: usize,
 }
@@ -197,6 +200,8 @@ pub fn ymd(car: &FourWheel, u: f64, steer_max: f64, beta_max: f64, n: usize) -> 
     // trim: along each constant-steer line, where CN crosses zero (bisection between the grid's
     // slips), the largest |Ay| of those
     let mut trim = (0.0f64, 0.0, 0.0);
+    // each constant-steer line's trim point with the largest Ay, for the understeer gradient
+    let mut trims: Vec<Option<(f64, f64)>> = vec![None; steers.len()];
     for (i, row) in points.iter().enumerate() {
         for w in row.windows(2) {
             if w[0].cn * w[1].cn <= 0.0 && w[0].cn != w[1].cn {
@@ -227,6 +232,9 @@ pub fn ymd(car: &FourWheel, u: f64, steer_max: f64, beta_max: f64, n: usize) -> 
                 if p.ay > trim.0 {
                     trim = (p.ay, p.steer, p.beta);
                 }
+                if trims[i].is_none_or(|(ay, _)| p.ay > ay) {
+                    trims[i] = Some((p.ay, p.steer));
+                }
             }
         }
     }
@@ -246,6 +254,17 @@ pub fn ymd(car: &FourWheel, u: f64, steer_max: f64, beta_max: f64, n: usize) -> 
     let control = (n_at(0.0, h) - n_at(0.0, -h)) / (2.0 * h);
     let stability = (n_at(h, 0.0) - n_at(-h, 0.0)) / (2.0 * h);
     let unconverged = points.iter().flatten().filter(|p| !p.converged).count();
+    let positive: Vec<(f64, f64)> = steers
+        .iter()
+        .zip(&trims)
+        .filter(|(d, t)| **d > 0.0 && t.is_some_and(|(ay, _)| ay > 0.0))
+        .filter_map(|(_, t)| *t)
+        .take(2)
+        .collect();
+    let understeer_gradient = match positive.as_slice() {
+        [(a1, d1), (a2, d2)] if a2 != a1 => (d2 - d1) / (a2 - a1) - car.chassis.wheelbase / (u * u),
+        _ => f64::NAN,
+    };
     Ymd {
         speed: u,
         steers,
@@ -255,6 +274,7 @@ pub fn ymd(car: &FourWheel, u: f64, steer_max: f64, beta_max: f64, n: usize) -> 
         limit_balance: limit,
         control,
         stability,
+        understeer_gradient,
         unconverged,
     }
 }

@@ -42,6 +42,14 @@ impl YmdRun {
             d.stability.to_radians(),
             if d.stability > 0.0 { "stable" } else { "unstable" }
         );
+        if d.understeer_gradient.is_finite() {
+            outln!(
+                out,
+                "  understeer gradient {:+.3} deg/g ({})",
+                (d.understeer_gradient * G).to_degrees(),
+                if d.understeer_gradient > 0.0 { "understeer" } else { "oversteer" }
+            );
+        }
         if d.unconverged > 0 {
             outln!(
                 out,
