@@ -166,7 +166,7 @@ speed that can still brake for what comes after."
     Gg(GgArgs),
     /// The yaw-moment diagram of a vehicle file's car on its tyre: CN against Ay over steer and body slip, with its key numbers.
     #[command(
-        after_help = "Example:\n  kingpin ymd examples/vehicles/fsae.toml --speed-kph 60 --report ymd/\n\n\
+        after_help = "Example:\n  kingpin ymd examples/vehicles/fsae.toml --speed-kph 60 --report ymd/\n  kingpin ymd a.toml b.toml --report ymd/   (overlaid, the differences to the first)\n\n\
 The four-wheel car at constant speed (Milliken & Milliken 1995, ch. 8): for each steer and body \
 slip the lateral acceleration the tyres balance (yaw rate Ay / u, wheel loads by Milliken's \
 transfer) and the yaw moment left, CN = N / (m g l). Key numbers: the largest Ay at trim \
@@ -717,8 +717,10 @@ fn gg(a: GgArgs) -> Result<i32> {
 
 #[derive(clap::Args)]
 struct YmdArgs {
-    /// The vehicle file (as for `kingpin steer`).
-    vehicle: PathBuf,
+    /// The vehicle files (as for `kingpin steer`): two or more are overlaid, the differences to
+    /// the first said.
+    #[arg(required = true)]
+    vehicles: Vec<PathBuf>,
     #[command(flatten)]
     options: kingpin::ymd::YmdOptions,
     #[command(flatten)]
@@ -726,10 +728,24 @@ struct YmdArgs {
 }
 
 fn ymd(a: YmdArgs) -> Result<i32> {
-    a.out.check(&[&a.vehicle])?;
-    let r = kingpin::ymd::YmdRun::run(&a.vehicle, &a.options)?;
-    warn_all(&r.warnings);
-    a.out.emit(|| Ok(r.to_json()), || Ok(r.text()), || Ok(r.report()))?;
+    a.out.check(&a.vehicles.iter().map(|p| p.as_path()).collect::<Vec<_>>())?;
+    let runs = a
+        .vehicles
+        .iter()
+        .map(|v| kingpin::ymd::YmdRun::run(v, &a.options))
+        .collect::<kingpin::Result<Vec<_>>>()?;
+    for r in &runs {
+        warn_all(&r.warnings);
+    }
+    if let [r] = runs.as_slice() {
+        a.out.emit(|| Ok(r.to_json()), || Ok(r.text()), || Ok(r.report()))?;
+    } else {
+        a.out.emit(
+            || Ok(kingpin::ymd::overlay_json(&runs)),
+            || Ok(kingpin::ymd::overlay_text(&runs)),
+            || Ok(kingpin::ymd::overlay_report(&runs)),
+        )?;
+    }
     Ok(0)
 }
 

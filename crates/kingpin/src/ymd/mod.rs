@@ -11,5 +11,7 @@ mod run;
 mod spec;
 mod text;
 
+pub use report::overlay_report;
 pub use run::*;
 pub use spec::*;
+pub use text::{overlay_json, overlay_text};

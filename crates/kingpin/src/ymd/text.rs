@@ -70,3 +70,28 @@ impl YmdRun {
         })
     }
 }
+
+/// The text of several diagrams overlaid: each's key numbers, then the differences to the first.
+pub fn overlay_text(runs: &[YmdRun]) -> String {
+    let mut out: String = runs.iter().map(YmdRun::text).collect();
+    if let Some((first, rest)) = runs.split_first() {
+        for r in rest {
+            let (a, b) = (&first.diagram, &r.diagram);
+            outln!(
+                out,
+                "{} against {}: trim Ay {:+.3} g, limit balance {:+.4}, understeer gradient {:+.3} deg/g",
+                r.name,
+                first.name,
+                (b.trim_ay_max.0 - a.trim_ay_max.0) / G,
+                b.limit_balance - a.limit_balance,
+                ((b.understeer_gradient - a.understeer_gradient) * G).to_degrees()
+            );
+        }
+    }
+    out
+}
+
+/// The JSON of several diagrams: `{"vehicles": [each's JSON]}`.
+pub fn overlay_json(runs: &[YmdRun]) -> Value {
+    json!({"vehicles": runs.iter().map(YmdRun::to_json).collect::<Vec<_>>()})
+}
