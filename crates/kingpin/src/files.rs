@@ -10,6 +10,17 @@ pub fn read_text(path: &Path) -> Result<String> {
     std::fs::read_to_string(path).map_err(|e| Error::io("read", path, e))
 }
 
+/// Parse `text`, read from `path`, as TOML into `T`, naming the file (and the line and key
+/// toml's error gives) on error.
+pub fn parse_toml<T: serde::de::DeserializeOwned>(text: &str, path: &Path) -> Result<T> {
+    toml::from_str(text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))
+}
+
+/// Read a TOML file into `T` ([`read_text`], then [`parse_toml`]).
+pub fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T> {
+    parse_toml(&read_text(path)?, path)
+}
+
 /// Write `text` to `path` atomically: a temporary file beside it, then a rename (an interrupted
 /// run leaves the old file or the new one, never half of one).
 pub fn write_atomic(path: &Path, text: &[u8]) -> Result<()> {

@@ -107,9 +107,11 @@ pub fn compute(
             .collect();
         for (i, m) in models.iter().enumerate().skip(1) {
             if let (Some(a0), Some(ai)) = (zero[0], zero[i]) {
-                let tir = [&files[i], &files[0]]
+                // the property file of the pair not already read in other signs, this one first
+                let tir = [i, 0]
                     .into_iter()
-                    .find(|f| crate::tyre::is_model_file(f) && read_as[files.iter().position(|g| g == *f).unwrap_or(0)].is_none());
+                    .find(|&k| crate::tyre::is_model_file(&files[k]) && read_as[k].is_none())
+                    .map(|k| &files[k]);
                 let fix = match tir {
                     Some(f) => format!(
                         "if {} was fitted that way, read it with --read-as {}=sae; test data is read with the --convention it was written in",

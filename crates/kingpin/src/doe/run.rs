@@ -24,8 +24,7 @@ pub(super) fn prepare(
     tyre_override: Option<Arc<dyn TireModel>>,
     checks: crate::tyre::Checks,
 ) -> Result<(Prepared, Vec<String>)> {
-    let text = crate::files::read_text(path)?;
-    let study: Study = toml::from_str(&text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
+    let study: Study = crate::files::read_toml(path)?;
     let base = path.parent().unwrap_or(Path::new("."));
     let tyre = crate::tyre::relative_to(base, &study.tyre);
     let (model, warnings): (Arc<dyn TireModel>, Vec<String>) = match tyre_override {

@@ -260,8 +260,7 @@ pub fn selection(job: &FitJob, file: usize, files: usize) -> Result<Selection> {
         }
     }
     if let Some(path) = &job.select {
-        let text = crate::files::read_text(path)?;
-        let doc: toml::Table = toml::from_str(&text).map_err(|e| crate::error::Error::invalid(format!("{}: {e}", path.display())))?;
+        let doc: toml::Table = crate::files::read_toml(path)?;
         for (name, table) in &doc {
             let c = match name.as_str() {
                 "only" => &mut sel.only,

@@ -166,8 +166,7 @@ pub struct BrakeSpec {
 
 /// Read a car file into the point-mass car (checked, each bad value naming its key and file).
 pub fn read_car(path: &Path) -> Result<(String, PointMass)> {
-    let text = crate::files::read_text(path)?;
-    let f: CarFile = toml::from_str(&text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
+    let f: CarFile = crate::files::read_toml(path)?;
     let file = path.display();
     let p = &f.powertrain;
     let powertrain = match (p.power_kw, &p.torque_curve) {
@@ -263,7 +262,7 @@ pub fn read_track(arg: &str, step: f64, open: bool) -> Result<(Track, Vec<String
         .map_or_else(|| arg.to_string(), |n| n.to_string_lossy().into_owned());
     let invalid = |e: kingpin_vehicle::VehicleError| Error::invalid(format!("{}: {e}", path.display()));
     if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml")) {
-        let f: SegmentsFile = toml::from_str(&text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
+        let f: SegmentsFile = crate::files::parse_toml(&text, path)?;
         let mut segs = Vec::new();
         for (i, s) in f.segment.iter().enumerate() {
             segs.push(match (s.straight_m, s.radius_m, s.angle_deg) {

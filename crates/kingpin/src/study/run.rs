@@ -96,8 +96,7 @@ pub(super) fn slug(name: &str) -> String {
 impl Study {
     /// Read the study file.
     pub fn read(path: &Path) -> Result<StudyFile> {
-        let text = crate::files::read_text(path)?;
-        let s: StudyFile = toml::from_str(&text).map_err(|e| Error::invalid(format!("{}: {e}", path.display())))?;
+        let s: StudyFile = crate::files::read_toml(path)?;
         if s.tyre.len() < 2 {
             bail!("{}: a study compares two or more [[tyre]]s", path.display());
         }
